@@ -1,0 +1,49 @@
+# ft_add_library(name SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# One library target per folder, with an ft:: alias; headers are included as "folder/file.h".
+function(ft_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(ft_${name} STATIC ${ARG_SOURCES})
+  add_library(ft::${name} ALIAS ft_${name})
+  target_include_directories(ft_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ft_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  target_compile_options(ft_${name} PRIVATE -Wall -Wextra)
+endfunction()
+
+# ft_add_test(name SOURCES ... LIBS ... [LABELS ...])
+# One line per test file: builds a gtest binary and registers its cases with CTest.
+function(ft_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    set(ARG_SOURCES ${name}.cc)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             FT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS fast)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# ft_add_subdirectories(a b c): adds each listed folder that has a CMakeLists.txt, so test and
+# benchmark trees can mirror the source tree one folder at a time.
+macro(ft_add_subdirectories)
+  foreach(_ft_dir ${ARGN})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_ft_dir}/CMakeLists.txt)
+      add_subdirectory(${_ft_dir})
+    endif()
+  endforeach()
+endmacro()
+
+# ft_add_bench(name SOURCES ... LIBS ...): a Google Benchmark program in build/bench.
+function(ft_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    set(ARG_SOURCES ${name}.cc)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endfunction()

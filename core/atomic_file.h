@@ -1,0 +1,27 @@
+#pragma once
+// Atomic file output: everything is written under a temporary name in the destination's
+// folder and renamed into place only when complete, so a killed run never leaves a
+// half-written file under its final name.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace ft {
+
+// Writes `size` bytes to `path` atomically (temporary "<path>.tmp.<pid>.<n>" then rename).
+// Throws ft::IoError naming the file on failure; the temporary is removed.
+void WriteFileAtomic(const std::filesystem::path& path, const void* data, std::size_t size);
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
+
+// Reads a whole file. Throws ft::IoError naming the file if it cannot be read.
+std::string ReadFile(const std::filesystem::path& path);
+
+// A unique temporary sibling name for `path` (same folder, so rename() is atomic).
+std::filesystem::path TemporarySibling(const std::filesystem::path& path);
+
+// Moves a fully written directory `staged` to `final_path`, replacing an existing one.
+// Throws ft::IoError on failure.
+void CommitDirectory(const std::filesystem::path& staged, const std::filesystem::path& final_path);
+
+}  // namespace ft

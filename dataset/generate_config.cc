@@ -1,0 +1,58 @@
+#include "dataset/generate_config.h"
+
+#include "core/error.h"
+
+namespace ft::dataset {
+
+const char* FramesKeptName(FramesKept f) {
+  switch (f) {
+    case FramesKept::kAll: return "all";
+    case FramesKept::kFirst: return "first";
+    case FramesKept::kNone: return "none";
+  }
+  FT_CHECK(false);
+}
+
+FramesKept FramesKeptFromName(const std::string& name) {
+  if (name == "all") return FramesKept::kAll;
+  if (name == "first") return FramesKept::kFirst;
+  if (name == "none") return FramesKept::kNone;
+  throw InputError("--frames: expected all, first or none, got '" + name + "'");
+}
+
+SplitDefaults DefaultsForSplit(const std::string& split) {
+  if (split == "eval-id") return {16, 64, FramesKept::kAll, "movi-a"};
+  if (split == "eval-ood") return {16, 64, FramesKept::kAll, "movi-a-ood"};
+  return {1, 1, FramesKept::kFirst, "movi-a"};
+}
+
+void Validate(const GenerateConfig& c) {
+  if (c.out.empty()) throw InputError("--out: an output directory is required");
+  if (c.split.empty() || c.split.size() > 64 ||
+      c.split.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+    throw InputError("--split: expected a name of lower-case letters, digits, '-' and '_', got '" +
+                     c.split + "'");
+  }
+  if (c.scenes < 1) throw InputError("--scenes: expected a count >= 1, got " + std::to_string(c.scenes));
+  if (c.start < 0) throw InputError("--start: expected an index >= 0, got " + std::to_string(c.start));
+  if (c.start > 99999 - (c.scenes - 1)) throw InputError("--start/--scenes: scene indices must stay below 100000");
+  if (c.futures < 1) throw InputError("--futures: expected a count >= 1, got " + std::to_string(c.futures));
+  if (c.futures > 999) throw InputError("--futures: expected at most 999, got " + std::to_string(c.futures));
+  if (c.threads < 1) throw InputError("--threads: expected a count >= 1, got " + std::to_string(c.threads));
+  if (c.shard_count < 1 || c.shard_index < 0 || c.shard_index >= c.shard_count) {
+    throw InputError("--shard: expected i/N with 0 <= i < N");
+  }
+  if (c.max_future_attempts < 1) throw InputError("max_future_attempts must be >= 1");
+}
+
+OrderedJson OutputDefiningJson(const GenerateConfig& c) {
+  return {{"split", c.split},
+          {"preset", c.preset},
+          {"futures", c.futures},
+          {"engine", c.engine},
+          {"seed", c.seed},
+          {"frames", FramesKeptName(c.frames)},
+          {"max_future_attempts", c.max_future_attempts}};
+}
+
+}  // namespace ft::dataset

@@ -1,0 +1,52 @@
+#pragma once
+// What `generate-dataset` is asked to do, as a plain struct with in-class defaults.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/json_io.h"
+
+namespace ft::dataset {
+
+// Which rendered frames are written to disk (frame 0's image.png and mask.png always are,
+// once rendering is part of the build).
+enum class FramesKept { kAll, kFirst, kNone };
+const char* FramesKeptName(FramesKept f);
+// Parses "all" / "first" / "none"; ft::InputError otherwise.
+FramesKept FramesKeptFromName(const std::string& name);
+
+struct GenerateConfig {
+  std::filesystem::path out;          // dataset root (created if missing)
+  std::string split = "train";        // split name: [a-z0-9_-]+
+  std::string preset = "movi-a";
+  std::filesystem::path config_file;  // optional JSON overrides of the preset
+  int scenes = 1;                     // number of scenes to generate
+  int start = 0;                      // index of the first scene (for subsets and shards)
+  int futures = 1;                    // futures per scene
+  std::string engine = "bullet";
+  std::uint64_t seed = 0;             // dataset seed
+  FramesKept frames = FramesKept::kFirst;
+  int threads = 1;                    // worker threads (never changes the output)
+  int shard_index = 0;                // this process generates scenes i with i % shard_count
+  int shard_count = 1;                //   == shard_index
+  int max_future_attempts = 100;      // rejected rollouts tolerated per future
+};
+
+// Split-dependent defaults of the optional flags (SPEC section 4): train: 1 future, frames
+// first; eval-id / eval-ood: 16 scenes x 64 futures, frames all (eval-ood on movi-a-ood).
+struct SplitDefaults {
+  int scenes;
+  int futures;
+  FramesKept frames;
+  std::string preset;
+};
+SplitDefaults DefaultsForSplit(const std::string& split);
+
+// Checks every field; throws ft::InputError naming the flag and what was expected.
+void Validate(const GenerateConfig& config);
+
+// The fields that determine the output (threads and shards do not), for the manifest.
+OrderedJson OutputDefiningJson(const GenerateConfig& config);
+
+}  // namespace ft::dataset

@@ -1,0 +1,136 @@
+#include "sim/bullet/bullet_engine.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "core/error.h"
+
+static_assert(sizeof(btScalar) == sizeof(double),
+              "compile with BT_USE_DOUBLE_PRECISION to match Debian's float64 Bullet");
+
+namespace ft::sim::bullet {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o) {
+  const double h = 0.5 * o.scale;
+  switch (o.shape) {
+    case scenes::Shape::kCube:
+      return std::make_unique<btBoxShape>(btVector3(h, h, h));
+    case scenes::Shape::kCylinder:
+      // btCylinderShapeZ: axis along local z, half extents (radius, radius, half height)
+      return std::make_unique<btCylinderShapeZ>(btVector3(h, h, h));
+    case scenes::Shape::kSphere:
+      return std::make_unique<btSphereShape>(h);
+  }
+  FT_CHECK(false);
+}
+
+// Everything one rollout owns, destroyed in reverse order of creation.
+struct World {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+
+  ~World() {
+    for (auto& b : bodies) world.removeRigidBody(b.get());
+  }
+
+  btRigidBody* AddBody(std::unique_ptr<btCollisionShape> shape, double mass,
+                       const btVector3& inertia, const btTransform& pose, double friction,
+                       double restitution) {
+    motion_states.push_back(std::make_unique<btDefaultMotionState>(pose));
+    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states.back().get(), shape.get(),
+                                                  inertia);
+    info.m_friction = friction;
+    info.m_restitution = restitution;
+    info.m_rollingFriction = 0.0;
+    info.m_spinningFriction = 0.0;
+    info.m_linearDamping = 0.0;
+    info.m_angularDamping = 0.0;
+    shapes.push_back(std::move(shape));
+    bodies.push_back(std::make_unique<btRigidBody>(info));
+    world.addRigidBody(bodies.back().get());
+    return bodies.back().get();
+  }
+
+  // Deepest penetration among the current contact manifolds (m, >= 0).
+  double MaxPenetration() {
+    double deepest = 0.0;
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      for (int c = 0; c < manifold->getNumContacts(); ++c) {
+        deepest = std::max(deepest, -manifold->getContactPoint(c).getDistance());
+      }
+    }
+    return deepest;
+  }
+};
+
+}  // namespace
+
+std::string BulletEngine::version() const {
+  return std::string("Bullet ") + FT_BULLET_VERSION + " (float64)";
+}
+
+void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
+                              const scenes::InitialVelocities& velocities, Trajectory* out,
+                              RolloutDiagnostics* diagnostics) {
+  World w;
+  w.world.setGravity(ToBt(scene.gravity));
+
+  // the floor: a static plane z = 0
+  btTransform identity;
+  identity.setIdentity();
+  w.AddBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, btVector3(0, 0, 0),
+            identity, scene.floor.friction, scene.floor.restitution);
+
+  // the objects, with exact mass and inertia from the scene spec
+  std::vector<btRigidBody*> bodies;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scenes::ObjectSpec& o = scene.objects[i];
+    btTransform pose;
+    pose.setOrigin(ToBt(o.position));
+    const Eigen::Quaterniond q = o.rotation.normalized();
+    pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+    const Eigen::Vector3d inertia = scenes::PrincipalInertia(o.shape, o.scale, o.mass);
+    btRigidBody* body = w.AddBody(MakeShape(o), o.mass, ToBt(inertia), pose, o.material.friction,
+                                  o.material.restitution);
+    body->setLinearVelocity(ToBt(velocities[i]));
+    body->setAngularVelocity(btVector3(0, 0, 0));
+    bodies.push_back(body);
+  }
+
+  auto record = [&](int t) {
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const btTransform& x = bodies[i]->getCenterOfMassTransform();
+      const btVector3& p = x.getOrigin();
+      const btQuaternion r = x.getRotation();
+      out->SetPose(t, static_cast<int>(i), Eigen::Vector3d(p.x(), p.y(), p.z()),
+                   Eigen::Quaterniond(r.w(), r.x(), r.y(), r.z()));
+    }
+  };
+
+  // frame 0 is the initial state; each later frame follows `substeps` fixed steps
+  const double dt = scene.timing.StepSeconds();
+  record(0);
+  for (int t = 1; t < scene.timing.frames; ++t) {
+    for (int s = 0; s < scene.timing.substeps; ++s) {
+      // maxSubSteps = 0: exactly one internal step of length dt, no interpolation
+      w.world.stepSimulation(dt, 0, dt);
+      diagnostics->max_penetration = std::max(diagnostics->max_penetration, w.MaxPenetration());
+    }
+    record(t);
+  }
+}
+
+}  // namespace ft::sim::bullet
