@@ -33,7 +33,10 @@ PresetConfig PresetByName(const std::string& name) {
   throw InputError("unknown preset '" + name + "' (valid: " + valid + ")");
 }
 
-void ApplyOverrides(const Json& j, const std::string& where, PresetConfig* c) {
+void ApplyOverrides(const Json& j, const std::string& where, PresetConfig* config) {
+  // work on a copy so that a failed override leaves *config untouched
+  PresetConfig copy = *config;
+  PresetConfig* c = &copy;
   JsonObjectReader r(j, where);
   std::string name = c->name;
   r.Read("name", &name);
@@ -81,6 +84,7 @@ void ApplyOverrides(const Json& j, const std::string& where, PresetConfig* c) {
   }
   r.Finish();
   Validate(*c, where);
+  *config = std::move(copy);
 }
 
 void ApplyConfigFile(const std::filesystem::path& path, PresetConfig* config) {

@@ -49,8 +49,9 @@ int Run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "generate-dataset: error: %s (see --help)\n", e.what());
+    return 2;
   }
   if (list) {
     std::cout << "engines:\n";

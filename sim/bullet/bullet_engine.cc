@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -59,6 +60,11 @@ struct World {
     info.m_angularDamping = 0.0;
     shapes.push_back(std::move(shape));
     bodies.push_back(std::make_unique<btRigidBody>(info));
+    // Only touching or penetrating contacts enter the solver. Bullet's speculative contacts
+    // (found up to a few mm before touching) subtract the remaining gap / dt from the
+    // restitution target, which swallows most of a bounce; restricting the solver to real
+    // contacts gives post-impact normal speed = e * impact speed, as the conformance suite checks.
+    bodies.back()->setContactProcessingThreshold(0.0);
     world.addRigidBody(bodies.back().get());
     return bodies.back().get();
   }
@@ -87,6 +93,17 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
                               RolloutDiagnostics* diagnostics) {
   World w;
   w.world.setGravity(ToBt(scene.gravity));
+  // Contact solver settings (see tests/sim/conformance_test.cc for what they buy):
+  // - Penetration is always removed by split impulse, a position-only correction, so it
+  //   never adds velocity: post-impact normal speed is exactly restitution * impact speed.
+  //   (Bullet's default resolves shallow penetrations with Baumgarte velocity instead, which
+  //   adds up to erp * impact speed to every bounce.)
+  // - The SIMD solver path is off: in Debian's float64 build its split-impulse routine does
+  //   not move bodies at all (measured: a sphere that lands stays sunk into the floor).
+  btContactSolverInfo& solver = w.world.getSolverInfo();
+  solver.m_splitImpulse = 1;
+  solver.m_splitImpulsePenetrationThreshold = std::numeric_limits<double>::infinity();
+  solver.m_solverMode &= ~SOLVER_SIMD;
 
   // the floor: a static plane z = 0
   btTransform identity;

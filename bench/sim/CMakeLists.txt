@@ -1,0 +1,1 @@
+ft_add_bench(sim_bench LIBS ft::engines ft::scenes)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package futuretracks needs (idempotent; run as root on Debian 12),
+# then configures and builds the project in ./build (Release).
+#   FT_BUILD_DIR   build folder (default: build)
+#   FT_JOBS        parallel build jobs (default: number of cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake git pkg-config ca-certificates
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libssl-dev
+  libbullet-dev libode-dev
+  libosmesa6-dev libpng-dev libopencv-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-numpy
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR=${FT_BUILD_DIR:-build}
+JOBS=${FT_JOBS:-$(nproc)}
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$BUILD_DIR" -j "$JOBS"

@@ -1,0 +1,6 @@
+ft_add_test(npy_test LIBS ft::core)
+ft_add_test(rng_test LIBS ft::core)
+ft_add_test(atomic_file_test LIBS ft::core)
+ft_add_test(json_reader_test LIBS ft::core)
+ft_add_test(registry_test LIBS ft::core)
+ft_add_test(checksum_test LIBS ft::core)

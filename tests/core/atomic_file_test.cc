@@ -1,0 +1,59 @@
+#include "core/atomic_file.h"
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace ft {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+class AtomicFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ft_atomic_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(AtomicFileTest, WritesAndReplacesLeavingNoTemporaries) {
+  WriteFileAtomic(dir_ / "a.txt", "first");
+  WriteFileAtomic(dir_ / "a.txt", "second");
+  EXPECT_EQ(ReadFile(dir_ / "a.txt"), "second");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(AtomicFileTest, FailureNamesTheFileAndLeavesNothing) {
+  EXPECT_THAT([&] { WriteFileAtomic(dir_ / "missing" / "a.txt", "x"); },
+              ThrowsMessage<IoError>(HasSubstr("missing/a.txt")));
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
+TEST_F(AtomicFileTest, CommitDirectoryReplacesAWholeDirectory) {
+  fs::create_directories(dir_ / "stage1");
+  WriteFileAtomic(dir_ / "stage1" / "x", "1");
+  CommitDirectory(dir_ / "stage1", dir_ / "final");
+  fs::create_directories(dir_ / "stage2");
+  WriteFileAtomic(dir_ / "stage2" / "y", "2");
+  CommitDirectory(dir_ / "stage2", dir_ / "final");
+  EXPECT_FALSE(fs::exists(dir_ / "final" / "x"));
+  EXPECT_EQ(ReadFile(dir_ / "final" / "y"), "2");
+  EXPECT_FALSE(fs::exists(dir_ / "stage1"));
+  EXPECT_FALSE(fs::exists(dir_ / "stage2"));
+}
+
+}  // namespace
+}  // namespace ft

@@ -1,0 +1,3 @@
+#include "core/png.h"
+#include <gtest/gtest.h>
+TEST(Png, Placeholder) {}

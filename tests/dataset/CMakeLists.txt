@@ -1,0 +1,2 @@
+ft_add_test(generator_test LIBS ft::dataset ft::engines)
+ft_add_test(velocity_law_test LIBS ft::dataset ft::engines)

@@ -1,0 +1,40 @@
+#pragma once
+// Helpers shared by the dataset tests: temporary roots and whole-tree byte comparison.
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "core/atomic_file.h"
+
+namespace ft::dataset::testing {
+
+// A fresh temporary directory, removed when the object goes away.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("ft_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Every regular file under `root`, by relative path, with its bytes.
+inline std::map<std::string, std::string> ReadTree(const std::filesystem::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.is_regular_file()) {
+      files[std::filesystem::relative(e.path(), root).generic_string()] = ReadFile(e.path());
+    }
+  }
+  return files;
+}
+
+}  // namespace ft::dataset::testing

@@ -1,0 +1,5 @@
+ft_add_test(shape_test LIBS ft::scenes)
+ft_add_test(overlap_test LIBS ft::scenes)
+ft_add_test(scene_sampler_test LIBS ft::scenes)
+ft_add_test(scene_json_test LIBS ft::scenes)
+ft_add_test(preset_test LIBS ft::scenes)

@@ -1,0 +1,90 @@
+// generate-dataset as a user runs it: exit codes, one-line errors, files on disk.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int code;
+  std::string output;  // stdout + stderr
+};
+
+Result RunTool(const std::string& args) {
+  const std::string cmd = std::string(FT_BIN_DIR) + "/generate-dataset " + args + " 2>&1";
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ft_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliTest, GeneratesAndReportsWhereTheDataIs) {
+  const Result r = RunTool("--out " + (dir_ / "d").string() + " --split train --scenes 2 --seed 4");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("wrote 2 scene(s)"));
+  EXPECT_TRUE(fs::exists(dir_ / "d" / "train" / "00001" / "poses.npy"));
+  EXPECT_TRUE(fs::exists(dir_ / "d" / "dataset.json"));
+}
+
+struct BadArgs {
+  const char* id;
+  const char* args;
+  const char* message;
+};
+
+class CliBadInputTest : public CliTest, public ::testing::WithParamInterface<BadArgs> {};
+
+TEST_P(CliBadInputTest, OneLineErrorAndNonZeroExit) {
+  const fs::path out = dir_ / "d";
+  fs::create_directories(dir_ / "cfg");
+  ft::WriteFileAtomic(dir_ / "cfg" / "bad.json", "{\"no_such_field\": 1}");
+  std::string args = std::string("--out ") + out.string() + " " + GetParam().args;
+  const std::string cfg = (dir_ / "cfg" / "bad.json").string();
+  const auto pos = args.find("CFG");
+  if (pos != std::string::npos) args.replace(pos, 3, cfg);
+  const Result r = RunTool(args);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(GetParam().message));
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(out / "train" / "00000"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInputTest,
+    ::testing::Values(
+        BadArgs{"unknown_engine", "--engine physx", "unknown engine 'physx'"},
+        BadArgs{"unknown_preset", "--preset clevr", "unknown preset 'clevr'"},
+        BadArgs{"negative_scenes", "--scenes -2", "--scenes: expected a count >= 1, got -2"},
+        BadArgs{"negative_futures", "--futures -5", "--futures: expected a count >= 1"},
+        BadArgs{"bad_frames", "--frames some", "--frames: expected all, first or none"},
+        BadArgs{"bad_shard", "--shard 3", "--shard: expected i/N"},
+        BadArgs{"unknown_config_key", "--config CFG", "no_such_field: unknown key"},
+        BadArgs{"unknown_flag", "--scene 3", "--scene"}),
+    [](const ::testing::TestParamInfo<BadArgs>& info) { return std::string(info.param.id); });
+
+}  // namespace
