@@ -1,0 +1,17 @@
+#include "metrics/best_of_k.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace ft::metrics {
+
+double BestOfK(const PairwiseMse& pairwise) {
+  if (pairwise.values.empty()) throw std::invalid_argument("metrics::BestOfK(): empty matrix");
+  return *std::min_element(pairwise.values.begin(), pairwise.values.end());
+}
+
+double BestOfK(const TrackSetView& pred, const TrackSetView& gt, int threads) {
+  return BestOfK(ComputePairwiseMse(pred, gt, threads));
+}
+
+}  // namespace ft::metrics

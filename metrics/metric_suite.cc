@@ -1,0 +1,99 @@
+#include "metrics/metric_suite.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "metrics/best_of_k.h"
+#include "metrics/fvmd.h"
+#include "metrics/kappa.h"
+#include "metrics/lrtl.h"
+#include "metrics/mse_mean.h"
+#include "metrics/mse_meant.h"
+#include "metrics/mse_min.h"
+#include "metrics/pairwise_mse.h"
+#include "metrics/parallel_for.h"
+
+namespace ft::metrics {
+namespace {
+
+// Per-scene values, reduced in scene order at the end.
+struct SceneValues {
+  double best_of_k = 0.0, mse_min = 0.0, mse_mean = 0.0, mse_meant = 0.0;
+  double kappa = 0.0, kappa_gt = 0.0;
+  std::vector<LrtlValue> lrtl;
+};
+
+}  // namespace
+
+MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
+                                     const MetricSuiteOptions& options) {
+  if (scenes.empty()) throw std::invalid_argument("metrics::ComputeMetricSuite(): no scenes");
+  const bool with_objects = scenes[0].objects != nullptr;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    if ((scenes[s].objects != nullptr) != with_objects) {
+      throw std::invalid_argument(
+          "metrics::ComputeMetricSuite(): objects given for some "
+          "scenes but not for scene " +
+          std::to_string(s));
+    }
+  }
+  const int threads = ResolveThreads(options.threads);
+  const std::int64_t num_scenes = static_cast<std::int64_t>(scenes.size());
+
+  // FVMD and FVMD(S) from one feature pass (also checks shapes)
+  std::vector<TrackSetView> pred, gt;
+  for (const SceneTracks& scene : scenes) {
+    pred.push_back(scene.pred);
+    gt.push_back(scene.gt);
+  }
+  FvmdOptions fvmd_options;
+  fvmd_options.accel = options.accel;
+  fvmd_options.threads = threads;
+  const FvmdResult fvmd = ComputeFvmd(pred, gt, fvmd_options);
+
+  // per scene: the MSE aggregations from one K_pred x K_gt matrix, then the cheaper metrics;
+  // one scene per task
+  std::vector<SceneValues> values(static_cast<std::size_t>(num_scenes));
+  ParallelFor(num_scenes, threads, [&](std::int64_t s) {
+    SceneValues& v = values[static_cast<std::size_t>(s)];
+    const PairwiseMse pairwise = ComputePairwiseMse(pred[s], gt[s], 1);
+    v.best_of_k = BestOfK(pairwise);
+    v.mse_min = MseMin(pairwise);
+    v.mse_mean = MseMean(pairwise);
+    v.mse_meant = MseMeanT(pred[s], gt[s], 1);
+    v.kappa = Kappa(pred[s]);
+    v.kappa_gt = Kappa(gt[s]);
+    if (with_objects) v.lrtl = LrtlValues(pred[s], scenes[s].objects, 1);
+  });
+
+  // reduce in scene order
+  MetricSuiteResult result;
+  result.fvmd = fvmd.fvmd;
+  result.fvmd_s = fvmd.fvmd_s;
+  double best = 0.0, cover = 0.0, mean = 0.0, meant = 0.0, kappa = 0.0, kappa_gt = 0.0;
+  double lrtl_sum = 0.0;
+  for (const SceneValues& v : values) {
+    best += v.best_of_k;
+    cover += v.mse_min;
+    mean += v.mse_mean;
+    meant += v.mse_meant;
+    kappa += v.kappa;
+    kappa_gt += v.kappa_gt;
+    for (const LrtlValue& l : v.lrtl) lrtl_sum += l.value;
+    result.lrtl_count += static_cast<std::int64_t>(v.lrtl.size());
+  }
+  const double n = static_cast<double>(num_scenes);
+  result.best_of_k = best / n;
+  result.mse_min = cover / n;
+  result.mse_mean = mean / n;
+  result.mse_meant = meant / n;
+  result.kappa = kappa / n;
+  result.kappa_gt = kappa_gt / n;
+  if (with_objects) {
+    result.lrtl = result.lrtl_count > 0 ? lrtl_sum / static_cast<double>(result.lrtl_count)
+                                        : std::numeric_limits<double>::quiet_NaN();
+  }
+  return result;
+}
+
+}  // namespace ft::metrics

@@ -1,0 +1,49 @@
+#pragma once
+// The full metric suite for one method on one evaluation split: every metric of METRICS.md
+// from the same arrays, as `run-benchmark score` reports them.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "metrics/fvmd_features.h"
+#include "metrics/track_set.h"
+
+namespace ft::metrics {
+
+// One scene: the method's samples, the true futures (same T, Gy, Gx; K may differ) and,
+// optionally, the frame-0 object id of each grid point (Gy * Gx, row-major, 0 = floor).
+struct SceneTracks {
+  TrackSetView pred;
+  TrackSetView gt;
+  const std::int32_t* objects = nullptr;  // either set for every scene or for none
+};
+
+struct MetricSuiteOptions {
+  FvmdAccel accel = FvmdAccel::kReference;  // FVMD acceleration variant
+  int threads = 0;                          // worker threads, <= 0: all cores
+};
+
+// Averages over scenes (LRTL: over all scored (scene, sample, object) triples).
+// Units and directions: see each metric's header.
+struct MetricSuiteResult {
+  double fvmd = std::numeric_limits<double>::quiet_NaN();       // lower is better
+  double fvmd_s = std::numeric_limits<double>::quiet_NaN();     // lower is better
+  double best_of_k = std::numeric_limits<double>::quiet_NaN();  // px^2, lower is better
+  double mse_min = std::numeric_limits<double>::quiet_NaN();    // px^2, lower is better
+  double mse_mean = std::numeric_limits<double>::quiet_NaN();   // px^2, lower is better
+  double mse_meant = std::numeric_limits<double>::quiet_NaN();  // px^2, lower is better
+  // px, lower is better; set only when objects were given (NaN if no object of any scene
+  // has 8 or more grid points)
+  std::optional<double> lrtl;
+  std::int64_t lrtl_count = 0;  // (scene, sample, object) triples scored
+  double kappa = std::numeric_limits<double>::quiet_NaN();     // px^2, compare with kappa_gt
+  double kappa_gt = std::numeric_limits<double>::quiet_NaN();  // px^2
+};
+
+// Computes the suite (T >= 16, Gy, Gx >= 4, at least 2 clips per set). Results are
+// bit-identical for any thread count. Throws std::invalid_argument on a contract violation.
+MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
+                                     const MetricSuiteOptions& options = {});
+
+}  // namespace ft::metrics

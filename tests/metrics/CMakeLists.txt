@@ -1,0 +1,34 @@
+# Unit tests of ft::metrics, one file per metrics/<file>.cc, plus the NumPy cross-check.
+foreach(_test track_set parallel_for frechet_distance fvmd_features fvmd pairwise_mse best_of_k
+              mse_min mse_mean mse_meant kappa lrtl metric_suite)
+  ft_add_test(metrics_${_test}_test SOURCES ${_test}_test.cc LIBS ft::metrics)
+endforeach()
+
+# Independent NumPy re-implementation compared with `run-benchmark score` (label: python).
+# Prefers an interpreter that has NumPy; the script exits 77 (skipped) when none has it.
+if(TARGET run-benchmark)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  set(_ft_python "")
+  foreach(_candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+    if(_candidate AND EXISTS ${_candidate} AND NOT _ft_python)
+      execute_process(COMMAND ${_candidate} -c "import numpy"
+                      RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(_ft_python ${_candidate})
+      endif()
+    endif()
+  endforeach()
+  if(NOT _ft_python AND Python3_EXECUTABLE)
+    set(_ft_python ${Python3_EXECUTABLE})  # no NumPy: the test reports itself skipped
+  endif()
+  if(_ft_python)
+    add_test(NAME metrics_crosscheck_numpy
+             COMMAND ${_ft_python} ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_metrics.py
+                     --run-benchmark $<TARGET_FILE:run-benchmark>
+                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/crosscheck)
+    set_tests_properties(metrics_crosscheck_numpy PROPERTIES
+                         LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
+  else()
+    message(STATUS "metrics: no python3 found, the NumPy cross-check is not registered")
+  endif()
+endif()
