@@ -31,6 +31,9 @@ endfunction()
 # benchmark trees can mirror the source tree one folder at a time.
 macro(ft_add_subdirectories)
   foreach(_ft_dir ${ARGN})
+    if(_ft_dir STREQUAL "model" AND NOT FT_WITH_TORCH)
+      continue()  # the forecaster folders (model/, tests/model, bench/model) need LibTorch
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_ft_dir}/CMakeLists.txt)
       add_subdirectory(${_ft_dir})
     endif()

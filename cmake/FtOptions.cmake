@@ -1,6 +1,7 @@
 # Build options: each engine/backend is compiled in behind its own switch.
 option(FT_WITH_BULLET "Build the Bullet physics backend" ON)
 option(FT_WITH_ODE "Build the ODE physics backend" ON)
+option(FT_WITH_TORCH "Build the LibTorch forecaster (model/, its tests and benchmarks)" ON)
 option(FT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 

@@ -4,3 +4,6 @@ ft_add_library(core
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto)
 target_include_directories(ft_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+find_package(PNG REQUIRED)
+target_sources(ft_core PRIVATE png.cc)
+target_link_libraries(ft_core PRIVATE PNG::PNG)

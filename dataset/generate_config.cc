@@ -43,6 +43,29 @@ void Validate(const GenerateConfig& c) {
     throw InputError("--shard: expected i/N with 0 <= i < N");
   }
   if (c.max_future_attempts < 1) throw InputError("max_future_attempts must be >= 1");
+  if (c.resolution && (*c.resolution < 1 || *c.resolution > 2048)) {
+    throw InputError("--resolution: expected 1..2048 px, got " + std::to_string(*c.resolution));
+  }
+  if (c.frames_per_future && *c.frames_per_future < 2) {
+    throw InputError("--frames-per-future: expected T >= 2 (frame 0 plus at least one future frame), got " +
+                     std::to_string(*c.frames_per_future));
+  }
+  if (c.frames_per_future && *c.frames_per_future > 10000) {
+    throw InputError("--frames-per-future: expected at most 10000");
+  }
+  if (c.grid < 1) throw InputError("--grid: expected a grid size >= 1, got " + std::to_string(c.grid));
+}
+
+void ApplyToPreset(const GenerateConfig& c, scenes::PresetConfig* preset) {
+  if (c.resolution) preset->camera.width = preset->camera.height = *c.resolution;
+  if (c.frames_per_future) preset->timing.frames = *c.frames_per_future;
+  if (!c.mesh_dir.empty()) preset->mesh_dir = c.mesh_dir.string();
+  const int w = preset->camera.width, h = preset->camera.height;
+  if (w % c.grid != 0 || h % c.grid != 0) {
+    throw InputError("--grid: " + std::to_string(c.grid) + " does not divide the resolution " +
+                     std::to_string(w) + "x" + std::to_string(h) +
+                     " (query points sit at the centres of equal cells)");
+  }
 }
 
 OrderedJson OutputDefiningJson(const GenerateConfig& c) {
@@ -52,7 +75,8 @@ OrderedJson OutputDefiningJson(const GenerateConfig& c) {
           {"engine", c.engine},
           {"seed", c.seed},
           {"frames", FramesKeptName(c.frames)},
-          {"max_future_attempts", c.max_future_attempts}};
+          {"max_future_attempts", c.max_future_attempts},
+          {"grid", c.grid}};
 }
 
 }  // namespace ft::dataset

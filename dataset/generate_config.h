@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/json_io.h"
+#include "scenes/preset.h"
 
 namespace ft::dataset {
 
@@ -31,6 +32,11 @@ struct GenerateConfig {
   int shard_index = 0;                // this process generates scenes i with i % shard_count
   int shard_count = 1;                //   == shard_index
   int max_future_attempts = 100;      // rejected rollouts tolerated per future
+  // rendering and tracks; unset optionals keep the preset's (or config file's) values
+  std::optional<int> resolution;      // image width = height (px), 1..2048
+  std::optional<int> frames_per_future;  // T >= 2
+  int grid = 32;                      // query grid Gx = Gy; must divide the resolution
+  std::filesystem::path mesh_dir;     // mesh files joining the preset's shape pool (--mesh-dir)
 };
 
 // Split-dependent defaults of the optional flags (SPEC section 4): train: 1 future, frames
@@ -45,6 +51,10 @@ SplitDefaults DefaultsForSplit(const std::string& split);
 
 // Checks every field; throws ft::InputError naming the flag and what was expected.
 void Validate(const GenerateConfig& config);
+
+// Applies the flags that override preset fields (resolution, frames per future) and checks
+// that the grid divides the resulting resolution; throws ft::InputError naming the flag.
+void ApplyToPreset(const GenerateConfig& config, scenes::PresetConfig* preset);
 
 // The fields that determine the output (threads and shards do not), for the manifest.
 OrderedJson OutputDefiningJson(const GenerateConfig& config);

@@ -20,15 +20,30 @@ struct SplitIdentity {
   OrderedJson config;  // OutputDefiningJson
   OrderedJson preset;  // resolved PresetConfig
   OrderedJson engine;  // {"name", "version"}
+  OrderedJson render;  // {"renderer"}: recorded, not compared (a newer Mesa may extend a split)
 };
 
-// Merges `records` (any order) into the manifest at `path` (created if missing) under `split`
-// and writes it atomically. Throws ft::InputError if the split exists with another identity,
-// naming the file and the differing field.
+// A scene's manifest entry.
+OrderedJson SceneEntry(const SceneRecord& record);
+
+// Merges scene entries (any order; a scene index already present is replaced) into the
+// manifest at `path` (created if missing) under `split` and writes it atomically. Throws
+// ft::InputError if the split exists with another identity, naming the file and the field.
 void MergeIntoManifest(const std::filesystem::path& path, const std::string& split,
-                       const SplitIdentity& identity, std::vector<SceneRecord> records);
+                       const SplitIdentity& identity, const std::vector<OrderedJson>& scenes);
 
 // Reads a manifest (ft::InputError naming the file if it is not one).
 OrderedJson ReadManifest(const std::filesystem::path& path);
+
+// `generate-dataset merge DIR`: folds every DIR/dataset.shard-I-of-N.json into
+// DIR/dataset.json (the result is byte-identical to an unsharded run) and removes the shard
+// manifests. Returns the number of shard manifests merged; ft::InputError if there are none
+// or their splits disagree.
+int MergeShardManifests(const std::filesystem::path& dir);
+
+// `generate-dataset verify DIR`: checks every file listed in DIR/dataset.json against its
+// sha256 and that each scene directory holds no unlisted file. Returns one line per problem
+// (empty when the dataset is intact); `files_checked` receives the number of files read.
+std::vector<std::string> VerifyDataset(const std::filesystem::path& dir, long* files_checked);
 
 }  // namespace ft::dataset

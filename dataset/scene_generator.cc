@@ -8,7 +8,9 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/npy.h"
+#include "core/png.h"
 #include "core/rng.h"
+#include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
 #include "sim/engine_registry.h"
@@ -23,8 +25,17 @@ std::string SceneId(int index) {
   return buf;
 }
 
-SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset)
-    : config_(config), preset_(preset), engine_(sim::MakeEngine(config.engine)) {}
+SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset,
+                         const std::vector<scenes::ShapeOption>& pool)
+    : config_(config), preset_(preset), pool_(pool), engine_(sim::MakeEngine(config.engine)) {
+  render::RolloutRendererOptions options;
+  options.tracks.grid_x = options.tracks.grid_y = config.grid;
+  renderer_ = std::make_unique<render::RolloutRenderer>(options);
+}
+
+SceneWorker::~SceneWorker() = default;
+
+std::string SceneWorker::renderer_info() const { return renderer_->renderer_info(); }
 
 namespace {
 
@@ -72,36 +83,72 @@ SceneRecord SceneWorker::Generate(int index) {
   record.seed = SceneSeed(config_.seed, config_.split, static_cast<std::uint64_t>(index));
 
   // sample the initial state shared by every future
-  const scenes::SceneSpec scene = scenes::SampleScene(preset_, record.seed);
+  const scenes::SceneSpec scene = scenes::SampleScene(preset_, pool_, record.seed);
   record.objects = static_cast<int>(scene.objects.size());
   record.placement_attempt = scene.placement_attempt;
+  renderer_->BeginScene(scene);
 
-  // roll out the futures; poses.npy is float32 [F, T, N, 7]
-  const int frames = scene.timing.frames, n = record.objects;
-  std::vector<float> poses;
-  poses.reserve(static_cast<std::size_t>(config_.futures) * frames * n * 7);
-  OrderedJson futures = OrderedJson::array();
-  for (int f = 0; f < config_.futures; ++f) {
+  const fs::path split_dir = config_.out / config_.split;
+  StagingDir staging(split_dir / ("." + record.id + ".staging"));
+  const fs::path& dir = staging.path();
+  const int frames = scene.timing.frames, n = record.objects, futures = config_.futures;
+  const int w = scene.camera.width, h = scene.camera.height, g = config_.grid;
+  PngWriteOptions png;
+  png.compression_level = 1;
+
+  // per future: roll out, render, keep tracks; frames go to disk as they are made
+  std::vector<float> poses, tracks;
+  std::vector<std::uint8_t> visible;
+  poses.reserve(static_cast<std::size_t>(futures) * frames * n * 7);
+  tracks.reserve(static_cast<std::size_t>(futures) * frames * g * g * 2);
+  visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
+  OrderedJson future_records = OrderedJson::array();
+  render::RenderedRollout rendered;
+  for (int f = 0; f < futures; ++f) {
     const sim::FutureRollout r =
         sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{}, config_.max_future_attempts);
     for (int k = 0; k < sim::kRolloutFaultCount; ++k) record.rejections[k] += r.rejections[k];
     for (double v : r.trajectory.data()) poses.push_back(static_cast<float>(v));
-    futures.push_back(FutureJson(f, r));
+    future_records.push_back(FutureJson(f, r));
+
+    const bool all_frames = config_.frames == FramesKept::kAll;
+    const render::RgbFrames rgb = all_frames ? render::RgbFrames::kAll
+                                  : f == 0   ? render::RgbFrames::kFirst
+                                             : render::RgbFrames::kNone;
+    renderer_->RenderRollout(r.trajectory, rgb, &rendered);
+    tracks.insert(tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
+    visible.insert(visible.end(), rendered.tracks.visible.begin(), rendered.tracks.visible.end());
+    if (f == 0) {
+      // frame 0 is shared by every future: the conditioning image and its mask
+      WritePng(dir / "image.png", rendered.frames[0].rgb.data(), w, h, 3, png);
+      WritePng(dir / "mask.png", rendered.frames[0].ids.data(), w, h, 1, png);
+      WriteNpy(dir / "query_objects.npy", {g, g}, rendered.tracks.query_objects);
+    }
+    if (all_frames) {
+      char sub[16];
+      std::snprintf(sub, sizeof sub, "f%03d", f);
+      const fs::path fdir = dir / "frames" / sub;
+      fs::create_directories(fdir);
+      for (int t = 0; t < frames; ++t) {
+        char name[32];
+        std::snprintf(name, sizeof name, "rgb_%05d.png", t);
+        WritePng(fdir / name, rendered.frames[t].rgb.data(), w, h, 3, png);
+        std::snprintf(name, sizeof name, "mask_%05d.png", t);
+        WritePng(fdir / name, rendered.frames[t].ids.data(), w, h, 1, png);
+      }
+    }
   }
 
-  // write everything under a staging name, then rename the directory into place
-  const fs::path split_dir = config_.out / config_.split;
-  StagingDir staging(split_dir / ("." + record.id + ".staging"));
+  // arrays and the scene description, then the directory is renamed into place
   OrderedJson scene_json = scenes::ToJson(scene);
-  scene_json["futures"] = futures;
-  WriteJsonFile(staging.path() / "scene.json", scene_json);
-  WriteNpy(staging.path() / "poses.npy",
-           {config_.futures, frames, n, static_cast<std::int64_t>(sim::Trajectory::kPoseSize)},
-           poses);
-  for (const auto& entry : fs::recursive_directory_iterator(staging.path())) {
+  scene_json["futures"] = future_records;
+  WriteJsonFile(dir / "scene.json", scene_json);
+  WriteNpy(dir / "poses.npy", {futures, frames, n, std::int64_t{sim::Trajectory::kPoseSize}}, poses);
+  WriteNpy(dir / "tracks.npy", DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
+  WriteNpy(dir / "visible.npy", DType::kUInt8, {futures, frames, g, g}, visible.data());
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    record.files[fs::relative(entry.path(), staging.path()).generic_string()] =
-        Sha256File(entry.path());
+    record.files[fs::relative(entry.path(), dir).generic_string()] = Sha256File(entry.path());
   }
   staging.CommitTo(split_dir / record.id);
   return record;

@@ -7,11 +7,17 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dataset/generate_config.h"
 #include "scenes/preset.h"
+#include "scenes/shape_pool.h"
 #include "sim/engine.h"
 #include "sim/rollout_check.h"
+
+namespace ft::render {
+class RolloutRenderer;
+}
 
 namespace ft::dataset {
 
@@ -26,20 +32,29 @@ struct SceneRecord {
   std::map<std::string, std::string> files;  // path relative to the scene dir -> sha256
 };
 
-// Per-thread state: one engine (and, with rendering, one renderer) reused across scenes.
+// Per-thread state: one engine and one renderer (with its own OSMesa context, current on
+// the thread that created the worker) reused across scenes. Create and use a worker on one
+// thread only.
 class SceneWorker {
  public:
-  SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset);
+  // Throws ft::InputError on an unknown engine and ft::Error if OSMesa cannot be used.
+  SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset,
+              const std::vector<scenes::ShapeOption>& pool);
+  ~SceneWorker();
 
   // Generates scene `index` into <out>/<split>/<id>/ and returns its record.
   SceneRecord Generate(int index);
 
   const sim::Engine& engine() const { return *engine_; }
+  // The OpenGL renderer string, for manifests.
+  std::string renderer_info() const;
 
  private:
   const GenerateConfig& config_;
   const scenes::PresetConfig& preset_;
+  const std::vector<scenes::ShapeOption>& pool_;
   std::unique_ptr<sim::Engine> engine_;
+  std::unique_ptr<render::RolloutRenderer> renderer_;
 };
 
 // "%05d".

@@ -84,7 +84,10 @@ bool UpdateSimplex(Simplex& s, Vec3& dir) {
 
 Vec3 WorldSupport(const PosedShape& s, const Vec3& dir) {
   const Eigen::Matrix3d r = s.rotation.normalized().toRotationMatrix();
-  return s.position + r * LocalSupport(s.shape, s.scale, r.transpose() * dir);
+  const Vec3 local_dir = r.transpose() * dir;
+  const Vec3 local = s.shape == Shape::kMesh ? MeshSupport(s.mesh->hull, s.scale, local_dir)
+                                             : LocalSupport(s.shape, s.scale, local_dir);
+  return s.position + r * local;
 }
 
 bool ShapesOverlap(const PosedShape& a, const PosedShape& b) {

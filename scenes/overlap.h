@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "scenes/scene_spec.h"
 #include "scenes/shape.h"
 
 namespace ft::scenes {
@@ -11,6 +12,7 @@ namespace ft::scenes {
 // A primitive placed in the world: centre of mass `position` (m), `rotation` world from local.
 struct PosedShape {
   Shape shape = Shape::kCube;
+  const MeshShape* mesh = nullptr;  // kMesh: the object's mesh shape (its hull is used)
   double scale = 1.0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

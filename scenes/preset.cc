@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "scenes/procedural_meshes.h"
+#include "scenes/shape_pool.h"
 #include "scenes/scene_json.h"
 
 namespace ft::scenes {
@@ -24,10 +26,16 @@ void ReadList(JsonObjectReader& r, const char* key, std::vector<T>* out, ReadOne
 
 }  // namespace
 
-std::vector<std::string> PresetNames() { return {"movi-a"}; }
+std::vector<std::string> PresetNames() { return {"movi-a", "movi-a-ood"}; }
 
 PresetConfig PresetByName(const std::string& name) {
   if (name == "movi-a") return PresetConfig{};
+  if (name == "movi-a-ood") {
+    PresetConfig c;
+    c.name = name;
+    c.shapes = ProceduralShapeNames();
+    return c;
+  }
   std::string valid;
   for (const auto& n : PresetNames()) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError("unknown preset '" + name + "' (valid: " + valid + ")");
@@ -46,6 +54,7 @@ void ApplyOverrides(const Json& j, const std::string& where, PresetConfig* confi
   r.Read("min_objects", &c->min_objects);
   r.Read("max_objects", &c->max_objects);
   r.Read("shapes", &c->shapes);
+  r.Read("mesh_dir", &c->mesh_dir);
   ReadList(r, "sizes", &c->sizes, [](JsonObjectReader& e, SizeOption* s) {
     e.Read("name", &s->name);
     e.Read("scale", &s->scale);
@@ -96,8 +105,8 @@ void Validate(const PresetConfig& c, const std::string& where) {
   if (c.min_objects < 1) fail("min_objects must be >= 1, got " + std::to_string(c.min_objects));
   if (c.max_objects < c.min_objects) fail("max_objects must be >= min_objects");
   if (c.max_objects > 255) fail("max_objects must be <= 255 (instance ids are 8-bit)");
-  if (c.shapes.empty()) fail("shapes must not be empty");
-  for (const auto& s : c.shapes) ShapeFromName(s);
+  if (c.shapes.empty() && c.mesh_dir.empty()) fail("shapes must not be empty");
+  for (const auto& s : c.shapes) CheckShapeName(s, where + ": shapes");
   if (c.sizes.empty()) fail("sizes must not be empty");
   for (const auto& s : c.sizes) {
     if (!(s.scale > 0)) fail("sizes: scale must be > 0");
@@ -127,6 +136,7 @@ OrderedJson ToJson(const PresetConfig& c) {
           {"min_objects", c.min_objects},
           {"max_objects", c.max_objects},
           {"shapes", c.shapes},
+          {"mesh_dir", c.mesh_dir},
           {"sizes", sizes},
           {"colors", colors},
           {"materials", materials},

@@ -25,7 +25,10 @@ struct PresetConfig {
   std::string name = "movi-a";
   int min_objects = 3;   // count ~ U{min_objects..max_objects}
   int max_objects = 10;
-  std::vector<std::string> shapes = {"cube", "cylinder", "sphere"};  // drawn uniformly
+  // drawn uniformly: primitive names (cube, cylinder, sphere) and procedural mesh shapes
+  // (capsule, cone, gear, torus, torus_knot); every mesh file in mesh_dir joins the pool
+  std::vector<std::string> shapes = {"cube", "cylinder", "sphere"};
+  std::string mesh_dir;
   std::vector<SizeOption> sizes = {{"small", 0.7}, {"large", 1.4}};
   std::vector<ColorOption> colors = {
       {"blue", {42, 75, 215}},   {"brown", {129, 74, 25}},  {"cyan", {41, 208, 208}},
@@ -52,7 +55,8 @@ struct PresetConfig {
   TimingSpec timing;
 };
 
-// Names of the built-in presets ("movi-a").
+// Names of the built-in presets ("movi-a", "movi-a-ood"). movi-a-ood is movi-a with the
+// shapes drawn from the procedural set, disjoint from movi-a's.
 std::vector<std::string> PresetNames();
 // Defaults of a built-in preset; throws ft::InputError listing the valid names.
 PresetConfig PresetByName(const std::string& name);

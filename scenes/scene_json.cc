@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "scenes/shape_pool.h"
 
 namespace ft::scenes {
 namespace {
@@ -61,8 +62,11 @@ OrderedJson ToJson(const TimingSpec& t) {
 }
 
 OrderedJson ToJson(const ObjectSpec& o, int instance_id) {
-  return {{"instance_id", instance_id},
-          {"shape", ShapeName(o.shape)},
+  OrderedJson j = {{"instance_id", instance_id}, {"shape", ShapeName(o.shape)}};
+  if (o.shape == Shape::kMesh) {
+    j["mesh"] = {{"name", o.mesh->name}, {"source", o.mesh->source}, {"sha256", o.mesh->sha256}};
+  }
+  OrderedJson rest = {
           {"size_label", o.size_label},
           {"scale", o.scale},
           {"color_name", o.color_name},
@@ -71,6 +75,8 @@ OrderedJson ToJson(const ObjectSpec& o, int instance_id) {
           {"mass", o.mass},
           {"position", Vec(o.position)},
           {"rotation_wxyz", Quat(o.rotation)}};
+  for (auto& [k, v] : rest.items()) j[k] = v;
+  return j;
 }
 
 OrderedJson ToJson(const SceneSpec& s) {
@@ -183,6 +189,15 @@ void Read(JsonObjectReader& r, ObjectSpec* o) {
   std::string shape = ShapeName(o->shape);
   r.Read("shape", &shape);
   o->shape = ShapeFromName(shape);
+  if (o->shape == Shape::kMesh) {
+    JsonObjectReader mesh = r.Child("mesh");
+    std::string name, source, sha256;
+    mesh.Read("name", &name);
+    mesh.Read("source", &source);
+    mesh.Read("sha256", &sha256);
+    mesh.Finish();
+    o->mesh = ResolveMeshShape(name, source, sha256, mesh.where());
+  }
   r.Read("size_label", &o->size_label);
   r.Read("scale", &o->scale);
   r.Read("color_name", &o->color_name);

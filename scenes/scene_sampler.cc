@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "scenes/object_geometry.h"
 #include "scenes/overlap.h"
 
 namespace ft::scenes {
@@ -20,10 +21,11 @@ const T& Choose(Rng& rng, const std::vector<T>& options) {
   return options[static_cast<std::size_t>(rng.UniformInt(0, static_cast<std::int64_t>(options.size()) - 1))];
 }
 
-PosedShape Posed(const ObjectSpec& o) { return {o.shape, o.scale, o.position, o.rotation}; }
+PosedShape Posed(const ObjectSpec& o) { return {o.shape, o.mesh.get(), o.scale, o.position, o.rotation}; }
 
 // One attempt at a whole scene; false if some object could not be placed.
-bool TrySampleScene(const PresetConfig& c, Rng& rng, SceneSpec* scene) {
+bool TrySampleScene(const PresetConfig& c, const std::vector<ShapeOption>& pool, Rng& rng,
+                    SceneSpec* scene) {
   // camera and lights
   scene->camera = c.camera;
   scene->camera.position += UniformVec(rng, Eigen::Vector3d::Zero(),
@@ -39,7 +41,9 @@ bool TrySampleScene(const PresetConfig& c, Rng& rng, SceneSpec* scene) {
   scene->objects.clear();
   for (int k = 0; k < count; ++k) {
     ObjectSpec o;
-    o.shape = ShapeFromName(Choose(rng, c.shapes));
+    const ShapeOption& shape = Choose(rng, pool);
+    o.shape = shape.shape;
+    o.mesh = shape.mesh;
     const SizeOption& size = Choose(rng, c.sizes);
     o.size_label = size.name;
     o.scale = size.scale;
@@ -47,11 +51,11 @@ bool TrySampleScene(const PresetConfig& c, Rng& rng, SceneSpec* scene) {
     o.color_name = color.name;
     o.color_rgb = color.rgb255 / 255.0;
     o.material = Choose(rng, c.materials);
-    o.mass = UnitVolume(o.shape) * o.material.density * o.scale * o.scale * o.scale;
+    o.mass = ObjectVolume(o) * o.material.density;
     const double u1 = rng.Uniform(), u2 = rng.Uniform(), u3 = rng.Uniform();
     o.rotation = UniformRotation(u1, u2, u3);
 
-    const Eigen::Vector3d half = RotatedAabbHalfExtents(o.shape, o.scale, o.rotation);
+    const Eigen::Vector3d half = ObjectAabbHalfExtents(o, o.rotation);
     const Eigen::Vector3d lo = c.spawn_min + half, hi = c.spawn_max - half;
     if (!(lo.array() <= hi.array()).all()) return false;  // object larger than the box
     bool placed = false;
@@ -82,6 +86,11 @@ Eigen::Quaterniond UniformRotation(double u1, double u2, double u3) {
 }
 
 SceneSpec SampleScene(const PresetConfig& config, std::uint64_t scene_seed) {
+  return SampleScene(config, BuildShapePool(config), scene_seed);
+}
+
+SceneSpec SampleScene(const PresetConfig& config, const std::vector<ShapeOption>& pool,
+                      std::uint64_t scene_seed) {
   SceneSpec scene;
   scene.preset = config.name;
   scene.seed = scene_seed;
@@ -91,7 +100,7 @@ SceneSpec SampleScene(const PresetConfig& config, std::uint64_t scene_seed) {
   scene.timing = config.timing;
   for (int attempt = 0; attempt < config.max_scene_attempts; ++attempt) {
     Rng rng(DeriveSeed(scene_seed, static_cast<std::uint64_t>(attempt)));
-    if (TrySampleScene(config, rng, &scene)) {
+    if (TrySampleScene(config, pool, rng, &scene)) {
       scene.placement_attempt = attempt;
       return scene;
     }

@@ -2,9 +2,11 @@
 // Draws scenes and futures from a preset. Pure functions of (config, seed): the same inputs
 // give the same scene on any thread, in any order.
 #include <cstdint>
+#include <vector>
 
 #include "scenes/preset.h"
 #include "scenes/scene_spec.h"
+#include "scenes/shape_pool.h"
 
 namespace ft::scenes {
 
@@ -18,6 +20,9 @@ namespace ft::scenes {
 // again from DeriveSeed(scene_seed, attempt + 1); SceneSpec::placement_attempt records how
 // many times. Throws ft::InputError if max_scene_attempts are exhausted (an impossible config).
 SceneSpec SampleScene(const PresetConfig& config, std::uint64_t scene_seed);
+// The same with the shape pool built once by the caller (scenes::BuildShapePool(config)).
+SceneSpec SampleScene(const PresetConfig& config, const std::vector<ShapeOption>& pool,
+                      std::uint64_t scene_seed);
 
 // Draws the initial linear velocities of one future from the scene's velocity law, with the
 // future's counter-based seed (see ft::FutureSeed). Angular velocities are zero.

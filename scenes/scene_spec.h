@@ -4,6 +4,7 @@
 // physics engines and the renderer (which never modify it). All units SI (m, kg, s); world
 // frame z up.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "scenes/shape.h"
+#include "scenes/triangle_mesh.h"
 
 namespace ft::scenes {
 
@@ -23,9 +25,21 @@ struct MaterialSpec {
   bool metallic = false;       // shiny specular rendering
 };
 
+// The geometry of a mesh shape (Shape::kMesh), shared read-only by every object using it.
+struct MeshShape {
+  std::string name;     // "torus" (procedural) or a user mesh's file stem
+  std::string source;   // "procedural" or the mesh file's path
+  std::string sha256;   // procedural: of the normalised mesh; file: of the file's bytes
+  TriangleMesh mesh;    // normalised (unit bounding box, centre of mass at the origin): drawn
+                        // and ray-cast for tracks
+  TriangleMesh hull;    // convex hull of `mesh`: the collision shape in both engines
+  MassProperties unit;  // of `mesh` at scale 1 and unit density
+};
+
 // One rigid object. Its pose at frame 0 is (position, rotation).
 struct ObjectSpec {
   Shape shape = Shape::kCube;
+  std::shared_ptr<const MeshShape> mesh;  // set iff shape == Shape::kMesh
   std::string size_label;      // "small" / "large"
   double scale = 1.0;          // multiplies the unit shape's lengths
   std::string color_name;      // CLEVR colour name

@@ -11,6 +11,7 @@ const char* ShapeName(Shape shape) {
     case Shape::kCube: return "cube";
     case Shape::kCylinder: return "cylinder";
     case Shape::kSphere: return "sphere";
+    case Shape::kMesh: return "mesh";
   }
   FT_CHECK(false);
 }
@@ -21,11 +22,13 @@ const std::vector<Shape>& AllShapes() {
 }
 
 Shape ShapeFromName(const std::string& name) {
+  if (name == ShapeName(Shape::kMesh)) return Shape::kMesh;
   std::string valid;
   for (Shape s : AllShapes()) {
     if (name == ShapeName(s)) return s;
     valid += (valid.empty() ? "" : ", ") + std::string(ShapeName(s));
   }
+  valid += ", mesh";
   throw InputError("unknown shape '" + name + "' (valid: " + valid + ")");
 }
 
@@ -34,6 +37,7 @@ double UnitVolume(Shape shape) {
     case Shape::kCube: return 1.0;
     case Shape::kCylinder: return M_PI / 4.0;
     case Shape::kSphere: return M_PI / 6.0;
+    case Shape::kMesh: break;
   }
   FT_CHECK(false);
 }
@@ -55,6 +59,7 @@ Eigen::Vector3d PrincipalInertia(Shape shape, double scale, double mass) {
       const double i = 0.4 * mass * r * r;
       return {i, i, i};
     }
+    case Shape::kMesh: break;
   }
   FT_CHECK(false);
 }
@@ -77,6 +82,7 @@ Eigen::Vector3d RotatedAabbHalfExtents(Shape shape, double scale,
     }
     case Shape::kSphere:
       return Eigen::Vector3d::Constant(h);
+    case Shape::kMesh: break;
   }
   FT_CHECK(false);
 }
@@ -100,6 +106,7 @@ Eigen::Vector3d LocalSupport(Shape shape, double scale, const Eigen::Vector3d& d
       const double n = dir.norm();
       return n > 0 ? Eigen::Vector3d(h * dir / n) : Eigen::Vector3d(h, 0, 0);
     }
+    case Shape::kMesh: break;
   }
   FT_CHECK(false);
 }

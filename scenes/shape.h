@@ -11,15 +11,18 @@
 
 namespace ft::scenes {
 
-enum class Shape { kCube, kCylinder, kSphere };
+// Primitive shapes have exact analytic geometry; kMesh objects carry a normalised triangle
+// mesh (ObjectSpec::mesh, scenes/triangle_mesh.h) and collide as its convex hull.
+enum class Shape { kCube, kCylinder, kSphere, kMesh };
 
-// "cube", "cylinder", "sphere".
+// "cube", "cylinder", "sphere", "mesh".
 const char* ShapeName(Shape shape);
 // Inverse of ShapeName; throws ft::InputError listing the valid names.
 Shape ShapeFromName(const std::string& name);
-// All shapes, in enum order.
+// The primitive shapes (every shape but kMesh), in enum order.
 const std::vector<Shape>& AllShapes();
 
+// The functions below are for the primitive shapes (kMesh: see scenes/object_geometry.h).
 // Volume of the unit-size shape (m^3): cube 1, cylinder pi/4, sphere pi/6.
 double UnitVolume(Shape shape);
 

@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "dataset/generator.h"
+#include "dataset/manifest.h"
+#include "dataset/preview.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
 
@@ -44,14 +46,57 @@ int Run(int argc, char** argv) {
   app.add_option("--frames", frames, "frames kept on disk: all|first|none (default: train first, eval-* all)");
   app.add_option("--threads", c.threads, "worker threads (output is identical for any count)")
       ->capture_default_str();
+  app.add_option("--resolution", c.resolution, "image width = height in px (default 256)");
+  app.add_option("--grid", c.grid, "query grid Gx = Gy; must divide the resolution")
+      ->capture_default_str();
+  app.add_option("--frames-per-future", c.frames_per_future, "frames T per future (default 24)");
+  app.add_option("--mesh-dir", c.mesh_dir, "folder of OBJ/STL/PLY/glTF meshes joining the shape pool");
   app.add_option("--shard", shard, "generate only scenes with index % N == i (i/N)");
   app.add_flag("--list", list, "list engines and presets, then exit");
+
+  // generate-dataset preview SCENE_DIR: an MP4 and a trajectory PNG of one future
+  CLI::App* preview = app.add_subcommand("preview", "write an MP4 and a trajectory PNG of a generated scene");
+  std::string preview_scene, preview_out;
+  ft::dataset::PreviewOptions preview_options;
+  preview->add_option("scene_dir", preview_scene, "a generated scene directory")->required();
+  preview->add_option("--future", preview_options.future, "which future")->capture_default_str();
+  preview->add_option("--stride", preview_options.stride, "draw every n-th grid point")->capture_default_str();
+  preview->add_option("--preview-out", preview_out, "output folder (default: the scene directory)");
+  // generate-dataset verify DIR / merge DIR
+  CLI::App* verify = app.add_subcommand("verify", "check a dataset's files against its manifest");
+  std::string verify_dir;
+  verify->add_option("dir", verify_dir, "dataset root")->required();
+  CLI::App* merge = app.add_subcommand("merge", "join the shard manifests of a dataset root");
+  std::string merge_dir;
+  merge->add_option("dir", merge_dir, "dataset root")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::fprintf(stderr, "generate-dataset: error: %s (see --help)\n", e.what());
     return 2;
+  }
+  if (verify->parsed()) {
+    long files = 0;
+    const auto problems = ft::dataset::VerifyDataset(verify_dir, &files);
+    for (const auto& p : problems) std::fprintf(stderr, "generate-dataset verify: %s\n", p.c_str());
+    if (!problems.empty()) {
+      std::fprintf(stderr, "generate-dataset verify: %zu problem(s) in %s\n", problems.size(), verify_dir.c_str());
+      return 1;
+    }
+    std::printf("verified %ld files of %s: all match the manifest\n", files, verify_dir.c_str());
+    return 0;
+  }
+  if (merge->parsed()) {
+    const int n = ft::dataset::MergeShardManifests(merge_dir);
+    std::printf("merged %d shard manifest(s) into %s/dataset.json\n", n, merge_dir.c_str());
+    return 0;
+  }
+  if (preview->parsed()) {
+    const auto files = ft::dataset::WritePreview(
+        preview_scene, preview_out.empty() ? preview_scene : preview_out, preview_options);
+    std::printf("wrote %s\nwrote %s\n", files.video.c_str(), files.trajectories.c_str());
+    return 0;
   }
   if (list) {
     std::cout << "engines:\n";

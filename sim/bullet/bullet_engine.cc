@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenes/object_geometry.h"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "compile with BT_USE_DOUBLE_PRECISION to match Debian's float64 Bullet");
@@ -27,6 +28,16 @@ std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o) {
       return std::make_unique<btCylinderShapeZ>(btVector3(h, h, h));
     case scenes::Shape::kSphere:
       return std::make_unique<btSphereShape>(h);
+    case scenes::Shape::kMesh: {
+      // the convex hull of the normalised mesh; Bullet inflates hulls by their margin, so
+      // the margin is kept at 1 mm (the surface error it adds) instead of the default 4 cm
+      FT_CHECK(o.mesh != nullptr);
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : o.mesh->hull.vertices) hull->addPoint(ToBt(o.scale * v), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(0.001);
+      return hull;
+    }
   }
   FT_CHECK(false);
 }
@@ -119,7 +130,7 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
     pose.setOrigin(ToBt(o.position));
     const Eigen::Quaterniond q = o.rotation.normalized();
     pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-    const Eigen::Vector3d inertia = scenes::PrincipalInertia(o.shape, o.scale, o.mass);
+    const Eigen::Vector3d inertia = scenes::ObjectPrincipalInertia(o);
     btRigidBody* body = w.AddBody(MakeShape(o), o.mass, ToBt(inertia), pose, o.material.friction,
                                   o.material.restitution);
     body->setLinearVelocity(ToBt(velocities[i]));

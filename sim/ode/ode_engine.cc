@@ -13,6 +13,7 @@
 #include <ode/ode.h>
 
 #include "core/error.h"
+#include "scenes/object_geometry.h"
 #include "scenes/shape.h"
 
 #ifndef FT_ODE_VERSION
@@ -164,13 +165,43 @@ struct OdeObject {
   dGeomID mesh = nullptr;
 };
 
-// The exact collision geom of `object` at its scale, in `space`.
-dGeomID CreateGeom(const scenes::ObjectSpec& object, dSpaceID space) {
+// The data of an ODE convex geom (dCreateConvex keeps pointers to it): the hull's facet
+// planes (outward unit normal n and offset d, n.x = d), its points and its polygons (each a
+// vertex count, 3, then indices).
+struct ConvexData {
+  std::vector<dReal> planes;
+  std::vector<dReal> points;
+  std::vector<unsigned int> polygons;
+
+  ConvexData(const scenes::TriangleMesh& hull, double scale) {
+    for (const auto& v : hull.vertices) points.insert(points.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+    for (const auto& t : hull.triangles) {
+      const Eigen::Vector3d a = scale * hull.vertices[t[0]], b = scale * hull.vertices[t[1]],
+                            c = scale * hull.vertices[t[2]];
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      planes.insert(planes.end(), {n.x(), n.y(), n.z(), n.dot(a)});
+      polygons.insert(polygons.end(), {3u, static_cast<unsigned>(t[0]), static_cast<unsigned>(t[1]),
+                                       static_cast<unsigned>(t[2])});
+    }
+  }
+};
+
+// The collision geom of `object` at its scale, in `space`: exact for primitives, the convex
+// hull for mesh shapes (its data is appended to `convex_data`, which must outlive the geom).
+dGeomID CreateGeom(const scenes::ObjectSpec& object, dSpaceID space,
+                   std::vector<std::unique_ptr<ConvexData>>* convex_data) {
   const double s = object.scale;
   switch (object.shape) {
     case scenes::Shape::kCube: return dCreateBox(space, s, s, s);
     case scenes::Shape::kCylinder: return dCreateCylinder(space, 0.5 * s, s);  // axis local z
     case scenes::Shape::kSphere: return dCreateSphere(space, 0.5 * s);
+    case scenes::Shape::kMesh: {
+      FT_CHECK(object.mesh != nullptr);
+      convex_data->push_back(std::make_unique<ConvexData>(object.mesh->hull, s));
+      const ConvexData& d = *convex_data->back();
+      return dCreateConvex(space, d.planes.data(), static_cast<unsigned>(d.planes.size() / 4),
+                           d.points.data(), static_cast<unsigned>(d.points.size() / 3), d.polygons.data());
+    }
   }
   FT_CHECK(false);
 }
@@ -294,6 +325,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
   // place, and re-enabling depends on thresholds that make resting bodies drift). The
   // cylinder meshes are declared first so that they outlive the geoms in w.space.
   std::vector<std::unique_ptr<CylinderMesh>> meshes;
+  std::vector<std::unique_ptr<ConvexData>> convex_data;
   OdeWorld w;
   dWorldSetGravity(w.world, scene.gravity.x(), scene.gravity.y(), scene.gravity.z());
   dWorldSetContactSurfaceLayer(w.world, ContactParams::kSurfaceLayer);
@@ -313,7 +345,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
     OdeObject& obj = objects[i];
     obj.body = dBodyCreate(w.world);
     dMass mass;
-    const Eigen::Vector3d inertia = scenes::PrincipalInertia(o.shape, o.scale, o.mass);
+    const Eigen::Vector3d inertia = scenes::ObjectPrincipalInertia(o);
     dMassSetParameters(&mass, o.mass, 0, 0, 0, inertia.x(), inertia.y(), inertia.z(), 0, 0, 0);
     dBodySetMass(obj.body, &mass);
     dBodySetPosition(obj.body, o.position.x(), o.position.y(), o.position.z());
@@ -322,7 +354,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
     dBodySetLinearVel(obj.body, velocities[i].x(), velocities[i].y(), velocities[i].z());
     dBodySetAngularVel(obj.body, 0, 0, 0);
     dBodySetAutoDisableFlag(obj.body, 0);
-    obj.geom = CreateGeom(o, w.space);
+    obj.geom = CreateGeom(o, w.space, &convex_data);
     dGeomSetBody(obj.geom, obj.body);
     obj.friction = o.material.friction;
     obj.restitution = o.material.restitution;

@@ -1,2 +1,3 @@
 ft_add_test(generator_test LIBS ft::dataset ft::engines)
 ft_add_test(velocity_law_test LIBS ft::dataset ft::engines)
+ft_add_test(manifest_test LIBS ft::dataset ft::engines)

@@ -82,7 +82,25 @@ TEST_P(GeneratorTest, ByteIdenticalAcrossRunsAndThreadCounts) {
   c.threads = 2;
   GenerateDataset(c);
   const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
-  EXPECT_EQ(ta.size(), 1u + 10u * 2u);
+  // manifest + per scene: scene.json, poses, tracks, visible, query_objects, image, mask
+  EXPECT_EQ(ta.size(), 1u + 10u * 7u);
+  EXPECT_TRUE(ta == tb);
+}
+
+TEST_P(GeneratorTest, EveryFrameAndMaskIsByteIdenticalAcrossThreadCounts) {
+  TempDir a("gen_fa"), b("gen_fb");
+  GenerateConfig c = Small(a.path(), GetParam());
+  c.scenes = 3;
+  c.futures = 2;
+  c.frames = FramesKept::kAll;
+  c.threads = 1;
+  GenerateDataset(c);
+  c.out = b.path();
+  c.threads = 2;
+  GenerateDataset(c);
+  const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
+  // 7 files per scene plus rgb and mask PNGs for 2 futures x 24 frames
+  EXPECT_EQ(ta.size(), 1u + 3u * (7u + 2u * 24u * 2u));
   EXPECT_TRUE(ta == tb);
 }
 

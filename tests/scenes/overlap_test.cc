@@ -12,7 +12,7 @@ namespace {
 
 PosedShape At(Shape s, double scale, Eigen::Vector3d p,
               Eigen::Quaterniond q = Eigen::Quaterniond::Identity()) {
-  return {s, scale, p, q};
+  return {s, nullptr, scale, p, q};
 }
 
 TEST(OverlapTest, SpheresOverlapExactlyWhenCentresAreCloserThanTheRadii) {

@@ -102,8 +102,8 @@ TEST_F(SceneStatisticsTest, PlacementStaysInTheBoxWithoutContacts) {
       EXPECT_TRUE(((o.position + half).array() <= Eigen::Array3d(5, 5, 5) + 1e-12).all());
       for (std::size_t j = 0; j < i; ++j) {
         const ObjectSpec& p = s.objects[j];
-        EXPECT_FALSE(ShapesOverlap({o.shape, o.scale, o.position, o.rotation},
-                                   {p.shape, p.scale, p.position, p.rotation}));
+        EXPECT_FALSE(ShapesOverlap({o.shape, o.mesh.get(), o.scale, o.position, o.rotation},
+                                   {p.shape, p.mesh.get(), p.scale, p.position, p.rotation}));
       }
     }
   }

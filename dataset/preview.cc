@@ -1,0 +1,148 @@
+#include "dataset/preview.h"
+
+#include <cstdio>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/npy.h"
+
+namespace ft::dataset {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Blue -> purple -> pink as s goes 0 -> 1 (BGR, for OpenCV).
+cv::Scalar TimeColour(double s) {
+  const double blue[3] = {230, 80, 40}, purple[3] = {200, 40, 140}, pink[3] = {180, 105, 255};
+  const double* a = s < 0.5 ? blue : purple;
+  const double* b = s < 0.5 ? purple : pink;
+  const double u = s < 0.5 ? s * 2 : (s - 0.5) * 2;
+  return cv::Scalar(a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u);
+}
+
+cv::Mat ReadImage(const fs::path& path) {
+  cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (m.empty()) throw InputError("dataset::WritePreview(): cannot read image '" + path.string() + "'");
+  return m;
+}
+
+struct TrackArrays {
+  NpyArray xy, visible;
+  int futures = 0, frames = 0, gy = 0, gx = 0;
+
+  cv::Point2d At(int f, int t, int y, int x, double scale) const {
+    const float* p = xy.Data<float>() + ((((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx + x) * 2);
+    return {p[0] * scale, p[1] * scale};
+  }
+  bool Visible(int f, int t, int y, int x) const {
+    return visible.Data<std::uint8_t>()[((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx + x] != 0;
+  }
+};
+
+TrackArrays LoadTracks(const fs::path& scene_dir) {
+  TrackArrays a;
+  a.xy = ReadNpy(scene_dir / "tracks.npy");
+  a.visible = ReadNpy(scene_dir / "visible.npy");
+  const auto& s = a.xy.shape;
+  if (a.xy.dtype != DType::kFloat32 || s.size() != 5 || s[4] != 2) {
+    throw InputError("dataset::WritePreview(): '" + (scene_dir / "tracks.npy").string() +
+                     "': expected float32 [F, T, Gy, Gx, 2], got " + DTypeName(a.xy.dtype) + " " +
+                     ShapeToString(s));
+  }
+  const std::vector<std::int64_t> vis_shape(s.begin(), s.end() - 1);
+  if (a.visible.dtype != DType::kUInt8 || a.visible.shape != vis_shape) {
+    throw InputError("dataset::WritePreview(): '" + (scene_dir / "visible.npy").string() +
+                     "': expected uint8 " + ShapeToString(vis_shape));
+  }
+  a.futures = static_cast<int>(s[0]);
+  a.frames = static_cast<int>(s[1]);
+  a.gy = static_cast<int>(s[2]);
+  a.gx = static_cast<int>(s[3]);
+  return a;
+}
+
+}  // namespace
+
+PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
+                          const PreviewOptions& o) {
+  const TrackArrays tracks = LoadTracks(scene_dir);
+  if (o.future < 0 || o.future >= tracks.futures) {
+    throw InputError("dataset::WritePreview(): future " + std::to_string(o.future) +
+                     " does not exist in '" + scene_dir.string() + "' (it has " +
+                     std::to_string(tracks.futures) + ")");
+  }
+  if (o.stride < 1 || o.scale < 1) throw InputError("dataset::WritePreview(): stride and scale must be >= 1");
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw IoError("dataset::WritePreview(): cannot create '" + out_dir.string() + "'");
+
+  cv::Mat frame0 = ReadImage(scene_dir / "image.png");
+  cv::resize(frame0, frame0, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
+  char name[64];
+  const int f = o.future, T = tracks.frames;
+
+  // every trajectory over frame 0: segments coloured by time, drawn where visible
+  PreviewFiles files;
+  cv::Mat still = frame0.clone();
+  for (int y = 0; y < tracks.gy; y += o.stride) {
+    for (int x = 0; x < tracks.gx; x += o.stride) {
+      for (int t = 1; t < T; ++t) {
+        if (!tracks.Visible(f, t, y, x) || !tracks.Visible(f, t - 1, y, x)) continue;
+        cv::line(still, tracks.At(f, t - 1, y, x, o.scale), tracks.At(f, t, y, x, o.scale),
+                 TimeColour(static_cast<double>(t) / (T - 1)), 1, cv::LINE_AA);
+      }
+    }
+  }
+  std::snprintf(name, sizeof name, "trajectories_f%03d.png", f);
+  files.trajectories = out_dir / name;
+  std::vector<unsigned char> png;
+  cv::imencode(".png", still, png);
+  WriteFileAtomic(files.trajectories, png.data(), png.size());
+
+  // the video: each frame with the tracks' recent history (last 6 frames) and current points
+  std::snprintf(name, sizeof name, "preview_f%03d.mp4", f);
+  files.video = out_dir / name;
+  const fs::path tmp = TemporarySibling(files.video).replace_extension(".mp4");
+  cv::VideoWriter video(tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
+                        frame0.size());
+  if (!video.isOpened()) {
+    throw IoError("dataset::WritePreview(): OpenCV cannot write MP4 video '" + files.video.string() + "'");
+  }
+  std::snprintf(name, sizeof name, "f%03d", f);
+  const fs::path frames_dir = scene_dir / "frames" / name;
+  for (int t = 0; t < T; ++t) {
+    char rgb[32];
+    std::snprintf(rgb, sizeof rgb, "rgb_%05d.png", t);
+    cv::Mat img = fs::exists(frames_dir / rgb) ? ReadImage(frames_dir / rgb) : ReadImage(scene_dir / "image.png");
+    cv::resize(img, img, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
+    for (int y = 0; y < tracks.gy; y += o.stride) {
+      for (int x = 0; x < tracks.gx; x += o.stride) {
+        for (int k = std::max(1, t - 6); k <= t; ++k) {
+          if (tracks.Visible(f, k, y, x) && tracks.Visible(f, k - 1, y, x)) {
+            cv::line(img, tracks.At(f, k - 1, y, x, o.scale), tracks.At(f, k, y, x, o.scale),
+                     TimeColour(static_cast<double>(k) / (T - 1)), 1, cv::LINE_AA);
+          }
+        }
+        if (tracks.Visible(f, t, y, x)) {
+          cv::circle(img, tracks.At(f, t, y, x, o.scale), 2, TimeColour(static_cast<double>(t) / (T - 1)),
+                     cv::FILLED, cv::LINE_AA);
+        }
+      }
+    }
+    video.write(img);
+  }
+  video.release();
+  fs::rename(tmp, files.video, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw IoError("dataset::WritePreview(): cannot rename into '" + files.video.string() + "'");
+  }
+  return files;
+}
+
+}  // namespace ft::dataset

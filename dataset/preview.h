@@ -1,0 +1,28 @@
+#pragma once
+// Previews of a generated scene, for people: an MP4 of one future with its visible tracks
+// drawn over the frames, and a PNG of every trajectory of that future over frame 0. Track
+// colour runs blue -> purple -> pink with time, as in the paper's figures.
+#include <filesystem>
+
+namespace ft::dataset {
+
+struct PreviewOptions {
+  int future = 0;          // which future to draw
+  int stride = 2;          // draw every stride-th grid point in each direction
+  int scale = 2;           // upscaling of the 256 px frames for legibility
+  double fps = 12.0;       // video frame rate
+};
+
+struct PreviewFiles {
+  std::filesystem::path video;         // <out>/preview_f<future>.mp4
+  std::filesystem::path trajectories;  // <out>/trajectories_f<future>.png
+};
+
+// Reads SCENE_DIR (image.png, tracks.npy, visible.npy and frames/f<future>/rgb_*.png when the
+// frames were kept; without them the video shows the tracks over frame 0) and writes the
+// previews into `out_dir` (created if missing). Throws ft::InputError naming the file when
+// SCENE_DIR is not a generated scene or the future does not exist.
+PreviewFiles WritePreview(const std::filesystem::path& scene_dir,
+                          const std::filesystem::path& out_dir, const PreviewOptions& options);
+
+}  // namespace ft::dataset

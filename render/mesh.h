@@ -1,0 +1,67 @@
+#pragma once
+// Triangle meshes of the primitive shapes, generated in code, in the shape's local frame at
+// unit size (scenes/shape.h: cube edge 1, cylinder diameter 1 and height 1 along local z,
+// sphere diameter 1, all centred on the origin). An object's scale and pose are applied by
+// its transform. These exact meshes are both rasterised and ray cast (render/ray_cast.h), so
+// tracks lie exactly on the rendered (tessellated) surface.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "scenes/shape.h"
+
+namespace ft::render {
+
+struct Mesh {
+  std::vector<Eigen::Vector3f> positions;  // local frame, m at unit size
+  std::vector<Eigen::Vector3f> normals;    // unit, one per position (smooth or per face)
+  std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise seen from outside
+
+  int vertex_count() const { return static_cast<int>(positions.size()); }
+  int triangle_count() const { return static_cast<int>(indices.size() / 3); }
+  // Largest distance of a vertex from the local origin (m at unit size).
+  double BoundingRadius() const;
+};
+
+// Tessellation of the curved shapes. The defaults keep a movi-a frame around 1-2k triangles.
+// Vertices lie on the exact surface and faces inside it: the 320-triangle sphere keeps 96.6%
+// of the sphere's volume (its faces sag inwards by at most ~3% of the radius, about 0.5 px for
+// a large sphere at 256x256); the 124-triangle cylinder keeps 99.4%.
+struct MeshDetail {
+  int cylinder_segments = 32;   // around the axis: 4 * segments - 4 triangles
+  int sphere_subdivisions = 2;  // icosphere levels: 20 * 4^levels triangles
+};
+
+// Cube of edge 1: 24 vertices (flat normals), 12 triangles.
+Mesh MakeCubeMesh();
+// Cylinder of diameter 1 and height 1 along local z: smooth side, flat caps.
+Mesh MakeCylinderMesh(int segments);
+// Sphere of diameter 1: a subdivided icosahedron with its vertices on the sphere.
+Mesh MakeSphereMesh(int subdivisions);
+
+// The mesh of `shape` at `detail`. Throws ft::InputError on out-of-range detail
+// (segments 3..1024, subdivisions 0..6).
+Mesh MakeShapeMesh(scenes::Shape shape, const MeshDetail& detail = {});
+
+}  // namespace ft::render
+
+namespace ft::render {
+
+// The meshes of every primitive shape at one detail, built once and shared read-only (by the
+// renderer, which uploads them, and by the ray caster). Immutable after construction, so one
+// library may be used from any number of threads.
+class MeshLibrary {
+ public:
+  explicit MeshLibrary(const MeshDetail& detail = {});
+
+  // The mesh of a primitive shape; throws ft::InputError for Shape::kMesh (a scene's own
+  // triangle mesh, not drawn by render/ yet).
+  const Mesh& Get(scenes::Shape shape) const;
+  const MeshDetail& detail() const { return detail_; }
+
+ private:
+  MeshDetail detail_;
+  std::vector<Mesh> meshes_;  // indexed by scenes::Shape
+};
+
+}  // namespace ft::render

@@ -1,0 +1,103 @@
+#pragma once
+// Rasterises one scene, frame by frame, with OpenGL 3.3 on an OsmesaContext.
+//
+// Two kinds of pass per frame:
+// - RenderRgb(): the picture, into a 4x MSAA framebuffer, resolved and read back as sRGB
+//   bytes. Lambert + Blinn-Phong per light, hemisphere ambient, and an environment reflection
+//   that makes metal look shiny and rubber matte. The CLEVR rig: the sun is directional and
+//   casts the shadows, key, fill and back are unshadowed point lights. Shadows on objects come
+//   from a shadow map (orthographic, fitted to the objects every frame, bilinear PCF); shadows
+//   on the floor are the objects projected onto it along the sun's rays (exact, antialiased by
+//   the MSAA, and far cheaper on llvmpipe than a shadow-map lookup on every floor pixel).
+//   Floor #808080 (matte), background uniform grey.
+// - RenderLabels(): no anti-aliasing, no shading. Per pixel the instance id (0 = floor or
+//   background, i = scene.objects[i - 1]) and the linear depth (camera z in metres of the
+//   surface at the pixel centre; 0 where nothing is drawn). This is the cheap pass that
+//   track visibility needs on every frame, with or without RGB.
+//
+// Meshes (render/mesh.h) are uploaded once, when the Renderer is built; BeginScene() sets up
+// the camera, lights and materials; per frame only the object transforms change.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/mesh.h"
+#include "render/osmesa_context.h"
+#include "render/pose.h"
+#include "scenes/scene_spec.h"
+
+namespace ft::render {
+
+struct RenderOptions {
+  int msaa_samples = 4;       // shaded pass; 1 disables multisampling
+  int shadow_map_size = 256;  // px per side (fitted to the objects each frame); 0: no shadows
+  Eigen::Vector3d background_srgb = Eigen::Vector3d::Constant(128.0 / 255.0);
+};
+
+class Renderer {
+ public:
+  // Builds the GL programs and uploads `meshes` into `context` (which must be current on the
+  // calling thread, now and for every later call). Keeps references to both; they must
+  // outlive the Renderer. Throws ft::InputError on bad options (e.g. more MSAA samples than
+  // the context supports) and ft::Error if shaders or framebuffers fail.
+  Renderer(OsmesaContext& context, const MeshLibrary& meshes, const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Prepares to draw `scene` (camera, lights, object materials; framebuffers sized to the
+  // camera). Throws ft::InputError on an invalid camera or more than 255 objects.
+  void BeginScene(const scenes::SceneSpec& scene);
+
+  // The shaded picture of the scene with its objects at `poses` (one per object):
+  // height * width * 3 bytes, sRGB, top row first.
+  void RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_t>* rgb);
+
+  // Instance ids (height * width bytes) and linear depth (height * width floats, m) of the
+  // scene with its objects at `poses`. Either output may be null.
+  void RenderLabels(const std::vector<Pose>& poses, std::vector<std::uint8_t>* ids,
+                    std::vector<float>* depth);
+
+  // The camera of the current scene. Requires BeginScene().
+  const Camera& camera() const;
+  const RenderOptions& options() const { return options_; }
+  // Triangles drawn per pass for the current scene (floor included).
+  int scene_triangles() const { return scene_triangles_; }
+
+ private:
+  struct Gl;  // GL object names, uniform locations (no GL types in this header)
+
+  void CheckPoses(const std::vector<Pose>& poses, const char* fn) const;
+  void ResizeTargets(int width, int height);
+  void UpdateModels(const std::vector<Pose>& poses);
+
+  OsmesaContext& context_;
+  const MeshLibrary& meshes_;
+  RenderOptions options_;
+  std::unique_ptr<Gl> gl_;
+
+  // the current scene
+  bool has_scene_ = false;
+  std::unique_ptr<Camera> camera_;
+  int scene_triangles_ = 0;
+  bool shadows_ = false;  // the scene has a sun and shadows are enabled
+  struct ObjectDraw {
+    int mesh = 0;  // index into the uploaded mesh ranges
+    double scale = 1.0;
+    double bounding_radius = 0.0;  // m, at scale
+    Eigen::Vector3f albedo_linear = Eigen::Vector3f::Ones();
+    float metallic = 0.0f;
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // per frame
+    Eigen::Matrix3f normal_matrix = Eigen::Matrix3f::Identity();
+  };
+  std::vector<ObjectDraw> objects_;
+  ObjectDraw floor_;
+  Eigen::Matrix4f view_projection_ = Eigen::Matrix4f::Identity();
+  std::vector<std::uint8_t> rgba_;                                       // readback scratch
+  Eigen::Matrix3d light_from_world_ = Eigen::Matrix3d::Identity();       // sun's view rotation
+  Eigen::Matrix4f light_view_projection_ = Eigen::Matrix4f::Identity();  // per frame
+};
+
+}  // namespace ft::render

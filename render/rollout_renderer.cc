@@ -1,0 +1,143 @@
+#include "render/rollout_renderer.h"
+
+#include <cstring>
+
+#include "core/error.h"
+#include "render/pose.h"
+
+namespace ft::render {
+
+RolloutRenderer::RolloutRenderer(const RolloutRendererOptions& options) : options_(options) {
+  context_ = OsmesaContext::Create(options.osmesa);
+  meshes_ = std::make_unique<MeshLibrary>(options.mesh);
+  renderer_ = std::make_unique<Renderer>(*context_, *meshes_, options.render);
+}
+
+RolloutRenderer::~RolloutRenderer() {
+  // GL objects go first, while the context is still alive (and current)
+  context_->MakeCurrent();
+  renderer_.reset();
+}
+
+void RolloutRenderer::BeginScene(const scenes::SceneSpec& scene) {
+  scene_ = nullptr;
+  frame0_key_.clear();
+  frame0_points_.reset();
+  frame0_frame_.reset();
+  ValidateTracks(options_.tracks, scene.camera.width, scene.camera.height, 2);
+  renderer_->BeginScene(scene);
+  scene_ = &scene;
+}
+
+void RolloutRenderer::CheckTrajectory(const sim::Trajectory& trajectory, const char* fn) const {
+  if (scene_ == nullptr) {
+    throw InputError(std::string("render::RolloutRenderer::") + fn +
+                     ": no scene (call BeginScene() first)");
+  }
+  if (trajectory.objects() != static_cast<int>(scene_->objects.size())) {
+    throw InputError(std::string("render::RolloutRenderer::") + fn + ": trajectory has " +
+                     std::to_string(trajectory.objects()) + " objects, the scene " +
+                     std::to_string(scene_->objects.size()));
+  }
+  if (trajectory.frames() < 1) {
+    throw InputError(std::string("render::RolloutRenderer::") + fn + ": empty trajectory");
+  }
+}
+
+bool RolloutRenderer::FrameZeroCached(const sim::Trajectory& trajectory) const {
+  const std::size_t n = static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
+  return frame0_key_.size() == n &&
+         (n == 0 ||
+          std::memcmp(frame0_key_.data(), trajectory.data().data(), n * sizeof(double)) == 0);
+}
+
+void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool rgb, Frame* out) {
+  CheckTrajectory(trajectory, "RenderFrame()");
+  if (t < 0 || t >= trajectory.frames()) {
+    throw InputError("render::RolloutRenderer::RenderFrame(): frame " + std::to_string(t) +
+                     " of a " + std::to_string(trajectory.frames()) + "-frame trajectory");
+  }
+  FT_CHECK(out != nullptr);
+  // frame 0 of a scene is shared by all its futures: reuse it when the poses match bit for bit
+  if (t == 0) {
+    if (!FrameZeroCached(trajectory)) {
+      const std::size_t n =
+          static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
+      frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
+      frame0_points_.reset();
+      frame0_frame_.reset();
+    }
+    if (frame0_frame_ && (!rgb || !frame0_frame_->rgb.empty())) {
+      out->ids = frame0_frame_->ids;
+      out->depth = frame0_frame_->depth;
+      if (rgb) {
+        out->rgb = frame0_frame_->rgb;
+      } else {
+        out->rgb.clear();
+      }
+      return;
+    }
+  }
+  const std::vector<Pose> poses = PosesAt(trajectory, t);
+  if (rgb) {
+    renderer_->RenderRgb(poses, &out->rgb);
+  } else {
+    out->rgb.clear();
+  }
+  renderer_->RenderLabels(poses, &out->ids, &out->depth);
+  if (t == 0) frame0_frame_ = *out;
+}
+
+const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const sim::Trajectory& trajectory) {
+  CheckTrajectory(trajectory, "FrameZeroQueryPoints()");
+  if (!FrameZeroCached(trajectory)) {
+    const std::size_t n =
+        static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
+    frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
+    frame0_points_.reset();
+    frame0_frame_.reset();
+  }
+  if (!frame0_points_) {
+    frame0_points_ = CastQueryPoints(renderer_->camera(), *scene_, *meshes_, PosesAt(trajectory, 0),
+                                     options_.tracks);
+  }
+  return *frame0_points_;
+}
+
+Tracks RolloutRenderer::ComputeTracks(const sim::Trajectory& trajectory,
+                                      const std::vector<Frame>& frames) {
+  CheckTrajectory(trajectory, "ComputeTracks()");
+  const std::size_t pixels = static_cast<std::size_t>(camera().width()) * camera().height();
+  std::vector<LabelView> labels;
+  labels.reserve(frames.size());
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    if (frames[t].ids.size() != pixels || frames[t].depth.size() != pixels) {
+      throw InputError("render::RolloutRenderer::ComputeTracks(): frame " + std::to_string(t) +
+                       " has no label buffers of the camera's size");
+    }
+    labels.push_back(frames[t].labels());
+  }
+  return render::ComputeTracks(camera(), FrameZeroQueryPoints(trajectory), trajectory, labels,
+                               options_.tracks);
+}
+
+void RolloutRenderer::RenderRollout(const sim::Trajectory& trajectory, RgbFrames rgb,
+                                    RenderedRollout* out) {
+  CheckTrajectory(trajectory, "RenderRollout()");
+  FT_CHECK(out != nullptr);
+  ValidateTracks(options_.tracks, camera().width(), camera().height(), trajectory.frames());
+  out->width = camera().width();
+  out->height = camera().height();
+  out->frames.resize(trajectory.frames());
+  for (int t = 0; t < trajectory.frames(); ++t) {
+    const bool want_rgb = rgb == RgbFrames::kAll || (rgb == RgbFrames::kFirst && t == 0);
+    RenderFrame(trajectory, t, want_rgb, &out->frames[t]);
+  }
+  out->tracks = ComputeTracks(trajectory, out->frames);
+}
+
+std::string RolloutRenderer::renderer_info() const {
+  return context_->renderer() + " / " + context_->version();
+}
+
+}  // namespace ft::render

@@ -1,0 +1,117 @@
+#pragma once
+// The per-worker entry point of render/: everything the dataset generator needs to turn a
+// scene and its rollouts into frames, instance masks and exact tracks.
+//
+// Usage, one RolloutRenderer per worker thread (it owns that thread's OSMesa context):
+//
+//   render::RolloutRenderer renderer(options);          // on the worker thread
+//   for (scene ...) {
+//     renderer.BeginScene(scene);                        // validates grid/resolution
+//     for (future ...) {
+//       renderer.RenderRollout(rollout.trajectory, render::RgbFrames::kAll, &out);
+//       // out.frames[t].rgb (if rendered), out.frames[t].ids, out.tracks
+//     }
+//   }
+//
+// Per frame RenderRollout() runs the cheap label pass (ids + depth; needed for visibility on
+// every frame) and, for the frames `rgb` selects, the shaded pass. Frame 0 is identical for
+// every future of a scene (the same initial placement), so its RGB, labels and ray-cast query
+// points are computed once per scene and reused while the next trajectory's frame-0 poses are
+// bit-identical. Outputs are deterministic: the same scene and trajectory give the same bytes.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/mesh.h"
+#include "render/osmesa_context.h"
+#include "render/renderer.h"
+#include "render/tracks.h"
+#include "scenes/scene_spec.h"
+#include "sim/trajectory.h"
+
+namespace ft::render {
+
+struct RolloutRendererOptions {
+  OsmesaOptions osmesa;
+  RenderOptions render;
+  MeshDetail mesh;
+  TrackOptions tracks;
+};
+
+// Which frames get the shaded RGB picture (ids and depth are rendered for all of them).
+enum class RgbFrames {
+  kAll,    // every frame (dataset frames "all")
+  kFirst,  // frame 0 only (frames "first": image.png)
+  kNone,   // none (tracks only)
+};
+
+// One rendered frame. Buffers are height * width (* 3 for rgb), row-major from the top row.
+struct Frame {
+  std::vector<std::uint8_t> rgb;  // sRGB bytes; empty when not rendered
+  std::vector<std::uint8_t> ids;  // instance ids: 0 floor/background, i = scene.objects[i-1]
+  std::vector<float> depth;       // camera z of the surface at each pixel centre (m); 0 = none
+
+  LabelView labels() const { return {ids.data(), depth.data()}; }
+};
+
+// A whole rendered future.
+struct RenderedRollout {
+  int width = 0;
+  int height = 0;
+  std::vector<Frame> frames;  // [T]
+  Tracks tracks;
+};
+
+class RolloutRenderer {
+ public:
+  // Creates the OSMesa context (current on the calling thread), the meshes and the renderer.
+  // Throws ft::Error from OsmesaContext::Create() when OSMesa is unavailable, ft::InputError
+  // on bad options.
+  explicit RolloutRenderer(const RolloutRendererOptions& options = {});
+  ~RolloutRenderer();
+  RolloutRenderer(const RolloutRenderer&) = delete;
+  RolloutRenderer& operator=(const RolloutRenderer&) = delete;
+
+  // Prepares `scene` (kept by reference until the next BeginScene: it must stay alive).
+  // Throws ft::InputError on an invalid camera (resolution over kMaxResolution, ...), a grid
+  // that does not divide the resolution, or more than 255 objects.
+  void BeginScene(const scenes::SceneSpec& scene);
+
+  // Renders future `trajectory` of the current scene: label buffers for all T frames, RGB for
+  // the frames `rgb` selects, and the tracks. `out` is overwritten (its buffers are reused).
+  // Throws ft::InputError if T < 2 or the trajectory's object count differs from the scene's.
+  void RenderRollout(const sim::Trajectory& trajectory, RgbFrames rgb, RenderedRollout* out);
+
+  // Building blocks, for callers that stream frames themselves.
+  // Frame t with RGB (rgb = true) or labels only.
+  void RenderFrame(const sim::Trajectory& trajectory, int t, bool rgb, Frame* out);
+  // The frame-0 query points of `trajectory` (cached per scene, see the file comment).
+  const QueryPoints& FrameZeroQueryPoints(const sim::Trajectory& trajectory);
+  // Tracks from the rendered label buffers of every frame (frames.size() == T).
+  Tracks ComputeTracks(const sim::Trajectory& trajectory, const std::vector<Frame>& frames);
+
+  const Camera& camera() const { return renderer_->camera(); }
+  const RolloutRendererOptions& options() const { return options_; }
+  // "llvmpipe (LLVM ...) / 4.5 (Core Profile) Mesa 22.3.6", for manifests.
+  std::string renderer_info() const;
+
+ private:
+  void CheckTrajectory(const sim::Trajectory& trajectory, const char* fn) const;
+  bool FrameZeroCached(const sim::Trajectory& trajectory) const;
+
+  RolloutRendererOptions options_;
+  std::unique_ptr<OsmesaContext> context_;
+  std::unique_ptr<MeshLibrary> meshes_;
+  std::unique_ptr<Renderer> renderer_;
+  const scenes::SceneSpec* scene_ = nullptr;
+
+  // frame-0 cache of the current scene, keyed by the frame-0 pose values
+  std::vector<double> frame0_key_;
+  std::optional<QueryPoints> frame0_points_;
+  std::optional<Frame> frame0_frame_;  // labels always, rgb when rendered
+};
+
+}  // namespace ft::render

@@ -1,0 +1,172 @@
+#include "render/shaders.h"
+
+namespace ft::render::shaders {
+
+// llvmpipe runs fragment shaders on the CPU, where every instruction over 65k pixels counts:
+// the shaded programs avoid pow() (Schlick's rational approximation instead), dynamic loops and
+// branches, and leave the linear -> sRGB conversion to the sRGB framebuffer.
+
+const char* const kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light_mvp;
+void main() { gl_Position = u_light_mvp * vec4(a_position, 1.0); }
+)";
+
+const char* const kShadowFragment = R"(#version 330 core
+void main() {}
+)";
+
+const char* const kShadedVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;          // world from unit-mesh frame (scale included)
+uniform mat3 u_normal_matrix;  // rotation part
+uniform mat4 u_view_projection;
+uniform mat4 u_shadow_matrix;  // world -> shadow map [0,1]^3
+out vec3 v_world;
+out vec3 v_normal;
+out vec3 v_shadow;
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  // orthographic light: the shadow-map position interpolates linearly (normal-offset bias)
+  v_shadow = (u_shadow_matrix * vec4(world.xyz + 0.03 * v_normal, 1.0)).xyz;
+  gl_Position = u_view_projection * world;
+}
+)";
+
+// Shared by both shaded fragment programs: the light rig and the shadow lookup.
+// Light 0 is the directional, shadow-mapped sun; lights 1..3 are point lights.
+const char* const kShadedCommon = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_shadow;
+layout(location = 0) out vec4 o_color;  // sRGB-encoded
+
+// linear -> sRGB, a cheap fit (within 1/255 of the exact curve over most of the range):
+// 1.138 sqrt(x) - 0.138 x
+vec4 EncodeSrgb(vec3 linear) {
+  vec3 c = clamp(linear, 0.0, 1.0);
+  return vec4(1.138 * sqrt(c) - 0.138 * c, 1.0);
+}
+
+uniform vec3 u_sun_direction;    // towards the sun, unit
+uniform vec3 u_sun_color;        // linear RGB, intensity included
+uniform vec3 u_point_position[3];
+uniform vec3 u_point_color[3];
+uniform vec3 u_sky;              // hemisphere ambient from above
+uniform vec3 u_ground;           // hemisphere ambient from below
+uniform vec3 u_camera;           // camera centre, world
+uniform vec3 u_albedo;           // linear RGB
+uniform float u_shadow_enabled;  // 1 with a shadow map, 0 without
+uniform sampler2DShadow u_shadow_map;
+
+float SunVisibility() {
+  // one bilinear PCF tap (a 2x2-texel penumbra), only inside the casters' box (outside it
+  // nothing is between the point and the sun); receivers beyond the box's far plane clamp to it
+  float inside = u_shadow_enabled * step(0.0, v_shadow.x) * step(v_shadow.x, 1.0) *
+                 step(0.0, v_shadow.y) * step(v_shadow.y, 1.0);
+  float lit = 1.0;
+  if (inside > 0.5) lit = texture(u_shadow_map, vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0)));
+  return lit;
+}
+)";
+
+const char* const kObjectFragment = R"(
+uniform float u_metallic;  // 1 metal, 0 rubber
+
+// Schlick's rational approximation of pow(x, n) for x in [0, 1]
+float PowSchlick(float x, float n) { return x / (n - n * x + x); }
+
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 v = normalize(u_camera - v_world);
+
+  // rubber: matte with a faint broad highlight; metal: dim tinted diffuse, strong tinted
+  // highlight and a reflection of the grey surroundings
+  float metal = u_metallic;
+  vec3 kd = u_albedo * mix(1.0, 0.3, metal);
+  vec3 ks = mix(vec3(0.06), u_albedo * 0.85 + 0.15, metal);
+  float shininess = mix(10.0, 120.0, metal);
+  float norm = mix(0.6, 2.5, metal);
+
+  vec3 l0 = u_sun_direction;
+  vec3 l1 = normalize(u_point_position[0] - v_world);
+  vec3 l2 = normalize(u_point_position[1] - v_world);
+  vec3 l3 = normalize(u_point_position[2] - v_world);
+  vec4 ndl = max(vec4(dot(n, l0), dot(n, l1), dot(n, l2), dot(n, l3)), 0.0);
+  vec4 ndh = max(vec4(dot(n, normalize(l0 + v)), dot(n, normalize(l1 + v)),
+                      dot(n, normalize(l2 + v)), dot(n, normalize(l3 + v))), 0.0);
+  vec4 spec = norm * ndh / (shininess - shininess * ndh + ndh) * step(0.0001, ndl);
+  float sun = SunVisibility();
+
+  vec3 color = kd * mix(u_ground, u_sky, 0.5 + 0.5 * n.z);
+  color += u_sun_color * sun * (kd * ndl.x + ks * spec.x);
+  color += u_point_color[0] * (kd * ndl.y + ks * spec.y);
+  color += u_point_color[1] * (kd * ndl.z + ks * spec.z);
+  color += u_point_color[2] * (kd * ndl.w + ks * spec.w);
+  // environment: the reflected ray sees the grey floor below the horizon, brighter sky above
+  vec3 r = reflect(-v, n);
+  vec3 env = mix(u_ground, u_sky, smoothstep(-0.2, 0.3, r.z));
+  float f = 1.0 - max(dot(n, v), 0.0);
+  float f2 = f * f;
+  float fresnel = 0.04 + 0.96 * f2 * f2 * f;
+  color += mix(vec3(0.3 * fresnel), ks * 1.6, metal) * env;
+  o_color = EncodeSrgb(color);
+}
+)";
+
+const char* const kFloorFragment = R"(
+uniform float u_sunlit;  // 1 on the floor, 0 on the sun's shadows projected onto it
+void main() {
+  // flat, matte, normal +z; no shadow-map lookup here (see kFloorShadowVertex)
+  vec3 l1 = normalize(u_point_position[0] - v_world);
+  vec3 l2 = normalize(u_point_position[1] - v_world);
+  vec3 l3 = normalize(u_point_position[2] - v_world);
+  vec3 light = u_sky + u_sun_color * (max(u_sun_direction.z, 0.0) * u_sunlit) +
+               u_point_color[0] * max(l1.z, 0.0) + u_point_color[1] * max(l2.z, 0.0) +
+               u_point_color[2] * max(l3.z, 0.0);
+  o_color = EncodeSrgb(u_albedo * light);
+}
+)";
+
+const char* const kFloorShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model;          // world from unit-mesh frame (scale included)
+uniform mat4 u_view_projection;
+uniform vec3 u_sun_direction;  // towards the sun, unit, z > 0
+out vec3 v_world;
+out vec3 v_normal;
+out vec3 v_shadow;
+void main() {
+  // the object flattened onto z = 0 along the sun's rays: exactly its shadow on the floor
+  vec3 world = (u_model * vec4(a_position, 1.0)).xyz;
+  vec3 ground = world - (world.z / u_sun_direction.z) * u_sun_direction;
+  ground.z = 0.0;
+  v_world = ground;
+  v_normal = vec3(0.0, 0.0, 1.0);
+  v_shadow = vec3(0.0);
+  gl_Position = u_view_projection * vec4(ground, 1.0);
+}
+)";
+
+const char* const kLabelVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_mvp;
+void main() { gl_Position = u_mvp * vec4(a_position, 1.0); }
+)";
+
+const char* const kLabelFragment = R"(#version 330 core
+uniform uint u_id;
+layout(location = 0) out uint o_id;
+layout(location = 1) out float o_depth;
+// w_clip is the camera z (see render::Camera::ProjectionMatrix), so 1 / gl_FragCoord.w is the
+// linear depth of the surface at this pixel centre.
+void main() {
+  o_id = u_id;
+  o_depth = 1.0 / gl_FragCoord.w;
+}
+)";
+
+}  // namespace ft::render::shaders

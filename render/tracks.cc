@@ -1,0 +1,164 @@
+#include "render/tracks.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "render/ray_cast.h"
+
+namespace ft::render {
+
+void ValidateTracks(const TrackOptions& options, int width, int height, int frames) {
+  const std::string fn = "render::ValidateTracks(): ";
+  if (width < 1 || height < 1 || width > kMaxResolution || height > kMaxResolution) {
+    throw InputError(fn + "resolution " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is outside 1.." + std::to_string(kMaxResolution) + " px");
+  }
+  if (options.grid_x < 1 || options.grid_y < 1) {
+    throw InputError(fn + "grid " + std::to_string(options.grid_x) + "x" +
+                     std::to_string(options.grid_y) + " must be positive");
+  }
+  if (width % options.grid_x != 0 || height % options.grid_y != 0) {
+    throw InputError(fn + "grid " + std::to_string(options.grid_x) + "x" +
+                     std::to_string(options.grid_y) + " does not divide the resolution " +
+                     std::to_string(width) + "x" + std::to_string(height) +
+                     " (each query point sits at the centre of a whole cell)");
+  }
+  if (!(options.depth_tolerance > 0 && options.depth_tolerance < 1)) {
+    throw InputError(fn + "depth tolerance must be in (0, 1), got " +
+                     std::to_string(options.depth_tolerance));
+  }
+  if (frames < 2) {
+    throw InputError(fn + "a rollout needs T >= 2 frames, got " + std::to_string(frames));
+  }
+}
+
+Eigen::Vector2d QueryPosition(const TrackOptions& options, int width, int height, int gx, int gy) {
+  const double sx = static_cast<double>(width / options.grid_x);
+  const double sy = static_cast<double>(height / options.grid_y);
+  return {(gx + 0.5) * sx, (gy + 0.5) * sy};
+}
+
+std::vector<std::uint8_t> QueryPoints::QueryObjects() const {
+  std::vector<std::uint8_t> out(object.size());
+  for (std::size_t i = 0; i < object.size(); ++i) {
+    out[i] = static_cast<std::uint8_t>(object[i] > 0 ? object[i] : 0);
+  }
+  return out;
+}
+
+QueryPoints CastQueryPoints(const Camera& camera, const scenes::SceneSpec& scene,
+                            const MeshLibrary& meshes, const std::vector<Pose>& poses,
+                            const TrackOptions& options) {
+  ValidateTracks(options, camera.width(), camera.height(), 2);
+  const SceneRayCaster caster(scene, meshes, poses);
+  QueryPoints points;
+  points.grid_x = options.grid_x;
+  points.grid_y = options.grid_y;
+  const std::size_t n = static_cast<std::size_t>(options.grid_x) * options.grid_y;
+  points.object.resize(n);
+  points.local.resize(n);
+  points.normal.resize(n);
+  for (int gy = 0; gy < options.grid_y; ++gy) {
+    for (int gx = 0; gx < options.grid_x; ++gx) {
+      const std::size_t q = static_cast<std::size_t>(gy) * options.grid_x + gx;
+      const Eigen::Vector2d pixel = QueryPosition(options, camera.width(), camera.height(), gx, gy);
+      const RayHit hit = caster.Cast(camera.RayThrough(pixel));
+      points.object[q] = hit.object;
+      // a miss keeps a point far along its ray, so it projects back onto its grid position
+      points.local[q] =
+          hit.object == kNoHit ? camera.Unproject(pixel, camera.far_clip() * 10) : hit.local_point;
+      points.normal[q] = hit.local_normal;
+    }
+  }
+  return points;
+}
+
+Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
+                     const sim::Trajectory& trajectory, const std::vector<LabelView>& labels,
+                     const TrackOptions& options) {
+  const std::string fn = "render::ComputeTracks(): ";
+  const int w = camera.width(), h = camera.height(), frames = trajectory.frames();
+  ValidateTracks(options, w, h, frames);
+  if (points.grid_x != options.grid_x || points.grid_y != options.grid_y) {
+    throw InputError(fn + "query points were cast for a different grid");
+  }
+  if (static_cast<int>(labels.size()) != frames) {
+    throw InputError(fn + std::to_string(labels.size()) + " label frames for a " +
+                     std::to_string(frames) + "-frame trajectory");
+  }
+  for (std::size_t q = 0; q < points.object.size(); ++q) {
+    if (points.object[q] > trajectory.objects()) {
+      throw InputError(fn + "query point on object " + std::to_string(points.object[q]) +
+                       " of a trajectory with " + std::to_string(trajectory.objects()) +
+                       " objects");
+    }
+  }
+
+  Tracks tracks;
+  tracks.frames = frames;
+  tracks.grid_y = options.grid_y;
+  tracks.grid_x = options.grid_x;
+  tracks.query_objects = points.QueryObjects();
+  const std::size_t n = points.object.size();
+  tracks.xy.resize(static_cast<std::size_t>(frames) * n * 2);
+  tracks.visible.assign(static_cast<std::size_t>(frames) * n, 0);
+
+  const Eigen::Matrix3d camera_from_world = camera.world_from_camera().transpose();
+  std::vector<Eigen::Matrix3d> rotations(trajectory.objects());
+  std::vector<Eigen::Vector3d> positions(trajectory.objects());
+  for (int t = 0; t < frames; ++t) {
+    const LabelView& view = labels[t];
+    if (view.ids == nullptr || view.depth == nullptr) {
+      throw InputError(fn + "frame " + std::to_string(t) + " has no id or depth buffer");
+    }
+    // this frame's poses
+    for (int i = 0; i < trajectory.objects(); ++i) {
+      rotations[i] = trajectory.Rotation(t, i).normalized().toRotationMatrix();
+      positions[i] = trajectory.Position(t, i);
+    }
+    float* xy = &tracks.xy[static_cast<std::size_t>(t) * n * 2];
+    std::uint8_t* visible = &tracks.visible[static_cast<std::size_t>(t) * n];
+    for (std::size_t q = 0; q < n; ++q) {
+      // carry the point with its object and project it
+      const int object = points.object[q];
+      const bool moves = object > 0;
+      const Eigen::Vector3d world =
+          moves ? Eigen::Vector3d(rotations[object - 1] * points.local[q] + positions[object - 1])
+                : points.local[q];
+      const Projection p = camera.Project(world);
+      xy[2 * q] = static_cast<float>(p.pixel.x());
+      xy[2 * q + 1] = static_cast<float>(p.pixel.y());
+      // visibility: in front, inside, and the rendered surface at its pixel is this point's
+      if (object == kNoHit || !(p.depth > camera.near_clip())) continue;
+      // the pixel is taken from the stored float32 position, so a reader of tracks.npy finds
+      // the same pixel (a double 3.9999999 stored as 4.0f must look up pixel 4, not 3)
+      const double fx = std::floor(xy[2 * q]), fy = std::floor(xy[2 * q + 1]);
+      if (fx < 0 || fy < 0 || fx >= w || fy >= h) continue;
+      const std::size_t pixel = static_cast<std::size_t>(fy) * w + static_cast<std::size_t>(fx);
+      if (view.ids[pixel] != object) continue;
+      // the depth of the point's surface plane at the pixel centre, along that pixel's ray
+      // d = ((u - cx) / fx, (v - cy) / fy, 1) in the camera frame (so its parameter is depth)
+      const Eigen::Vector3d n =
+          camera_from_world *
+          (moves ? Eigen::Vector3d(rotations[object - 1] * points.normal[q]) : points.normal[q]);
+      const Eigen::Vector3d pc = camera.WorldToCamera(world);
+      const Eigen::Vector3d d((fx + 0.5 - camera.cx()) / camera.fx(),
+                              (fy + 0.5 - camera.cy()) / camera.fy(), 1.0);
+      double expected = p.depth;
+      const double nd = n.dot(d);
+      if (std::abs(nd) > 1e-9 * d.norm()) {
+        const double s = n.dot(pc) / nd;
+        if (s > 0) expected = s;
+      }
+      if (std::abs(static_cast<double>(view.depth[pixel]) - expected) >
+          options.depth_tolerance * expected) {
+        continue;
+      }
+      visible[q] = 1;
+    }
+  }
+  return tracks;
+}
+
+}  // namespace ft::render

@@ -1,0 +1,76 @@
+#include "dataset/manifest.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "dataset/generator.h"
+#include "tests/dataset/dataset_test_util.h"
+
+namespace ft::dataset {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using testing::ReadTree;
+using testing::TempDir;
+
+GenerateConfig Tiny(const fs::path& out) {
+  GenerateConfig c;
+  c.out = out;
+  c.split = "eval-id";
+  c.scenes = 5;
+  c.futures = 2;
+  c.seed = 9;
+  c.frames = FramesKept::kNone;
+  return c;
+}
+
+TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
+  TempDir one("manifest_one"), sharded("manifest_sharded");
+  GenerateDataset(Tiny(one.path()));
+  for (int i = 0; i < 3; ++i) {
+    GenerateConfig c = Tiny(sharded.path());
+    c.shard_index = i;
+    c.shard_count = 3;
+    GenerateDataset(c);
+  }
+  EXPECT_TRUE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
+  EXPECT_EQ(MergeShardManifests(sharded.path()), 3);
+  EXPECT_FALSE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
+  EXPECT_TRUE(ReadTree(one.path()) == ReadTree(sharded.path()));
+  EXPECT_THAT([&] { MergeShardManifests(sharded.path()); },
+              ThrowsMessage<InputError>(HasSubstr("no dataset.shard-")));
+}
+
+TEST(ManifestTest, VerifyFindsChangedMissingAndExtraFiles) {
+  TempDir dir("manifest_verify");
+  GenerateDataset(Tiny(dir.path()));
+  long files = 0;
+  EXPECT_TRUE(VerifyDataset(dir.path(), &files).empty());
+  EXPECT_EQ(files, 5 * 7);
+  const fs::path scene = dir.path() / "eval-id" / "00003";
+  { std::ofstream(scene / "tracks.npy", std::ios::app) << "x"; }
+  fs::remove(scene / "mask.png");
+  WriteFileAtomic(scene / "stray.txt", "x");
+  const auto problems = VerifyDataset(dir.path(), &files);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("tracks.npy: sha256 differs")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("mask.png: missing")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("stray.txt: not in the manifest")));
+}
+
+TEST(ManifestTest, ANonManifestIsRejectedByName) {
+  TempDir dir("manifest_bad");
+  WriteFileAtomic(dir.path() / "dataset.json", "{\"hello\": 1}");
+  EXPECT_THAT([&] { ReadManifest(dir.path() / "dataset.json"); },
+              ThrowsMessage<InputError>(HasSubstr("is not a futuretracks dataset manifest")));
+}
+
+}  // namespace
+}  // namespace ft::dataset

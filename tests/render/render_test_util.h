@@ -1,0 +1,101 @@
+#pragma once
+// Shared helpers of the render tests: sampled movi-a scenes and synthetic trajectories (poses
+// made analytically, so the render tests do not depend on a physics backend).
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "render/ray_cast.h"
+#include "render/rollout_renderer.h"
+#include "scenes/preset.h"
+#include "scenes/scene_sampler.h"
+#include "scenes/scene_spec.h"
+#include "sim/trajectory.h"
+
+namespace ft::render::testing {
+
+inline scenes::SceneSpec MoviScene(std::uint64_t seed) {
+  return scenes::SampleScene(scenes::PresetByName("movi-a"), seed);
+}
+
+// A rollout without physics: every object slides by `velocity` (m/s, in x/y, plus a fall to
+// rest height), spins about a tilted axis, and is sampled at the scene's fps. Frame 0 is the
+// scene's placement exactly. `phase` varies the motion between "futures".
+inline sim::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene, int frames,
+                                           double phase = 0.0) {
+  const int n = static_cast<int>(scene.objects.size());
+  sim::Trajectory trajectory(frames, n);
+  for (int i = 0; i < n; ++i) {
+    const auto& o = scene.objects[i];
+    const double angle = 0.7 * i + phase;
+    const Eigen::Vector3d velocity(std::cos(angle), std::sin(angle), 0.0);
+    const Eigen::Vector3d axis = Eigen::Vector3d(std::sin(i + phase), 0.3, 1.0).normalized();
+    const double rest = 0.5 * o.scale;
+    for (int t = 0; t < frames; ++t) {
+      const double s = t / scene.timing.fps;
+      Eigen::Vector3d p = o.position + s * velocity;
+      p.z() = std::max(rest, o.position.z() - 5.0 * s * s);
+      const Eigen::Quaterniond q =
+          Eigen::Quaterniond(Eigen::AngleAxisd(2.0 * s, axis)) * o.rotation;
+      if (t == 0) {
+        trajectory.SetPose(0, i, o.position, o.rotation);
+      } else {
+        trajectory.SetPose(t, i, p, q);
+      }
+    }
+  }
+  return trajectory;
+}
+
+// The consistency criteria for one rendered future. Returns the fraction of visible
+// points whose rendered mask id at their pixel is their object.
+inline void ExpectConsistent(const RolloutRenderer& renderer, const scenes::SceneSpec& scene,
+                             const sim::Trajectory& trajectory, const RenderedRollout& out) {
+  const Tracks& tr = out.tracks;
+  const int gx = tr.grid_x, gy = tr.grid_y, n = gx * gy, w = out.width;
+  const TrackOptions& options = renderer.options().tracks;
+  // frame-0 tracks are the grid exactly
+  for (int y = 0; y < gy; ++y) {
+    for (int x = 0; x < gx; ++x) {
+      const Eigen::Vector2d g = QueryPosition(options, out.width, out.height, x, y);
+      ASSERT_EQ(tr.xy[2 * (y * gx + x)], static_cast<float>(g.x()));
+      ASSERT_EQ(tr.xy[2 * (y * gx + x) + 1], static_cast<float>(g.y()));
+    }
+  }
+  // floor points are constant over time; visible points carry their object's id in the mask
+  // at their projected pixel (>= 99.5%), and are the first surface hit along the camera ray
+  // through their projection (an independent, exact check against the posed meshes)
+  const MeshLibrary meshes(renderer.options().mesh);
+  long visible = 0, mask_ok = 0, ray_ok = 0;
+  for (int t = 0; t < tr.frames; ++t) {
+    const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
+    const auto& ids = out.frames[t].ids;
+    for (int q = 0; q < n; ++q) {
+      const float x = tr.xy[(t * n + q) * 2], y = tr.xy[(t * n + q) * 2 + 1];
+      if (tr.query_objects[q] == 0 && t > 0) {
+        ASSERT_EQ(x, tr.xy[2 * q]);
+        ASSERT_EQ(y, tr.xy[2 * q + 1]);
+      }
+      if (!tr.visible[t * n + q]) continue;
+      ++visible;
+      const int pixel = static_cast<int>(std::floor(y)) * w + static_cast<int>(std::floor(x));
+      mask_ok += ids[pixel] == tr.query_objects[q];
+      const RayHit hit = caster.Cast(renderer.camera().RayThrough({x, y}));
+      ray_ok += hit.object == tr.query_objects[q];
+    }
+  }
+  std::printf("[consistency] %ld visible points: mask id agrees %.3f%%, first ray hit %.3f%%\n",
+              visible, 100.0 * mask_ok / std::max(visible, 1L),
+              100.0 * ray_ok / std::max(visible, 1L));
+  ASSERT_GT(visible, n * tr.frames / 2);
+  EXPECT_GE(mask_ok, 0.995 * visible);
+  EXPECT_GE(ray_ok, 0.99 * visible);
+}
+
+}  // namespace ft::render::testing

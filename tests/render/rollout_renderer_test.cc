@@ -1,0 +1,142 @@
+#include "render/rollout_renderer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "core/error.h"
+#include "render/ray_cast.h"
+#include "render_test_util.h"
+
+namespace ft::render {
+namespace {
+
+using testing::ExpectConsistent;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+constexpr int kT = 24;
+
+class RolloutRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { renderer_ = new RolloutRenderer(); }
+  static void TearDownTestSuite() { delete renderer_; }
+  static RolloutRenderer* renderer_;
+};
+RolloutRenderer* RolloutRendererTest::renderer_ = nullptr;
+
+TEST_F(RolloutRendererTest, RgbFramesSelectsWhichFramesAreShaded) {
+  const auto scene = testing::MoviScene(5);
+  const auto trajectory = testing::SyntheticTrajectory(scene, 4);
+  renderer_->BeginScene(scene);
+  RenderedRollout out;
+  for (RgbFrames mode : {RgbFrames::kAll, RgbFrames::kFirst, RgbFrames::kNone}) {
+    renderer_->RenderRollout(trajectory, mode, &out);
+    ASSERT_EQ(out.frames.size(), 4u);
+    for (int t = 0; t < 4; ++t) {
+      const bool want = mode == RgbFrames::kAll || (mode == RgbFrames::kFirst && t == 0);
+      EXPECT_EQ(out.frames[t].rgb.size(), want ? 256u * 256 * 3 : 0u);
+      EXPECT_EQ(out.frames[t].ids.size(), 256u * 256);
+      EXPECT_EQ(out.frames[t].depth.size(), 256u * 256);
+    }
+    EXPECT_EQ(out.tracks.frames, 4);
+  }
+}
+
+TEST_F(RolloutRendererTest, TracksAndMasksAreConsistentOnSyntheticRollouts) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto scene = testing::MoviScene(seed);
+    const auto trajectory = testing::SyntheticTrajectory(scene, kT, 0.1 * seed);
+    renderer_->BeginScene(scene);
+    RenderedRollout out;
+    renderer_->RenderRollout(trajectory, RgbFrames::kNone, &out);
+    SCOPED_TRACE("scene " + std::to_string(seed));
+    ExpectConsistent(*renderer_, scene, trajectory, out);
+  }
+}
+
+// Frame 0 (image, mask, tracks, visibility) is the same for every future of a scene, whether
+// it comes from the per-scene cache or is rendered afresh.
+TEST_F(RolloutRendererTest, FrameZeroIsIdenticalAcrossFutures) {
+  const auto scene = testing::MoviScene(7);
+  renderer_->BeginScene(scene);
+  RenderedRollout a, b, c;
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 0.0), RgbFrames::kFirst, &a);
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 1.0), RgbFrames::kFirst, &b);
+  renderer_->BeginScene(scene);  // drops the cache
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 2.0), RgbFrames::kAll, &c);
+  for (const RenderedRollout* o : {&b, &c}) {
+    EXPECT_EQ(o->frames[0].rgb, a.frames[0].rgb);
+    EXPECT_EQ(o->frames[0].ids, a.frames[0].ids);
+    EXPECT_EQ(o->tracks.query_objects, a.tracks.query_objects);
+    const std::size_t n = 32 * 32;
+    EXPECT_TRUE(std::equal(a.tracks.xy.begin(), a.tracks.xy.begin() + 2 * n, o->tracks.xy.begin()));
+    EXPECT_TRUE(std::equal(a.tracks.visible.begin(), a.tracks.visible.begin() + n,
+                           o->tracks.visible.begin()));
+  }
+  // later frames differ between the futures
+  EXPECT_NE(a.frames[5].ids, b.frames[5].ids);
+}
+
+// Each worker thread owns a RolloutRenderer; output bytes do not depend on the thread.
+TEST_F(RolloutRendererTest, ThreadsGiveIdenticalBytes) {
+  const auto scene = testing::MoviScene(9);
+  const auto trajectory = testing::SyntheticTrajectory(scene, 6);
+  renderer_->BeginScene(scene);
+  RenderedRollout reference;
+  renderer_->RenderRollout(trajectory, RgbFrames::kAll, &reference);
+  RenderedRollout outs[2];
+  std::thread threads[2];
+  for (int i = 0; i < 2; ++i) {
+    threads[i] = std::thread([&, i] {
+      RolloutRenderer local;
+      local.BeginScene(scene);
+      local.RenderRollout(trajectory, RgbFrames::kAll, &outs[i]);
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& o : outs) {
+    for (int t = 0; t < 6; ++t) {
+      EXPECT_EQ(o.frames[t].rgb, reference.frames[t].rgb) << "frame " << t;
+      EXPECT_EQ(o.frames[t].ids, reference.frames[t].ids) << "frame " << t;
+    }
+    EXPECT_EQ(o.tracks.xy, reference.tracks.xy);
+    EXPECT_EQ(o.tracks.visible, reference.tracks.visible);
+  }
+}
+
+TEST_F(RolloutRendererTest, BadInputs) {
+  auto scene = testing::MoviScene(2);
+  RenderedRollout out;
+  renderer_->BeginScene(scene);
+  EXPECT_THAT(
+      [&] {
+        renderer_->RenderRollout(sim::Trajectory(1, scene.objects.size()), RgbFrames::kAll, &out);
+      },
+      ThrowsMessage<InputError>(HasSubstr("T >= 2")));
+  EXPECT_THAT(
+      [&] {
+        renderer_->RenderRollout(sim::Trajectory(4, 1 + scene.objects.size()), RgbFrames::kAll,
+                                 &out);
+      },
+      ThrowsMessage<InputError>(HasSubstr("trajectory has")));
+  scene.camera.width = scene.camera.height = 250;  // 32 does not divide 250
+  EXPECT_THAT([&] { renderer_->BeginScene(scene); },
+              ThrowsMessage<InputError>(HasSubstr("does not divide the resolution 250x250")));
+  scene.camera.width = scene.camera.height = 4096;
+  EXPECT_THAT([&] { renderer_->BeginScene(scene); },
+              ThrowsMessage<InputError>(HasSubstr("outside 1..2048")));
+  EXPECT_THAT(
+      [&] {
+        renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 4), RgbFrames::kAll, &out);
+      },
+      ThrowsMessage<InputError>(HasSubstr("call BeginScene() first")));
+}
+
+}  // namespace
+}  // namespace ft::render

@@ -1,0 +1,208 @@
+#include "render/tracks.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "render/ray_cast.h"
+#include "render_test_util.h"
+
+namespace ft::render {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+TEST(QueryGrid, DefaultPointsAreCellCentres) {
+  const TrackOptions options;
+  EXPECT_EQ(QueryPosition(options, 256, 256, 0, 0), Eigen::Vector2d(4, 4));
+  EXPECT_EQ(QueryPosition(options, 256, 256, 1, 0), Eigen::Vector2d(12, 4));
+  EXPECT_EQ(QueryPosition(options, 256, 256, 31, 31), Eigen::Vector2d(252, 252));
+  TrackOptions coarse;
+  coarse.grid_x = 16;
+  coarse.grid_y = 8;
+  EXPECT_EQ(QueryPosition(coarse, 256, 128, 2, 3), Eigen::Vector2d(40, 56));
+}
+
+struct BadCase {
+  std::string name;
+  int grid_x, grid_y, width, height, frames;
+  std::string message;
+};
+
+class TrackValidationTest : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(TrackValidationTest, IsAClearInputError) {
+  const BadCase& c = GetParam();
+  TrackOptions options;
+  options.grid_x = c.grid_x;
+  options.grid_y = c.grid_y;
+  EXPECT_THAT([&] { ValidateTracks(options, c.width, c.height, c.frames); },
+              ThrowsMessage<InputError>(HasSubstr(c.message)));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Bad, TrackValidationTest,
+    ::testing::Values(BadCase{"GridDoesNotDivide", 30, 30, 256, 256, 24,
+                              "grid 30x30 does not divide the resolution 256x256"},
+                      BadCase{"GridDoesNotDivideHeight", 32, 24, 256, 256, 24, "does not divide"},
+                      BadCase{"ZeroGrid", 0, 32, 256, 256, 24, "must be positive"},
+                      BadCase{"OneFrame", 32, 32, 256, 256, 1, "T >= 2 frames, got 1"},
+                      BadCase{"NoFrames", 32, 32, 256, 256, 0, "T >= 2"},
+                      BadCase{"ResolutionTooLarge", 32, 32, 4096, 4096, 24, "outside 1..2048"},
+                      BadCase{"ResolutionZero", 32, 32, 0, 256, 24, "outside 1..2048"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(TrackValidation, AcceptsGoodConfigs) {
+  TrackOptions options;
+  EXPECT_NO_THROW(ValidateTracks(options, 256, 256, 24));
+  EXPECT_NO_THROW(ValidateTracks(options, 2048, 2048, 2));
+  options.grid_x = 64;
+  options.grid_y = 16;
+  EXPECT_NO_THROW(ValidateTracks(options, 512, 256, 2));
+}
+
+// Tracks from label buffers made by ray casting at pixel centres (no GL): checks the
+// geometry of ComputeTracks independently of the rasteriser.
+struct RayCastLabels {
+  std::vector<std::vector<std::uint8_t>> ids;
+  std::vector<std::vector<float>> depth;
+  std::vector<LabelView> views;
+};
+
+RayCastLabels CastLabels(const Camera& camera, const scenes::SceneSpec& scene,
+                         const MeshLibrary& meshes, const sim::Trajectory& trajectory) {
+  RayCastLabels out;
+  const int w = camera.width(), h = camera.height();
+  for (int t = 0; t < trajectory.frames(); ++t) {
+    const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
+    std::vector<std::uint8_t> ids(w * h);
+    std::vector<float> depth(w * h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const RayHit hit = caster.Cast(camera.RayThrough({x + 0.5, y + 0.5}));
+        ids[y * w + x] = static_cast<std::uint8_t>(std::max(hit.object, 0));
+        depth[y * w + x] = hit.object == kNoHit
+                               ? 0.0f
+                               : static_cast<float>(camera.WorldToCamera(hit.world_point).z());
+      }
+    }
+    out.ids.push_back(std::move(ids));
+    out.depth.push_back(std::move(depth));
+  }
+  for (int t = 0; t < trajectory.frames(); ++t) {
+    out.views.push_back({out.ids[t].data(), out.depth[t].data()});
+  }
+  return out;
+}
+
+class TracksGeometryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene_ = testing::MoviScene(11);
+    scene_.camera.width = scene_.camera.height = 64;  // small: labels by ray casting
+    options_.grid_x = options_.grid_y = 16;
+    trajectory_ = testing::SyntheticTrajectory(scene_, 4);
+    camera_ = std::make_unique<Camera>(scene_.camera);
+    points_ = CastQueryPoints(*camera_, scene_, meshes_, PosesAt(trajectory_, 0), options_);
+    labels_ = CastLabels(*camera_, scene_, meshes_, trajectory_);
+    tracks_ = ComputeTracks(*camera_, points_, trajectory_, labels_.views, options_);
+  }
+
+  scenes::SceneSpec scene_;
+  TrackOptions options_;
+  MeshLibrary meshes_;
+  sim::Trajectory trajectory_;
+  std::unique_ptr<Camera> camera_;
+  QueryPoints points_;
+  RayCastLabels labels_;
+  Tracks tracks_;
+};
+
+TEST_F(TracksGeometryTest, ShapesAndQueryObjects) {
+  EXPECT_EQ(tracks_.frames, 4);
+  EXPECT_EQ(tracks_.xy.size(), 4u * 16 * 16 * 2);
+  EXPECT_EQ(tracks_.visible.size(), 4u * 16 * 16);
+  ASSERT_EQ(tracks_.query_objects.size(), 16u * 16);
+  int on_objects = 0;
+  for (int q = 0; q < 256; ++q) {
+    EXPECT_EQ(tracks_.query_objects[q], std::max(points_.object[q], 0));
+    on_objects += points_.object[q] > 0;
+  }
+  EXPECT_GT(on_objects, 0);
+}
+
+TEST_F(TracksGeometryTest, FrameZeroEqualsTheGridExactly) {
+  for (int gy = 0; gy < 16; ++gy) {
+    for (int gx = 0; gx < 16; ++gx) {
+      const int q = gy * 16 + gx;
+      const Eigen::Vector2d g = QueryPosition(options_, 64, 64, gx, gy);
+      EXPECT_EQ(tracks_.xy[2 * q], static_cast<float>(g.x()));
+      EXPECT_EQ(tracks_.xy[2 * q + 1], static_cast<float>(g.y()));
+    }
+  }
+}
+
+TEST_F(TracksGeometryTest, FloorPointsAreConstantAndObjectPointsMove) {
+  int moved = 0;
+  for (int q = 0; q < 256; ++q) {
+    for (int t = 1; t < 4; ++t) {
+      const float dx = tracks_.xy[(t * 256 + q) * 2] - tracks_.xy[2 * q];
+      const float dy = tracks_.xy[(t * 256 + q) * 2 + 1] - tracks_.xy[2 * q + 1];
+      if (points_.object[q] == kFloorId) {
+        EXPECT_EQ(dx, 0.0f);
+        EXPECT_EQ(dy, 0.0f);
+      } else if (points_.object[q] > 0 && std::hypot(dx, dy) > 0.5f) {
+        ++moved;
+      }
+    }
+  }
+  EXPECT_GT(moved, 0);
+}
+
+// A visible point is the first surface along the camera ray through its projection.
+TEST_F(TracksGeometryTest, VisiblePointsAreTheFirstSurfaceHit) {
+  int visible = 0, confirmed = 0;
+  for (int t = 0; t < 4; ++t) {
+    const SceneRayCaster caster(scene_, meshes_, PosesAt(trajectory_, t));
+    for (int q = 0; q < 256; ++q) {
+      if (!tracks_.visible[t * 256 + q]) continue;
+      ++visible;
+      const Eigen::Vector2d p(tracks_.xy[(t * 256 + q) * 2], tracks_.xy[(t * 256 + q) * 2 + 1]);
+      const RayHit hit = caster.Cast(camera_->RayThrough(p));
+      if (hit.object == points_.object[q]) ++confirmed;
+    }
+  }
+  EXPECT_GT(visible, 256);
+  EXPECT_GE(confirmed, 0.99 * visible);
+}
+
+TEST_F(TracksGeometryTest, FrameZeroVisibilityMatchesTheQueryHit) {
+  int visible = 0, hits = 0;
+  for (int q = 0; q < 256; ++q) {
+    if (points_.object[q] == kNoHit) continue;
+    ++hits;
+    visible += tracks_.visible[q];
+  }
+  // the pixel containing a query point shows the same surface almost always (not at edges)
+  EXPECT_GE(visible, 0.95 * hits);
+}
+
+TEST_F(TracksGeometryTest, RejectsInconsistentInputs) {
+  std::vector<LabelView> short_labels(labels_.views.begin(), labels_.views.begin() + 2);
+  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, trajectory_, short_labels, options_); },
+              ThrowsMessage<InputError>(HasSubstr("2 label frames for a 4-frame trajectory")));
+  TrackOptions other = options_;
+  other.grid_x = 8;
+  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, trajectory_, labels_.views, other); },
+              ThrowsMessage<InputError>(HasSubstr("different grid")));
+  const sim::Trajectory one(1, trajectory_.objects());
+  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, one, {labels_.views[0]}, options_); },
+              ThrowsMessage<InputError>(HasSubstr("T >= 2")));
+}
+
+}  // namespace
+}  // namespace ft::render

@@ -1,0 +1,107 @@
+#include "scenes/mesh_loader.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace ft::scenes {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// A square pyramid (base 2 x 2 at z = 0, apex at z = 3) as OBJ text.
+const char* kPyramidObj =
+    "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 3\n"
+    "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n";
+
+std::string TetraStl() {
+  // ASCII STL of a right tetrahedron, outward facets
+  const char* facets[4][3] = {{"0 0 0", "0 1 0", "1 0 0"}, {"0 0 0", "1 0 0", "0 0 1"},
+                              {"0 0 0", "0 0 1", "0 1 0"}, {"1 0 0", "0 1 0", "0 0 1"}};
+  std::string s = "solid t\n";
+  for (const auto& f : facets) {
+    s += " facet normal 0 0 0\n  outer loop\n";
+    for (const char* v : f) s += std::string("   vertex ") + v + "\n";
+    s += "  endloop\n endfacet\n";
+  }
+  return s + "endsolid t\n";
+}
+
+class MeshLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ft_mesh_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(MeshLoaderTest, LoadsObjAndStlNormalised) {
+  WriteFileAtomic(dir_ / "pyramid.obj", kPyramidObj);
+  WriteFileAtomic(dir_ / "tetra.stl", TetraStl());
+  WriteFileAtomic(dir_ / "notes.txt", "ignored");
+  const auto meshes = LoadMeshDirectory(dir_);
+  ASSERT_EQ(meshes.size(), 2u);
+  EXPECT_EQ(meshes[0].name, "pyramid");
+  EXPECT_EQ(meshes[1].name, "tetra");
+  EXPECT_EQ(meshes[0].file_sha256.size(), 64u);
+  const TriangleMesh& p = meshes[0].mesh;
+  EXPECT_EQ(p.vertices.size(), 5u);
+  EXPECT_EQ(p.triangles.size(), 6u);
+  const MassProperties m = ComputeMassProperties(p);
+  EXPECT_LT(m.centroid.norm(), 1e-9);
+  // the pyramid's height (3) is its largest side: scaled by 1/3, volume (4 * 3 / 3) / 27
+  EXPECT_NEAR(m.volume, 4.0 / 27.0, 1e-9);
+  // the tetrahedron's STL triangles had separate vertices: joined into 4
+  EXPECT_EQ(meshes[1].mesh.vertices.size(), 4u);
+}
+
+struct BadFile {
+  const char* id;
+  const char* name;
+  std::string contents;
+  const char* message;
+};
+
+class MeshLoaderBadFileTest : public MeshLoaderTest, public ::testing::WithParamInterface<BadFile> {};
+
+TEST_P(MeshLoaderBadFileTest, ClearErrorNamingTheFile) {
+  const fs::path path = dir_ / GetParam().name;
+  WriteFileAtomic(path, GetParam().contents);
+  EXPECT_THAT([&] { LoadMeshFile(path); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr(GetParam().message))));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MeshLoaderBadFileTest,
+    ::testing::Values(
+        BadFile{"empty_obj", "empty.obj", "", "cannot be read"},
+        BadFile{"garbage_stl", "junk.stl", "this is not an stl file at all \x01\x02\x03", "cannot be read"},
+        BadFile{"nan_vertex", "nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n", ""},
+        BadFile{"open_surface", "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "not closed"},
+        BadFile{"huge_ply_header", "huge.ply",
+                "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+                "declares 100000000 vertex elements"},
+        BadFile{"truncated_binary_stl", "cut.stl", std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
+                "truncated file"}),
+    [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.id); });
+
+TEST_F(MeshLoaderTest, MissingFileAndEmptyFolder) {
+  EXPECT_THAT([&] { LoadMeshFile(dir_ / "nope.obj"); }, ThrowsMessage<InputError>(HasSubstr("nope.obj': no such file")));
+  EXPECT_THAT([&] { LoadMeshDirectory(dir_); }, ThrowsMessage<InputError>(HasSubstr("holds no .obj")));
+  EXPECT_THAT([&] { LoadMeshDirectory(dir_ / "missing"); }, ThrowsMessage<InputError>(HasSubstr("is not a directory")));
+}
+
+}  // namespace
+}  // namespace ft::scenes
