@@ -181,3 +181,66 @@ const Mesh& MeshLibrary::Get(scenes::Shape shape) const {
 }
 
 }  // namespace ft::render
+
+namespace ft::render {
+
+Mesh MakeTriangleMesh(const scenes::TriangleMesh& in, double crease_degrees) {
+  // face normals (unnormalised: length = 2 * area) and the faces around each vertex
+  const std::size_t nt = in.triangles.size();
+  std::vector<Eigen::Vector3d> face(nt);
+  std::vector<std::vector<std::uint32_t>> around(in.vertices.size());
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = in.triangles[t];
+    face[t] = (in.vertices[tri[1]] - in.vertices[tri[0]]).cross(in.vertices[tri[2]] - in.vertices[tri[0]]);
+    for (int k = 0; k < 3; ++k) around[tri[k]].push_back(static_cast<std::uint32_t>(t));
+  }
+  const double cos_crease = std::cos(crease_degrees * M_PI / 180.0);
+  Mesh m;
+  m.positions.reserve(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Eigen::Vector3d own = face[t].normalized();
+    for (int k = 0; k < 3; ++k) {
+      const int v = in.triangles[t][k];
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for (std::uint32_t f : around[v]) {
+        if (face[f].normalized().dot(own) >= cos_crease) n += face[f];
+      }
+      m.positions.push_back(in.vertices[v].cast<float>());
+      m.normals.push_back(n.normalized().cast<float>());
+      m.indices.push_back(static_cast<std::uint32_t>(m.positions.size() - 1));
+    }
+  }
+  return m;
+}
+
+const Mesh& MeshLibrary::Get(const scenes::ObjectSpec& object) const {
+  if (object.shape != scenes::Shape::kMesh) return Get(object.shape);
+  const int i = SceneMeshIndex(object);
+  if (i < 0) {
+    throw InputError("render::MeshLibrary::Get(): mesh shape '" +
+                     (object.mesh ? object.mesh->name : std::string("?")) +
+                     "' is not registered (call SetSceneMeshes() first)");
+  }
+  return scene_meshes_[static_cast<std::size_t>(i)];
+}
+
+void MeshLibrary::SetSceneMeshes(const scenes::SceneSpec& scene) {
+  scene_shapes_.clear();
+  scene_meshes_.clear();
+  for (const auto& o : scene.objects) {
+    if (o.shape != scenes::Shape::kMesh || SceneMeshIndex(o) >= 0) continue;
+    if (o.mesh == nullptr) throw InputError("render::MeshLibrary::SetSceneMeshes(): a mesh object has no mesh");
+    scene_shapes_.push_back(o.mesh.get());
+    scene_meshes_.push_back(MakeTriangleMesh(o.mesh->mesh));
+  }
+}
+
+int MeshLibrary::SceneMeshIndex(const scenes::ObjectSpec& object) const {
+  if (object.shape != scenes::Shape::kMesh) return -1;
+  for (std::size_t i = 0; i < scene_shapes_.size(); ++i) {
+    if (scene_shapes_[i] == object.mesh.get()) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace ft::render

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "scenes/scene_spec.h"
 #include "scenes/shape.h"
 
 namespace ft::render {
@@ -43,6 +44,12 @@ Mesh MakeSphereMesh(int subdivisions);
 // (segments 3..1024, subdivisions 0..6).
 Mesh MakeShapeMesh(scenes::Shape shape, const MeshDetail& detail = {});
 
+// A scene mesh shape (scenes::MeshShape::mesh) for drawing and ray casting: the same
+// triangles, one vertex per triangle corner, each with the area-weighted normal of the faces
+// around that vertex that bend less than `crease_degrees` from its own face (smooth curved
+// surfaces, sharp edges kept).
+Mesh MakeTriangleMesh(const scenes::TriangleMesh& mesh, double crease_degrees = 40.0);
+
 }  // namespace ft::render
 
 namespace ft::render {
@@ -54,14 +61,26 @@ class MeshLibrary {
  public:
   explicit MeshLibrary(const MeshDetail& detail = {});
 
-  // The mesh of a primitive shape; throws ft::InputError for Shape::kMesh (a scene's own
-  // triangle mesh, not drawn by render/ yet).
+  // The mesh of a primitive shape; throws ft::InputError for Shape::kMesh.
   const Mesh& Get(scenes::Shape shape) const;
+  // The mesh of an object: its primitive's, or for Shape::kMesh the scene mesh registered by
+  // SetSceneMeshes() (ft::InputError if it was not).
+  const Mesh& Get(const scenes::ObjectSpec& object) const;
   const MeshDetail& detail() const { return detail_; }
+
+  // Registers the mesh shapes of `scene`'s objects (replacing the previous scene's), in
+  // order of first use. Not thread-safe: a library with scene meshes belongs to one worker.
+  void SetSceneMeshes(const scenes::SceneSpec& scene);
+  // The registered scene meshes, and the index of an object's mesh among them (-1 for
+  // primitives).
+  const std::vector<Mesh>& scene_meshes() const { return scene_meshes_; }
+  int SceneMeshIndex(const scenes::ObjectSpec& object) const;
 
  private:
   MeshDetail detail_;
   std::vector<Mesh> meshes_;  // indexed by scenes::Shape
+  std::vector<const scenes::MeshShape*> scene_shapes_;
+  std::vector<Mesh> scene_meshes_;
 };
 
 }  // namespace ft::render

@@ -33,12 +33,8 @@ SceneRayCaster::SceneRayCaster(const scenes::SceneSpec& scene, const MeshLibrary
   }
   objects_.reserve(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (scene.objects[i].shape == scenes::Shape::kMesh) {
-      throw InputError("render::SceneRayCaster::SceneRayCaster(): object " + std::to_string(i) +
-                       " is a mesh shape; only the primitive shapes are ray cast so far");
-    }
     Object o;
-    o.mesh = &meshes.Get(scene.objects[i].shape);
+    o.mesh = &meshes.Get(scene.objects[i]);
     o.position = poses[i].position;
     o.scale = scene.objects[i].scale;
     o.local_from_world = poses[i].rotation.toRotationMatrix().transpose() / o.scale;

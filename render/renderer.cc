@@ -142,42 +142,11 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
   Gl& g = *gl_;
   g.api = &gl;
 
-  // geometry: floor quad (CCW seen from +z), then the shapes in enum order
-  std::vector<float> vertices;
-  std::vector<std::uint32_t> indices;
-  auto append = [&](const Mesh& m) {
-    Gl::Range r;
-    r.base_vertex = static_cast<GLint>(vertices.size() / 6);
-    r.index_offset = indices.size() * sizeof(std::uint32_t);
-    r.index_count = static_cast<GLsizei>(m.indices.size());
-    for (int v = 0; v < m.vertex_count(); ++v) {
-      vertices.insert(vertices.end(), {m.positions[v].x(), m.positions[v].y(), m.positions[v].z(),
-                                       m.normals[v].x(), m.normals[v].y(), m.normals[v].z()});
-    }
-    indices.insert(indices.end(), m.indices.begin(), m.indices.end());
-    g.ranges.push_back(r);
-  };
-  Mesh floor;
-  floor.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  floor.normals.assign(4, Eigen::Vector3f::UnitZ());
-  floor.indices = {0, 1, 2, 0, 2, 3};
-  append(floor);
-  for (scenes::Shape shape : scenes::AllShapes()) append(meshes.Get(shape));
-
   gl.GenVertexArrays(1, &g.vao);
   gl.BindVertexArray(g.vao);
   gl.GenBuffers(1, &g.vbo);
-  gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
   gl.GenBuffers(1, &g.ibo);
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(),
-                GL_STATIC_DRAW);
-  gl.EnableVertexAttribArray(0);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  gl.EnableVertexAttribArray(1);
-  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                         reinterpret_cast<const void*>(3 * sizeof(float)));
+  UploadGeometry();
 
   // programs
   g.shadow_program = LinkProgram(gl, shaders::kShadowVertex, {shaders::kShadowFragment}, "shadow");
@@ -304,18 +273,57 @@ void Renderer::ResizeTargets(int width, int height) {
   g.height = height;
 }
 
+void Renderer::UploadGeometry() {
+  // geometry: floor quad (CCW seen from +z), the primitive shapes in enum order, then the
+  // current scene's mesh shapes
+  const GlApi& gl = *gl_->api;
+  Gl& g = *gl_;
+  g.ranges.clear();
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  auto append = [&](const Mesh& m) {
+    Gl::Range r;
+    r.base_vertex = static_cast<GLint>(vertices.size() / 6);
+    r.index_offset = indices.size() * sizeof(std::uint32_t);
+    r.index_count = static_cast<GLsizei>(m.indices.size());
+    for (int v = 0; v < m.vertex_count(); ++v) {
+      vertices.insert(vertices.end(), {m.positions[v].x(), m.positions[v].y(), m.positions[v].z(),
+                                       m.normals[v].x(), m.normals[v].y(), m.normals[v].z()});
+    }
+    indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+    g.ranges.push_back(r);
+  };
+  Mesh floor;
+  floor.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  floor.normals.assign(4, Eigen::Vector3f::UnitZ());
+  floor.indices = {0, 1, 2, 0, 2, 3};
+  append(floor);
+  for (scenes::Shape shape : scenes::AllShapes()) append(meshes_.Get(shape));
+  for (const Mesh& m : meshes_.scene_meshes()) append(m);
+  uploaded_scene_meshes_ = meshes_.scene_meshes().size();
+
+  gl.BindVertexArray(g.vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(),
+                GL_STATIC_DRAW);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                         reinterpret_cast<const void*>(3 * sizeof(float)));
+  CheckGlError(gl, "Renderer::UploadGeometry()");
+}
+
 void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   const std::string fn = "render::Renderer::BeginScene(): ";
   if (scene.objects.size() > 255) {
     throw InputError(fn + std::to_string(scene.objects.size()) +
                      " objects; instance ids are 8-bit, at most 255 objects are supported");
   }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    if (scene.objects[i].shape == scenes::Shape::kMesh) {
-      throw InputError(fn + "object " + std::to_string(i) +
-                       " is a mesh shape; the renderer draws only the primitive shapes so far");
-    }
-  }
+  // re-upload when this scene's mesh shapes differ from the buffers' (primitives never change)
+  if (uploaded_scene_meshes_ != 0 || !meshes_.scene_meshes().empty()) UploadGeometry();
   has_scene_ = false;
   camera_ = std::make_unique<Camera>(scene.camera);
   ResizeTargets(camera_->width(), camera_->height());
@@ -326,14 +334,16 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   scene_triangles_ = 2;
   for (const auto& o : scene.objects) {
     ObjectDraw d;
-    d.mesh = 1 + static_cast<int>(o.shape);
+    d.mesh = o.shape == scenes::Shape::kMesh
+                 ? 1 + static_cast<int>(scenes::AllShapes().size()) + meshes_.SceneMeshIndex(o)
+                 : 1 + static_cast<int>(o.shape);
     d.scale = o.scale;
-    d.bounding_radius = meshes_.Get(o.shape).BoundingRadius() * o.scale;
+    d.bounding_radius = meshes_.Get(o).BoundingRadius() * o.scale;
     for (int c = 0; c < 3; ++c)
       d.albedo_linear[c] = static_cast<float>(SrgbToLinear(o.color_rgb[c]));
     d.metallic = o.material.metallic ? 1.0f : 0.0f;
     objects_.push_back(d);
-    scene_triangles_ += meshes_.Get(o.shape).triangle_count();
+    scene_triangles_ += meshes_.Get(o).triangle_count();
   }
   floor_ = ObjectDraw();
   floor_.mesh = kFloorRange;

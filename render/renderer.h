@@ -72,6 +72,8 @@ class Renderer {
   void CheckPoses(const std::vector<Pose>& poses, const char* fn) const;
   void ResizeTargets(int width, int height);
   void UpdateModels(const std::vector<Pose>& poses);
+  // Uploads the floor, the primitive meshes and the library's current scene meshes.
+  void UploadGeometry();
 
   OsmesaContext& context_;
   const MeshLibrary& meshes_;
@@ -80,6 +82,7 @@ class Renderer {
 
   // the current scene
   bool has_scene_ = false;
+  std::size_t uploaded_scene_meshes_ = 0;  // scene meshes in the GPU buffers
   std::unique_ptr<Camera> camera_;
   int scene_triangles_ = 0;
   bool shadows_ = false;  // the scene has a sun and shadows are enabled

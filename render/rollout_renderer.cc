@@ -25,6 +25,7 @@ void RolloutRenderer::BeginScene(const scenes::SceneSpec& scene) {
   frame0_points_.reset();
   frame0_frame_.reset();
   ValidateTracks(options_.tracks, scene.camera.width, scene.camera.height, 2);
+  meshes_->SetSceneMeshes(scene);
   renderer_->BeginScene(scene);
   scene_ = &scene;
 }

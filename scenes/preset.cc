@@ -105,7 +105,6 @@ void Validate(const PresetConfig& c, const std::string& where) {
   if (c.min_objects < 1) fail("min_objects must be >= 1, got " + std::to_string(c.min_objects));
   if (c.max_objects < c.min_objects) fail("max_objects must be >= min_objects");
   if (c.max_objects > 255) fail("max_objects must be <= 255 (instance ids are 8-bit)");
-  if (c.shapes.empty() && c.mesh_dir.empty()) fail("shapes must not be empty");
   for (const auto& s : c.shapes) CheckShapeName(s, where + ": shapes");
   if (c.sizes.empty()) fail("sizes must not be empty");
   for (const auto& s : c.sizes) {

@@ -42,7 +42,7 @@ std::vector<ShapeOption> BuildShapePool(const PresetConfig& config) {
       pool.push_back(std::move(o));
     }
   }
-  if (pool.empty()) throw InputError("preset '" + config.name + "': no shapes to draw from");
+  if (pool.empty()) throw InputError("preset '" + config.name + "': no shapes to draw from (shapes is empty and no mesh_dir / --mesh-dir)");
   return pool;
 }
 
