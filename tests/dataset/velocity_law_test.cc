@@ -12,20 +12,13 @@
 #include "tests/dataset/dataset_test_util.h"
 #include "dataset/generator.h"
 #include "sim/engine_registry.h"
+#include "tests/support/statistics.h"
 
 namespace ft::dataset {
 namespace {
 
-double KsUniform(std::vector<double> x, double lo, double hi) {
-  std::sort(x.begin(), x.end());
-  double d = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double f = (x[i] - lo) / (hi - lo);
-    d = std::max({d, (i + 1) / n - f, f - i / n});
-  }
-  return d;
-}
+using ft::testing::KsCritical;
+using ft::testing::KsUniform;
 
 class VelocityLawTest : public ::testing::TestWithParam<std::string> {};
 
@@ -74,7 +67,7 @@ TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
   }
   ASSERT_GT(ux.size(), 2000u);
   EXPECT_LT(excluded, total / 10) << "most objects fly freely during the first frame";
-  const double critical = 1.95 / std::sqrt(static_cast<double>(ux.size()));  // p = 0.001
+  const double critical = KsCritical(ux.size());
   EXPECT_LT(KsUniform(ux, -4, 4), critical);
   EXPECT_LT(KsUniform(uy, -4, 4), critical);
   // a glancing side contact can pass the vertical filter; such outliers stay rare

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "scenes/overlap.h"
+#include "tests/support/statistics.h"
 
 namespace ft::scenes {
 namespace {
@@ -26,21 +27,10 @@ double ChiSquareUniform(const Map& counts, int categories) {
   return chi2;
 }
 
-// Kolmogorov-Smirnov statistic of samples against U[lo, hi].
-double KsUniform(std::vector<double> x, double lo, double hi) {
-  std::sort(x.begin(), x.end());
-  double d = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double f = (x[i] - lo) / (hi - lo);
-    d = std::max({d, (i + 1) / n - f, f - i / n});
-  }
-  return d;
-}
-
 // p = 0.001 critical values
 constexpr double kChi2Df1 = 10.83, kChi2Df2 = 13.82, kChi2Df7 = 24.32;
-double KsCritical(std::size_t n) { return 1.95 / std::sqrt(static_cast<double>(n)); }
+using ft::testing::KsCritical;
+using ft::testing::KsUniform;
 
 class SceneStatisticsTest : public ::testing::Test {
  protected:
