@@ -12,7 +12,7 @@ PACKAGES=(
   libbullet-dev libode-dev
   libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-numpy
+  python3-numpy chromium
 )
 
 missing=()

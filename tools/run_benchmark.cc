@@ -1,14 +1,27 @@
 // run-benchmark: the benchmark's command line.
+//   run-benchmark                      the embedded default: generates (once) a small eval set
+//                                      into .cache/futuretracks/default-eval, runs every
+//                                      built-in method, writes ./leaderboard
+//   run-benchmark --data DIR --methods a,b,c [--samples K] [--splits eval-id,...]
+//                 [--out REPORT_DIR] [--threads N] [--train-split train] [--seed S]
+//                                      scores the methods on a dataset (docs/benchmark.md)
+//   run-benchmark --list               the methods compiled into this build
 //   run-benchmark score --gt GT.npy --pred PRED.npy [--objects OBJ.npy]
 //                       [--fvmd-accel reference|second-difference] --json OUT.json [--threads N]
-// scores arrays of forecasts (METRICS.md). The forecaster runner is a later addition.
+//                                      scores arrays of forecasts (METRICS.md)
 // Exit codes: 0 success, 2 bad input or usage (message on stderr), 1 internal error.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "benchmarks/benchmark_runner.h"
+#include "benchmarks/default_benchmark.h"
+#include "benchmarks/forecaster_registry.h"
+#include "benchmarks/leaderboard.h"
 #include "benchmarks/score_arrays.h"
 #include "core/error.h"
+#include "core/progress.h"
 
 namespace {
 
@@ -19,13 +32,58 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
+void PrintMethods() {
+  for (const auto& e : ft::benchmarks::Methods().entries()) {
+    std::cout << e.name << "\t" << e.description << "\n";
+  }
+}
+
+void Report(const ft::benchmarks::BenchmarkResult& r) {
+  std::cout << ft::benchmarks::LeaderboardMarkdown(r) << "\n";
+  const std::filesystem::path out = std::filesystem::absolute(r.config.out).lexically_normal();
+  std::cout << "leaderboard written to " << out.string() << "/leaderboard.{md,csv,json,html} in "
+            << ft::FormatDuration(r.seconds) << " (" << r.computed << " predictions computed, "
+            << r.reused << " reused)\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"futuretracks benchmark: score track forecasts against true futures", kName};
+  CLI::App app{
+      "futuretracks benchmark: run forecasters on a dataset and write a leaderboard; "
+      "with no arguments, the embedded default",
+      kName};
   app.require_subcommand(0, 1);
 
-  // score: flags straight into the config struct
+  // the runner: flags straight into the config structs
+  ft::benchmarks::RunConfig run;
+  ft::benchmarks::DefaultBenchmarkConfig def;
+  std::string data, out, cache;
+  bool list = false;
+  app.add_option("--data", data,
+                 "dataset root (holds dataset.json); without it: the embedded default");
+  app.add_option("--methods", run.methods, "comma-separated methods (see --list)")->delimiter(',');
+  app.add_option("--samples", run.samples, "samples K per scene")->capture_default_str();
+  app.add_option("--splits", run.splits,
+                 "comma-separated splits (default: all but the train split)")
+      ->delimiter(',');
+  app.add_option("--out", out, "report folder (default: leaderboard)");
+  app.add_option("--threads", run.threads, "worker threads, 0 = all cores")->capture_default_str();
+  app.add_option("--train-split", run.train_split, "nearest-neighbour's retrieval split")
+      ->capture_default_str();
+  app.add_option("--checkpoints", run.checkpoints,
+                 "folder of LibTorch checkpoints <dir>/<method> (default: the shipped ones)");
+  app.add_option("--fvmd-accel", run.fvmd_accel, "FVMD acceleration: reference | second-difference")
+      ->capture_default_str();
+  app.add_option("--seed", run.seed, "benchmark seed")->capture_default_str();
+  app.add_option("--pictures", run.pictures, "scenes per split drawn in the HTML report")
+      ->capture_default_str();
+  app.add_option("--cache", cache,
+                 "embedded default only: where its data is generated (default: "
+                 ".cache/futuretracks/default-eval)");
+  app.add_flag("--list", list, "list the methods compiled into this build, then exit");
+
+  // score: arrays of forecasts
   ft::benchmarks::ScoreConfig config;
   std::string gt, pred, objects, json;
   CLI::App* score = app.add_subcommand(
@@ -54,18 +112,43 @@ int main(int argc, char** argv) {
     return Fail(2, std::string(e.what()) + " (see --help)");
   }
 
-  if (!*score) {
-    return Fail(2,
-                "the benchmark runner is not built yet; only 'run-benchmark score' is "
-                "available (see run-benchmark score --help)");
-  }
-
   try {
-    config.gt = gt;
-    config.pred = pred;
-    config.objects = objects;
-    config.json = json;
-    ft::benchmarks::RunScore(config);
+    if (*score) {
+      config.gt = gt;
+      config.pred = pred;
+      config.objects = objects;
+      config.json = json;
+      ft::benchmarks::RunScore(config);
+      return 0;
+    }
+    if (list) {
+      PrintMethods();
+      return 0;
+    }
+    if (data.empty()) {
+      // the embedded default: only the output, cache and thread flags apply
+      for (const char* flag : {"--methods", "--samples", "--splits", "--train-split",
+                               "--checkpoints", "--fvmd-accel", "--seed", "--pictures"}) {
+        if (app.count(flag) > 0) {
+          return Fail(2, std::string(flag) +
+                             " needs --data (without --data run-benchmark runs "
+                             "the embedded default)");
+        }
+      }
+      if (!out.empty()) def.out = out;
+      if (!cache.empty()) def.cache = cache;
+      def.threads = run.threads;
+      std::cout << "run-benchmark: embedded default; data cached in "
+                << std::filesystem::absolute(def.cache).lexically_normal().string()
+                << " (generated on the first run, reused after)\n"
+                << std::flush;
+      Report(ft::benchmarks::RunDefaultBenchmark(def));
+      return 0;
+    }
+    if (!cache.empty()) return Fail(2, "--cache applies only to the embedded default (no --data)");
+    run.data = data;
+    if (!out.empty()) run.out = out;
+    Report(ft::benchmarks::RunBenchmark(run));
   } catch (const ft::InputError& e) {
     return Fail(2, e.what());
   } catch (const ft::IoError& e) {

@@ -1,2 +1,4 @@
 # Tests of ft::benchmarks: the array scorer behind `run-benchmark score`.
 ft_add_test(benchmarks_score_arrays_test SOURCES score_arrays_test.cc LIBS ft::benchmarks)
+# the forecaster registry, the methods that need no rendering, leaderboard helpers
+ft_add_test(benchmarks_forecaster_registry_test SOURCES forecaster_registry_test.cc LIBS ft::benchmarks)

@@ -7,3 +7,12 @@ if(TARGET run-benchmark)
   ft_add_test(run_benchmark_score_test LIBS ft::core ft::metrics)
   add_dependencies(run_benchmark_score_test run-benchmark)
 endif()
+
+# run-benchmark end to end: a tiny generated dataset, every method, the leaderboard files,
+# bad external predictions; and the HTML report rendered in headless Chromium
+if(TARGET run-benchmark)
+  ft_add_test(run_benchmark_e2e_test LIBS ft::core)
+  add_dependencies(run_benchmark_e2e_test run-benchmark generate-dataset)
+  ft_add_test(run_benchmark_browser_test LIBS ft::core LABELS browser)
+  add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
+endif()

@@ -142,10 +142,13 @@ TEST_F(ScoreCliTest, FailedRunLeavesAnExistingReportUntouched) {
   EXPECT_EQ(ft::ReadFile(dir_ / "out.json"), "{\"old\": true}\n");
 }
 
-TEST(ScoreCliUsageTest, NoSubcommandSaysTheRunnerIsNotBuiltYet) {
-  const Result r = RunTool("");
+// Without a subcommand run-benchmark is the runner (tests/tools/run_benchmark_e2e_test.cc); its
+// flags need --data, and with no arguments at all it runs the embedded default (not run here:
+// it takes about a minute).
+TEST(ScoreCliUsageTest, WithoutTheSubcommandItIsTheRunner) {
+  const Result r = RunTool("--samples 4");
   EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.output, HasSubstr("run-benchmark: error: the benchmark runner is not built yet"));
+  EXPECT_THAT(r.output, HasSubstr("run-benchmark: error: --samples needs --data"));
   const Result help = RunTool("score --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_THAT(help.output, HasSubstr("--fvmd-accel"));

@@ -1,0 +1,106 @@
+#include "benchmarks/default_benchmark.h"
+
+#include <algorithm>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "dataset/generate_config.h"
+#include "dataset/generator.h"
+#include "dataset/manifest.h"
+#include "metrics/parallel_for.h"
+#include "sim/engine_registry.h"
+
+namespace ft::benchmarks {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string DefaultEngine(const DefaultBenchmarkConfig& config) {
+  if (!config.engine.empty()) return config.engine;
+  const auto& engines = sim::Engines();
+  if (engines.Contains("bullet")) return "bullet";
+  if (engines.entries().empty()) throw InputError("run-benchmark: no physics engine compiled in");
+  return engines.entries().front().name;
+}
+
+std::vector<dataset::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& config,
+                                                  const fs::path& out) {
+  dataset::GenerateConfig eval;
+  eval.out = out;
+  eval.split = "eval-id";
+  eval.preset = "movi-a";
+  eval.scenes = config.eval_scenes;
+  eval.futures = config.futures;
+  eval.engine = DefaultEngine(config);
+  eval.seed = config.seed;
+  eval.frames = dataset::FramesKept::kFirst;
+  eval.threads = metrics::ResolveThreads(config.threads);
+  dataset::GenerateConfig train = eval;
+  train.split = "train";
+  train.scenes = config.train_scenes;
+  train.futures = 1;
+  return {eval, train};
+}
+
+// Whether `dir` holds both splits, complete, made with exactly these settings.
+bool Complete(const fs::path& dir, const std::vector<dataset::GenerateConfig>& configs) {
+  if (!fs::is_regular_file(dir / "dataset.json")) return false;
+  try {
+    const OrderedJson m = dataset::ReadManifest(dir / "dataset.json");
+    for (const auto& c : configs) {
+      const OrderedJson& s = m.at("splits").at(c.split);
+      if (s.at("config") != dataset::OutputDefiningJson(c)) return false;
+      if (static_cast<int>(s.at("scenes").size()) != c.scenes) return false;
+      for (const auto& scene : s.at("scenes")) {
+        if (!fs::is_directory(dir / c.split / scene.at("id").get<std::string>())) return false;
+      }
+    }
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool EnsureDefaultData(const DefaultBenchmarkConfig& config) {
+  if (Complete(config.cache, SplitConfigs(config, config.cache))) return false;
+
+  // generate into a staging folder beside the cache, then swap it in
+  fs::path staging = config.cache;
+  staging += ".staging";
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  for (const auto& c : SplitConfigs(config, staging)) dataset::GenerateDataset(c);
+  fs::create_directories(
+      config.cache.parent_path().empty() ? fs::path(".") : config.cache.parent_path(), ec);
+  CommitDirectory(staging, config.cache);
+  return true;
+}
+
+RunConfig DefaultRunConfig(const DefaultBenchmarkConfig& config) {
+  RunConfig run;
+  run.data = config.cache;
+  // the baselines, the learned methods, then the privileged references
+  run.methods = DefaultMethodNames();
+  const auto rank = [](const std::string& m) {
+    return m == "static" ? 0 : m == "nearest-neighbour" ? 1 : m.rfind("oracle-", 0) == 0 ? 3 : 2;
+  };
+  std::stable_sort(run.methods.begin(), run.methods.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  run.samples = config.futures;
+  run.splits = {"eval-id"};
+  run.out = config.out;
+  run.threads = config.threads;
+  run.train_split = "train";
+  run.skip_unavailable = true;
+  run.title = "futuretracks leaderboard (embedded default)";
+  return run;
+}
+
+BenchmarkResult RunDefaultBenchmark(const DefaultBenchmarkConfig& config) {
+  EnsureDefaultData(config);
+  return RunBenchmark(DefaultRunConfig(config));
+}
+
+}  // namespace ft::benchmarks

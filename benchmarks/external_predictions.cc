@@ -1,0 +1,118 @@
+#include "benchmarks/external_predictions.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/npy.h"
+
+namespace ft::benchmarks {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// "expected float32 [K, T, Gy, Gx, 2] = [4, 24, 16, 16, 2]".
+std::string Expected(const ForecastInput& input) {
+  return "expected float32 [K, T, Gy, Gx, 2] = " + input.OutputShapeString();
+}
+
+// Whether `path` lies inside `root` (both canonical).
+bool Inside(const fs::path& path, const fs::path& root) {
+  auto r = root.begin(), p = path.begin();
+  for (; r != root.end(); ++r, ++p) {
+    if (p == path.end() || *r != *p) return false;
+  }
+  return true;
+}
+
+// The first symlink on the way from `root` to `path` (lexically below root), or empty.
+fs::path FirstSymlink(const fs::path& root, const fs::path& relative) {
+  fs::path walk = root;
+  std::error_code ec;
+  for (const auto& part : relative) {
+    walk /= part;
+    if (fs::is_symlink(fs::symlink_status(walk, ec))) return walk;
+  }
+  return {};
+}
+
+}  // namespace
+
+fs::path ExternalPredictionPath(const fs::path& dir, const std::string& split,
+                                const std::string& scene_id) {
+  return dir / split / scene_id / "tracks.npy";
+}
+
+std::vector<float> ReadExternalPrediction(const fs::path& dir, const ForecastInput& input) {
+  const fs::path path = ExternalPredictionPath(dir, input.split, input.scene_id);
+  std::error_code ec;
+  const fs::path root = fs::canonical(dir, ec);
+  if (ec) {
+    throw InputError("predictions folder " + Quote(dir) + ": " + ec.message() + "; expected " +
+                     "<dir>/<split>/<scene>/tracks.npy files");
+  }
+  const std::string where = Quote(path) + " (scene " + input.split + "/" + input.scene_id + ")";
+
+  // the file, and where it really is
+  if (!fs::exists(fs::symlink_status(path, ec)) || ec) {
+    throw InputError(where + ": missing; " + Expected(input));
+  }
+  const fs::path real = fs::weakly_canonical(path, ec);
+  if (ec || !Inside(real, root)) {
+    const fs::path link = FirstSymlink(dir, path.lexically_relative(dir));
+    throw InputError(where + ": resolves to " + Quote(ec ? fs::path("?") : real) +
+                     ", outside the predictions folder " + Quote(root) +
+                     (link.empty() ? std::string() : " (through the symlink " + Quote(link) + ")") +
+                     "; " + Expected(input) + " inside it");
+  }
+  if (!fs::is_regular_file(real, ec)) {
+    throw InputError(where + ": not a regular file; " + Expected(input));
+  }
+
+  // dtype, shape, values
+  NpyArray a;
+  try {
+    a = ReadNpy(real);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what() + "; " + Expected(input));
+  }
+  const std::vector<std::int64_t> want = {input.samples, input.frames, input.grid_y, input.grid_x,
+                                          2};
+  if (a.dtype != DType::kFloat32 || a.shape != want) {
+    throw InputError(where + ": got " + DTypeName(a.dtype) + " " + ShapeToString(a.shape) + ", " +
+                     Expected(input));
+  }
+  const float* x = a.Data<float>();
+  for (std::int64_t i = 0; i < a.NumElements(); ++i) {
+    if (!std::isfinite(x[i])) {
+      std::int64_t rest = i;
+      std::vector<std::int64_t> index(want.size());
+      for (std::size_t d = want.size(); d-- > 0;) {
+        index[d] = rest % want[d];
+        rest /= want[d];
+      }
+      std::ostringstream value;
+      value << x[i];
+      throw InputError(where + ": non-finite value " + value.str() + " at " + ShapeToString(index) +
+                       "; " + Expected(input) + " with finite pixel coordinates");
+    }
+  }
+  return std::vector<float>(x, x + a.NumElements());
+}
+
+ExternalForecaster::ExternalForecaster(std::string name, const fs::path& dir)
+    : name_(std::move(name)), dir_(dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError("external:" + name_ + ": predictions folder " + Quote(dir) +
+                     " does not exist (expected <dir>/<split>/<scene>/tracks.npy files)");
+  }
+}
+
+std::vector<float> ExternalForecaster::DoPredict(const ForecastInput& input) {
+  return ReadExternalPrediction(dir_, input);
+}
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,36 @@
+#pragma once
+// `external:<name>=<dir>`: predictions made elsewhere, read from files (SPEC section 6):
+//   <dir>/<split>/<scene>/tracks.npy   float32 [K, T, Gy, Gx, 2], (x, y) pixels
+// with K the benchmark's --samples and T, Gy, Gx the split's. Validated strictly: a missing
+// file, another dtype or shape, a NaN or infinity, or a path that resolves outside <dir>
+// (through `..` or a symlink) is an ft::InputError naming the file and the expected shape.
+#include <filesystem>
+#include <string>
+
+#include "benchmarks/forecaster.h"
+
+namespace ft::benchmarks {
+
+// The file holding the predictions for one scene.
+std::filesystem::path ExternalPredictionPath(const std::filesystem::path& dir,
+                                             const std::string& split, const std::string& scene_id);
+
+// Reads and validates the predictions in folder `dir` for the scene `input` describes
+// (ExternalPredictionPath(dir, input.split, input.scene_id)). Returns K * T * Gy * Gx * 2
+// floats.
+std::vector<float> ReadExternalPrediction(const std::filesystem::path& dir,
+                                          const ForecastInput& input);
+
+class ExternalForecaster final : public Forecaster {
+ public:
+  // `dir` must be an existing directory (ft::InputError otherwise).
+  ExternalForecaster(std::string name, const std::filesystem::path& dir);
+
+ private:
+  std::vector<float> DoPredict(const ForecastInput& input) override;
+
+  std::string name_;
+  std::filesystem::path dir_;  // as given
+};
+
+}  // namespace ft::benchmarks

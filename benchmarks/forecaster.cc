@@ -1,0 +1,57 @@
+#include "benchmarks/forecaster.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace ft::benchmarks {
+
+std::int64_t ForecastInput::OutputFloats() const {
+  return std::int64_t{samples} * frames * grid_y * grid_x * 2;
+}
+
+std::string ForecastInput::OutputShapeString() const {
+  return "[" + std::to_string(samples) + ", " + std::to_string(frames) + ", " +
+         std::to_string(grid_y) + ", " + std::to_string(grid_x) + ", 2]";
+}
+
+std::vector<float> QueryGrid(int width, int height, int grid_y, int grid_x) {
+  FT_CHECK(grid_x > 0 && grid_y > 0);
+  std::vector<float> q(static_cast<std::size_t>(grid_y) * grid_x * 2);
+  const double sx = static_cast<double>(width) / grid_x, sy = static_cast<double>(height) / grid_y;
+  for (int gy = 0; gy < grid_y; ++gy) {
+    for (int gx = 0; gx < grid_x; ++gx) {
+      float* p = &q[(static_cast<std::size_t>(gy) * grid_x + gx) * 2];
+      p[0] = static_cast<float>((gx + 0.5) * sx);
+      p[1] = static_cast<float>((gy + 0.5) * sy);
+    }
+  }
+  return q;
+}
+
+std::vector<float> Forecaster::Predict(const ForecastInput& input) {
+  // the input contract
+  FT_CHECK_MSG(input.frame0 != nullptr && input.frame0->channels == 3,
+               "benchmarks::Forecaster::Predict(): frame 0 must be an RGB image");
+  FT_CHECK(input.frames >= 2 && input.grid_x > 0 && input.grid_y > 0 && input.samples > 0);
+  FT_CHECK(input.query.size() == static_cast<std::size_t>(input.grid_y) * input.grid_x * 2);
+  FT_CHECK_MSG((input.scene != nullptr) == privileged(),
+               "benchmarks::Forecaster::Predict(): the true scene goes to privileged "
+               "forecasters and only to them");
+
+  std::vector<float> out = DoPredict(input);
+
+  // the output contract
+  FT_CHECK_MSG(static_cast<std::int64_t>(out.size()) == input.OutputFloats(),
+               "benchmarks::Forecaster::Predict(): scene "
+                   << input.split << "/" << input.scene_id << ": got " << out.size()
+                   << " floats, expected " << input.OutputShapeString());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    FT_CHECK_MSG(std::isfinite(out[i]), "benchmarks::Forecaster::Predict(): scene "
+                                            << input.split << "/" << input.scene_id
+                                            << ": non-finite value at flat index " << i);
+  }
+  return out;
+}
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,72 @@
+#pragma once
+// The forecaster interface of the benchmark (SPEC section 6): from what a camera saw at frame 0
+// (and optionally frame 1) a forecaster draws K futures of a dense grid of point tracks.
+//
+// Contract (checked by Forecaster::Predict, the public non-virtual entry point):
+// - input: frame 0 RGB (W x H), optionally frame 1, the camera, the query grid (Gy x Gx
+//   points, pixel positions), T frames to forecast, K samples and a seed;
+// - output: float32 [K, T, Gy, Gx, 2], (x, y) pixel coordinates in the image convention of
+//   SPEC section 3 (x right, y down, pixel centres at +0.5), finite everywhere; frame 0 is the
+//   query grid as the method reproduces it (metrics skip it where METRICS.md says so);
+// - the same input and seed give the same output.
+// A *privileged* forecaster (an oracle) additionally reads the true scene description
+// (scene.json); leaderboards mark its rows. A forecaster object is used from one thread at a
+// time; the runner makes one per worker thread.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/png.h"
+#include "scenes/scene_spec.h"
+
+namespace ft::benchmarks {
+
+// One scene to forecast. Pointers are non-owning and outlive the Predict() call.
+struct ForecastInput {
+  std::string split;                         // "eval-id"
+  std::string scene_id;                      // "00003"
+  const Image8* frame0 = nullptr;            // RGB, width x height of the camera
+  const Image8* frame1 = nullptr;            // RGB frame 1 of the first true future, or null
+  scenes::CameraSpec camera;                 // intrinsics, pose, resolution
+  int frames = 0;                            // T (frame 0 included)
+  int grid_y = 0;                            // Gy
+  int grid_x = 0;                            // Gx
+  std::vector<float> query;                  // [Gy, Gx, 2] query positions, px
+  int samples = 0;                           // K
+  std::uint64_t seed = 0;                    // per (benchmark seed, split, scene)
+  const scenes::SceneSpec* scene = nullptr;  // the true scene: privileged forecasters only
+
+  // Floats in the expected output, K * T * Gy * Gx * 2.
+  std::int64_t OutputFloats() const;
+  // "[K, T, Gy, Gx, 2]" with the numbers filled in.
+  std::string OutputShapeString() const;
+};
+
+// The patch-centre query grid of SPEC section 3: point (gx, gy) at ((gx + 0.5) W / Gx,
+// (gy + 0.5) H / Gy), as [Gy, Gx, 2] floats.
+std::vector<float> QueryGrid(int width, int height, int grid_y, int grid_x);
+
+class Forecaster {
+ public:
+  virtual ~Forecaster() = default;
+  Forecaster(const Forecaster&) = delete;
+  Forecaster& operator=(const Forecaster&) = delete;
+
+  // Draws input.samples futures: float32 [K, T, Gy, Gx, 2] pixels. Checks the input (a
+  // privileged forecaster must get input.scene, others never do) and the output's size and
+  // finiteness; throws ft::InputError for bad inputs (e.g. a prediction file that does not
+  // fit) and ft::InternalError when the method breaks the contract.
+  std::vector<float> Predict(const ForecastInput& input);
+
+  // Whether this method reads the true scene (an oracle, not a real forecaster).
+  bool privileged() const { return DoPrivileged(); }
+
+ protected:
+  Forecaster() = default;
+
+ private:
+  virtual std::vector<float> DoPredict(const ForecastInput& input) = 0;
+  virtual bool DoPrivileged() const { return false; }
+};
+
+}  // namespace ft::benchmarks

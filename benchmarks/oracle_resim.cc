@@ -1,0 +1,61 @@
+#include "benchmarks/oracle_resim.h"
+
+#include "core/error.h"
+#include "render/rollout_renderer.h"
+#include "sim/engine_registry.h"
+#include "sim/future_rollout.h"
+
+namespace ft::benchmarks {
+
+namespace {
+
+// The calling thread's renderer for a grid, shared by every oracle on the thread: an OSMesa
+// context must be current while it renders, and a RolloutRenderer makes its own current only
+// when it is created, so a thread keeps exactly one. Destroyed with the thread.
+render::RolloutRenderer& ThreadRenderer(int grid_x, int grid_y) {
+  thread_local std::unique_ptr<render::RolloutRenderer> renderer;
+  if (renderer == nullptr || renderer->options().tracks.grid_x != grid_x ||
+      renderer->options().tracks.grid_y != grid_y) {
+    renderer.reset();  // the old context goes before the new one is made current
+    render::RolloutRendererOptions options;
+    options.tracks.grid_x = grid_x;
+    options.tracks.grid_y = grid_y;
+    renderer = std::make_unique<render::RolloutRenderer>(options);
+  }
+  return *renderer;
+}
+
+}  // namespace
+
+OracleResimForecaster::OracleResimForecaster(const std::string& engine)
+    : engine_(sim::MakeEngine(engine)) {}
+
+OracleResimForecaster::~OracleResimForecaster() = default;
+
+std::vector<float> OracleResimForecaster::DoPredict(const ForecastInput& input) {
+  const scenes::SceneSpec& scene = *input.scene;
+  if (scene.timing.frames != input.frames) {
+    throw InputError("oracle-resim: scene " + input.split + "/" + input.scene_id +
+                     ": scene.json has " + std::to_string(scene.timing.frames) +
+                     " frames, the tracks " + std::to_string(input.frames));
+  }
+  render::RolloutRenderer& renderer = ThreadRenderer(input.grid_x, input.grid_y);
+  renderer.BeginScene(scene);
+
+  // K fresh futures from a seed stream disjoint from the ground truth's
+  const std::uint64_t offset = kOracleStreamBase * (1 + input.seed % 1024);
+  std::vector<float> out;
+  out.reserve(static_cast<std::size_t>(input.OutputFloats()));
+  render::RenderedRollout rendered;
+  for (int k = 0; k < input.samples; ++k) {
+    const sim::FutureRollout r =
+        sim::RollOutFuture(*engine_, scene, k, sim::RolloutLimits{}, 100, offset);
+    renderer.RenderRollout(r.trajectory, render::RgbFrames::kNone, &rendered);
+    FT_CHECK(rendered.tracks.xy.size() ==
+             static_cast<std::size_t>(input.frames) * input.grid_y * input.grid_x * 2);
+    out.insert(out.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
+  }
+  return out;
+}
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,15 @@
+#include "benchmarks/static_forecaster.h"
+
+namespace ft::benchmarks {
+
+std::vector<float> StaticForecaster::DoPredict(const ForecastInput& input) {
+  // K * T copies of the query grid
+  std::vector<float> out;
+  out.reserve(static_cast<std::size_t>(input.OutputFloats()));
+  for (int k = 0; k < input.samples * input.frames; ++k) {
+    out.insert(out.end(), input.query.begin(), input.query.end());
+  }
+  return out;
+}
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,13 @@
+#pragma once
+// `static`: every point stays at its query position in every frame and sample. The baseline
+// for "nothing moves"; its kappa is 0 and its MSE is the true motion's energy.
+#include "benchmarks/forecaster.h"
+
+namespace ft::benchmarks {
+
+class StaticForecaster final : public Forecaster {
+ private:
+  std::vector<float> DoPredict(const ForecastInput& input) override;
+};
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,175 @@
+// The forecaster registry and the methods that need no rendering: names, specs, errors,
+// the static and nearest-neighbour forecasters, and the leaderboard formatting helpers.
+#include "benchmarks/forecaster_registry.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "benchmarks/leaderboard.h"
+#include "benchmarks/nearest_neighbour.h"
+#include "benchmarks/static_forecaster.h"
+#include "core/error.h"
+
+namespace ft::benchmarks {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+ForecastInput SmallInput(const Image8& frame0) {
+  ForecastInput in;
+  in.split = "eval-id";
+  in.scene_id = "00000";
+  in.frame0 = &frame0;
+  in.camera.width = in.camera.height = 32;
+  in.frames = 3;
+  in.grid_y = in.grid_x = 4;
+  in.query = QueryGrid(32, 32, 4, 4);
+  in.samples = 2;
+  return in;
+}
+
+Image8 Flat(std::uint8_t value) {
+  Image8 im;
+  im.width = im.height = 32;
+  im.channels = 3;
+  im.pixels.assign(32 * 32 * 3, value);
+  return im;
+}
+
+TEST(ForecasterRegistry, IsSortedAndHoldsTheBuiltInMethods) {
+  std::vector<std::string> names;
+  for (const auto& e : Methods().entries()) names.push_back(e.name);
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_TRUE(Methods().Contains("static"));
+  EXPECT_TRUE(Methods().Contains("nearest-neighbour"));
+  EXPECT_TRUE(Methods().Contains("external:<name>=<dir>"));
+}
+
+TEST(ForecasterRegistry, UnknownNameListsTheValidOnes) {
+  EXPECT_THAT([] { ResolveMethod("telepathy", {}); },
+              ThrowsMessage<InputError>(HasSubstr("unknown forecaster 'telepathy' (valid: "
+                                                  "external:<name>=<dir>, nearest-neighbour")));
+}
+
+TEST(ForecasterRegistry, ExternalSpecMustHaveANameAndAFolder) {
+  EXPECT_THAT([] { ResolveMethod("external:nodir", {}); },
+              ThrowsMessage<InputError>(HasSubstr("expected external:<name>=<dir>")));
+  EXPECT_THAT([] { ResolveMethod("external:bad name=/tmp", {}); },
+              ThrowsMessage<InputError>(HasSubstr("expected external:<name>=<dir>")));
+  EXPECT_THAT([] { ResolveMethod("external:mine=/nonexistent/preds", {}); },
+              ThrowsMessage<InputError>(HasSubstr("'/nonexistent/preds' does not exist")));
+}
+
+TEST(ForecasterRegistry, ResolvesExternalAndStatic) {
+  const ResolvedMethod ext = ResolveMethod("external:mine=/tmp", {});
+  EXPECT_EQ(ext.name, "external:mine");
+  EXPECT_EQ(ext.slug, "external_mine");
+  EXPECT_TRUE(ext.reads_files);
+  EXPECT_FALSE(ext.privileged);
+  const ResolvedMethod st = ResolveMethod("static", {});
+  EXPECT_EQ(st.name, "static");
+  EXPECT_FALSE(st.make()->privileged());
+}
+
+TEST(ForecasterRegistry, DefaultMethodsNeedNoArgument) {
+  for (const std::string& name : DefaultMethodNames()) {
+    EXPECT_FALSE(Methods().Find(name).factory.takes_argument) << name;
+  }
+}
+
+TEST(MethodSlug, KeepsFileNameSafeCharacters) {
+  EXPECT_EQ(MethodSlug("oracle-resim:bullet"), "oracle-resim_bullet");
+  EXPECT_EQ(MethodSlug("a/b c.d_e"), "a_b_c.d_e");
+}
+
+TEST(QueryGrid, IsThePatchCentreGrid) {
+  const std::vector<float> q = QueryGrid(256, 256, 32, 32);
+  ASSERT_EQ(q.size(), 32u * 32 * 2);
+  EXPECT_EQ(q[0], 4.0f);
+  EXPECT_EQ(q[1], 4.0f);
+  EXPECT_EQ(q[2], 12.0f);
+  EXPECT_EQ(q[q.size() - 2], 252.0f);
+}
+
+TEST(StaticForecaster, RepeatsTheQueryGrid) {
+  const Image8 im = Flat(100);
+  const ForecastInput in = SmallInput(im);
+  StaticForecaster f;
+  const std::vector<float> out = f.Predict(in);
+  ASSERT_EQ(static_cast<std::int64_t>(out.size()), in.OutputFloats());
+  for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], in.query[i % in.query.size()]);
+}
+
+TEST(Forecaster, PrivilegedInputGoesOnlyToPrivilegedMethods) {
+  const Image8 im = Flat(100);
+  ForecastInput in = SmallInput(im);
+  scenes::SceneSpec scene;
+  in.scene = &scene;
+  StaticForecaster f;
+  EXPECT_THROW(f.Predict(in), InternalError);
+}
+
+TEST(NearestNeighbour, RetrievesBySimilarityAndTransfersDisplacements) {
+  // two training scenes: a dark one moving right by t px, a bright one moving down by 2t px
+  auto index = std::make_shared<TrainIndex>();
+  index->split = "train";
+  index->frames = 3;
+  index->grid_y = index->grid_x = 4;
+  index->ids = {"00000", "00001"};
+  index->thumbs = {Thumbnail(Flat(10)), Thumbnail(Flat(240))};
+  for (int s = 0; s < 2; ++s) {
+    std::vector<float> d(3 * 16 * 2, 0.0f);
+    for (int t = 0; t < 3; ++t) {
+      for (int i = 0; i < 16; ++i) d[(t * 16 + i) * 2 + s] = static_cast<float>((s + 1) * t);
+    }
+    index->displacements.push_back(d);
+  }
+  EXPECT_THAT(index->Nearest(Thumbnail(Flat(230)), 3), ElementsAre(1, 0, 1));
+
+  const Image8 bright = Flat(230);
+  const ForecastInput in = SmallInput(bright);
+  NearestNeighbourForecaster f(index);
+  const std::vector<float> out = f.Predict(in);
+  // sample 0 is the bright scene's motion: y + 2t, x unchanged
+  const std::size_t frame = in.query.size();
+  EXPECT_EQ(out[2 * frame + 0], in.query[0]);
+  EXPECT_EQ(out[2 * frame + 1], in.query[1] + 4.0f);
+  // sample 1 the dark one's: x + t
+  EXPECT_EQ(out[3 * frame + 2 * frame + 0], in.query[0] + 2.0f);
+}
+
+TEST(NearestNeighbour, RejectsAnotherGrid) {
+  auto index = std::make_shared<TrainIndex>();
+  index->split = "train";
+  index->frames = 3;
+  index->grid_y = index->grid_x = 8;
+  index->ids = {"00000"};
+  index->thumbs = {Thumbnail(Flat(10))};
+  index->displacements = {std::vector<float>(3 * 64 * 2, 0.0f)};
+  const Image8 im = Flat(10);
+  NearestNeighbourForecaster f(index);
+  EXPECT_THAT([&] { f.Predict(SmallInput(im)); },
+              ThrowsMessage<InputError>(HasSubstr("8 x 8 grid")));
+}
+
+TEST(Leaderboard, FormatsMetricsAndBase64) {
+  EXPECT_EQ(FormatMetric(12345.6), "12346");
+  EXPECT_EQ(FormatMetric(123.25), "123.2");  // 123.25 is exact in binary: round half to even
+  EXPECT_EQ(FormatMetric(1.5), "1.50");
+  EXPECT_EQ(FormatMetric(0.0), "0.00");
+  EXPECT_EQ(FormatMetric(std::nan("")), "n/a");
+  EXPECT_EQ(Base64(""), "");
+  EXPECT_EQ(Base64("f"), "Zg==");
+  EXPECT_EQ(Base64("fo"), "Zm8=");
+  EXPECT_EQ(Base64("foo"), "Zm9v");
+  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
+  EXPECT_STREQ(kLeaderboardCsvHeader,
+               "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt");
+}
+
+}  // namespace
+}  // namespace ft::benchmarks

@@ -1,0 +1,93 @@
+// The HTML leaderboard in a real browser: headless Chromium (Debian package `chromium`) loads
+// leaderboard.html from disk with the network off, and the rendered DOM must hold the table,
+// the metric charts and every trajectory picture; a screenshot is taken too. Skipped when
+// Chromium is not installed. Set FT_CHROMIUM to use another binary, and
+// FT_LEADERBOARD_SCREENSHOT=<png> to keep the screenshot (docs/images/leaderboard.png).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "core/atomic_file.h"
+#include "tests/benchmarks/benchmark_test_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::ft::benchmarks::testing::FreshTempDir;
+using ::ft::benchmarks::testing::MakeTinyDataset;
+using ::ft::benchmarks::testing::RunCommand;
+using ::ft::benchmarks::testing::RunTool;
+using ::ft::benchmarks::testing::ToolResult;
+using ::testing::HasSubstr;
+
+std::string Chromium() {
+  const char* env = std::getenv("FT_CHROMIUM");
+  return env != nullptr && *env != '\0' ? env : "/usr/bin/chromium";
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = 0; (at = text.find(what, at)) != std::string::npos; at += what.size()) ++n;
+  return n;
+}
+
+// Chromium with everything that could reach a network or a profile turned off.
+std::string ChromiumCommand(const fs::path& profile) {
+  return "'" + Chromium() +
+         "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+         "--disable-background-networking --disable-component-update --disable-sync "
+         "--hide-scrollbars --user-data-dir='" +
+         profile.string() + "'";
+}
+
+TEST(RunBenchmarkBrowser, RenderedReportHasTheTableChartsAndPictures) {
+  if (::access(Chromium().c_str(), X_OK) != 0) {
+    GTEST_SKIP() << Chromium() << " not found (apt-get install chromium, or set FT_CHROMIUM)";
+  }
+  const fs::path dir = FreshTempDir("ft_bench_browser");
+  const std::string error = MakeTinyDataset(dir / "data", 2, 4, 4);
+  ASSERT_EQ(error, "") << error;
+  const ToolResult run =
+      RunTool("run-benchmark",
+              "--data '" + (dir / "data").string() +
+                  "' --methods static,nearest-neighbour,oracle-resim:bullet,oracle-resim:ode"
+                  " --samples 4 --threads 2 --out '" +
+                  (dir / "report").string() + "'");
+  ASSERT_EQ(run.code, 0) << run.output;
+  const std::string url = "file://" + fs::absolute(dir / "report/leaderboard.html").string();
+
+  // the DOM after loading and rendering
+  const fs::path dom_file = dir / "dom.html";
+  const ToolResult dump =
+      RunCommand("( timeout 120 " + ChromiumCommand(dir / "profile-dom") + " --dump-dom '" + url +
+                 "' > '" + dom_file.string() + "' 2> '" + (dir / "dom.err").string() + "' )");
+  ASSERT_EQ(dump.code, 0) << ft::ReadFile(dir / "dom.err");
+  const std::string dom = ft::ReadFile(dom_file);
+  EXPECT_THAT(dom, HasSubstr("<table class=\"leaderboard\" data-split=\"eval-id\">"));
+  EXPECT_EQ(Count(dom, "<tr class="), 4u);  // one row per method
+  EXPECT_THAT(dom,
+              HasSubstr("<tr class=\"privileged floor\"><td class=\"name\">oracle-resim:bullet"));
+  EXPECT_EQ(Count(dom, "<svg class=\"chart\""), 8u);           // one chart per metric
+  EXPECT_EQ(Count(dom, "<svg class=\"traj\""), 2u * (4 + 1));  // scenes x (truth + methods)
+  EXPECT_EQ(Count(dom, "<figcaption>"), 2u * (4 + 1));
+  EXPECT_GE(Count(dom, "<path d=\"M"), 2u * (4 + 1));
+  EXPECT_THAT(dom, HasSubstr("data:image/png;base64,iVBORw0KGgo"));  // frame 0, inline
+
+  // and the pixels: a screenshot of the page
+  const char* keep = std::getenv("FT_LEADERBOARD_SCREENSHOT");
+  const fs::path shot = keep != nullptr && *keep != '\0' ? fs::path(keep) : dir / "shot.png";
+  const ToolResult screenshot =
+      RunCommand("( timeout 120 " + ChromiumCommand(dir / "profile-shot") +
+                 " --window-size=1280,1700 '--screenshot=" + fs::absolute(shot).string() + "' '" +
+                 url + "' > '" + (dir / "shot.err").string() + "' 2>&1 )");
+  ASSERT_EQ(screenshot.code, 0) << ft::ReadFile(dir / "shot.err");
+  ASSERT_TRUE(fs::is_regular_file(shot));
+  const std::string png = ft::ReadFile(shot);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_GT(png.size(), 50000u) << "a blank page compresses to a few kB";
+  fs::remove_all(dir);
+}
+
+}  // namespace
