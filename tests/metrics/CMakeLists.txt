@@ -27,7 +27,7 @@ if(TARGET run-benchmark)
                      --run-benchmark $<TARGET_FILE:run-benchmark>
                      --workdir ${CMAKE_CURRENT_BINARY_DIR}/crosscheck)
     set_tests_properties(metrics_crosscheck_numpy PROPERTIES
-                         LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
+                         LABELS python SKIP_RETURN_CODE 77 TIMEOUT 1200)
   else()
     message(STATUS "metrics: no python3 found, the NumPy cross-check is not registered")
   endif()

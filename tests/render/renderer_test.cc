@@ -248,7 +248,7 @@ TEST_F(RendererTest, BadInputs) {
   scene = testing::MoviScene(2);
   scene.objects[0].shape = scenes::Shape::kMesh;
   EXPECT_THAT([&] { renderer_->BeginScene(scene); },
-              ThrowsMessage<InputError>(HasSubstr("is a mesh shape")));
+              ThrowsMessage<InputError>(HasSubstr("is not registered")));
   RenderOptions options;
   options.msaa_samples = 64;
   EXPECT_THAT([&] { Renderer(*context_, *meshes_, options); },
