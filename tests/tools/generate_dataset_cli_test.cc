@@ -11,26 +11,16 @@
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
+#include "tests/support/subprocess.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int code;
-  std::string output;  // stdout + stderr
-};
+using Result = ft::testing::ToolResult;
 
-Result RunTool(const std::string& args) {
-  const std::string cmd = std::string(FT_BIN_DIR) + "/generate-dataset " + args + " 2>&1";
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result RunTool(const std::string& args) { return ft::testing::RunBuiltTool("generate-dataset", args); }
 
 class CliTest : public ::testing::Test {
  protected:

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "tests/support/subprocess.h"
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "tests/metrics/test_tracks.h"
@@ -26,20 +27,9 @@ namespace fs = std::filesystem;
 using ::testing::EndsWith;
 using ::testing::HasSubstr;
 
-struct Result {
-  int code;
-  std::string output;  // stdout + stderr
-};
+using Result = ft::testing::ToolResult;
 
-Result RunTool(const std::string& args) {
-  const std::string cmd = std::string(FT_BIN_DIR) + "/run-benchmark " + args + " 2>&1";
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result RunTool(const std::string& args) { return ft::testing::RunBuiltTool("run-benchmark", args); }
 
 // Tracks [S, K, T, Gy, Gx, 2] as one flat float vector (S * K random-walk samples).
 std::vector<float> TrackData(std::int64_t s, std::int64_t k, std::int64_t t, std::int64_t gy,
