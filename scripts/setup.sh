@@ -11,6 +11,7 @@ PACKAGES=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libbullet-dev libode-dev
   libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev
+  libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy chromium
 )

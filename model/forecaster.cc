@@ -1,0 +1,129 @@
+#include "model/forecaster.h"
+
+#include <torch/torch.h>
+
+#include <sstream>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "model/network.h"
+
+#ifndef FT_SOURCE_DIR
+#define FT_SOURCE_DIR "."
+#endif
+
+namespace ft::model {
+
+namespace fs = std::filesystem;
+
+fs::path ShippedCheckpoint(Variant variant) {
+  return fs::path(FT_SOURCE_DIR) / "model" / "checkpoints" / VariantName(variant);
+}
+
+void SetNumThreads(int threads) {
+  if (threads > 0) torch::set_num_threads(threads);
+}
+
+struct Forecaster::Impl {
+  fs::path dir;
+  torch::Device device{torch::kCPU};
+  ForecasterNet net{nullptr};
+  OrderedJson training;
+};
+
+Forecaster::Forecaster(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Forecaster::Forecaster(Forecaster&&) noexcept = default;
+Forecaster& Forecaster::operator=(Forecaster&&) noexcept = default;
+Forecaster::~Forecaster() = default;
+
+Forecaster Forecaster::Load(const fs::path& checkpoint_dir, const std::string& device) {
+  auto impl = std::make_unique<Impl>();
+  impl->dir = checkpoint_dir;
+  try {
+    impl->device = torch::Device(device);
+  } catch (const c10::Error& e) {
+    throw InputError("model::Forecaster::Load(): bad device '" + device + "'");
+  }
+  if (impl->device.is_cuda() && !torch::cuda::is_available())
+    throw InputError("model::Forecaster::Load(): device '" + device +
+                     "' requested but CUDA is not available in this LibTorch build");
+  impl->net = LoadCheckpoint(checkpoint_dir, &impl->training);
+  impl->net->to(impl->device);
+  if (impl->net->vae) impl->net->vae->image()->MoveScript(impl->device);
+  return Forecaster(std::move(impl));
+}
+
+const ModelConfig& Forecaster::config() const { return impl_->net->config(); }
+
+std::int64_t Forecaster::NumParameters() const { return CountParameters(*impl_->net); }
+
+std::string Forecaster::TrainingRecord() const { return impl_->training.dump(2); }
+
+void Forecaster::Save(const fs::path& checkpoint_dir) const {
+  impl_->net->to(torch::kCPU);
+  SaveCheckpoint(checkpoint_dir, impl_->net, impl_->training);
+  impl_->net->to(impl_->device);
+}
+
+void Forecaster::CheckCompatible(int frames, int grid_y, int grid_x, int resolution) const {
+  const ModelConfig& c = config();
+  if (frames == c.frames && grid_y == c.grid && grid_x == c.grid && resolution == c.resolution)
+    return;
+  std::ostringstream os;
+  os << "model::Forecaster: checkpoint " << impl_->dir.string() << " was trained for T="
+     << c.frames << ", grid " << c.grid << "x" << c.grid << ", " << c.resolution
+     << " px frames; the data has T=" << frames << ", grid " << grid_y << "x" << grid_x << ", "
+     << resolution << " px";
+  throw InputError(os.str());
+}
+
+std::vector<float> Forecaster::Sample(const Image8& frame0, int k, std::uint64_t seed) const {
+  return Sample(std::vector<Image8>{frame0}, k, seed);
+}
+
+std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
+                                      std::uint64_t seed) const {
+  const ModelConfig& c = config();
+  const char* fn = "model::Forecaster::Sample(): ";
+  if (k < 1) throw InputError(std::string(fn) + "k must be >= 1");
+  if (static_cast<int>(frames.size()) < c.cond_frames)
+    throw InputError(std::string(fn) + "the checkpoint conditions on " +
+                     std::to_string(c.cond_frames) + " frames, got " +
+                     std::to_string(frames.size()));
+  std::vector<const std::uint8_t*> rgb;
+  for (int i = 0; i < c.cond_frames; ++i) {
+    const Image8& im = frames[i];
+    if (im.channels != 3 || im.width != c.resolution || im.height != c.resolution ||
+        im.pixels.size() != static_cast<std::size_t>(im.width) * im.height * 3)
+      throw InputError(std::string(fn) + "frame " + std::to_string(i) + " is " +
+                       std::to_string(im.width) + "x" + std::to_string(im.height) + "x" +
+                       std::to_string(im.channels) + ", the checkpoint expects RGB " +
+                       std::to_string(c.resolution) + "x" + std::to_string(c.resolution));
+    rgb.push_back(im.pixels.data());
+  }
+
+  torch::NoGradGuard no_grad;
+  ForecasterNet& net = impl_->net;
+  const torch::Tensor images = FramesToTensor(rgb, c.resolution, c.image_size).to(impl_->device);
+  const int64_t t = c.frames, s = c.LatentGrid() * c.LatentGrid(), ch = c.TokenChannels();
+  const int64_t per = t * c.grid * c.grid * 2;
+  std::vector<float> out(static_cast<std::size_t>(k) * per);
+
+  // the noise of sample i comes from its own counter-based stream (independent of K)
+  for (int start = 0; start < k; start += c.sample_chunk) {
+    const int n = std::min(c.sample_chunk, k - start);
+    torch::Tensor noise = torch::empty({n, t, s, ch}, torch::kFloat32);
+    float* p = noise.data_ptr<float>();
+    for (int i = 0; i < n; ++i) {
+      Rng rng(DeriveSeed(seed, static_cast<std::uint64_t>(start + i)));
+      for (int64_t j = 0; j < t * s * ch; ++j) *p++ = static_cast<float>(rng.Normal());
+    }
+    torch::Tensor u = net->Sample(images, noise.to(impl_->device));
+    // normalised -> pixels
+    torch::Tensor px = ((u + 1.0) * (0.5 * c.resolution)).to(torch::kCPU).contiguous();
+    std::copy(px.data_ptr<float>(), px.data_ptr<float>() + n * per, out.begin() + start * per);
+  }
+  return out;
+}
+
+}  // namespace ft::model

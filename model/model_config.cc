@@ -1,0 +1,177 @@
+#include "model/model_config.h"
+
+#include <sstream>
+
+#include "core/error.h"
+#include "core/json_reader.h"
+
+namespace ft::model {
+namespace {
+
+[[noreturn]] void Bad(const std::string& where, const char* field, const std::string& what) {
+  throw InputError(where + ": " + field + ": " + what);
+}
+
+void ValidateTransformer(const TransformerConfig& t, const std::string& where, const char* name) {
+  if (t.width < 8 || t.width > 4096) Bad(where, name, "width must be in [8, 4096]");
+  if (t.heads < 1 || t.width % t.heads != 0) Bad(where, name, "heads must divide width");
+  if (t.blocks < 1 || t.blocks > 64) Bad(where, name, "blocks must be in [1, 64]");
+  if (t.mlp_ratio < 1 || t.mlp_ratio > 16) Bad(where, name, "mlp_ratio must be in [1, 16]");
+}
+
+OrderedJson TransformerJson(const TransformerConfig& t) {
+  OrderedJson j;
+  j["width"] = t.width;
+  j["heads"] = t.heads;
+  j["blocks"] = t.blocks;
+  j["mlp_ratio"] = t.mlp_ratio;
+  return j;
+}
+
+void ReadTransformer(JsonObjectReader& parent, const char* key, TransformerConfig* t) {
+  if (!parent.Has(key)) return;
+  JsonObjectReader r = parent.Child(key);
+  r.Read("width", &t->width);
+  r.Read("heads", &t->heads);
+  r.Read("blocks", &t->blocks);
+  r.Read("mlp_ratio", &t->mlp_ratio);
+  r.Finish();
+}
+
+std::vector<double> ReadDoubles(JsonObjectReader& r, const char* key) {
+  std::vector<double> out;
+  if (!r.Has(key)) return out;
+  const Json& a = r.Array(key);
+  for (const Json& v : a) {
+    if (!v.is_number()) Bad(r.where(), key, "expected an array of numbers");
+    out.push_back(v.get<double>());
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* VariantName(Variant v) {
+  switch (v) {
+    case Variant::kForecaster: return "forecaster";
+    case Variant::kRawFlow: return "raw-flow";
+    case Variant::kRegression: return "regression";
+  }
+  return "?";
+}
+
+Variant VariantFromName(const std::string& name) {
+  if (name == "forecaster") return Variant::kForecaster;
+  if (name == "raw-flow") return Variant::kRawFlow;
+  if (name == "regression") return Variant::kRegression;
+  throw InputError("unknown forecaster variant '" + name +
+                   "' (valid: forecaster, raw-flow, regression)");
+}
+
+int ModelConfig::TokenChannels() const {
+  return variant == Variant::kForecaster ? latent_channels : patch * patch * 2;
+}
+
+void Validate(const ModelConfig& c, const std::string& where) {
+  if (c.frames < 2 || c.frames > 512) Bad(where, "frames", "must be in [2, 512]");
+  if (c.grid < 1 || c.grid > 512) Bad(where, "grid", "must be in [1, 512]");
+  if (c.resolution < 8 || c.resolution > 4096) Bad(where, "resolution", "must be in [8, 4096]");
+  if (!(c.grid_stride > 0)) Bad(where, "grid_stride", "must be positive");
+  if (c.image_size < 8 || c.resolution % c.image_size != 0)
+    Bad(where, "image_size", "must divide the resolution (" + std::to_string(c.resolution) + ")");
+  if (c.torchscript_encoder.empty()) {
+    int side = c.image_size / 4;
+    while (side > c.image_tokens && side % 2 == 0) side /= 2;
+    if (c.image_size % 4 != 0 || side != c.image_tokens)
+      Bad(where, "image_tokens", "must be image_size / 4 / 2^k for the CNN");
+  } else if (c.torchscript_channels < 1 || c.torchscript_tokens < 1) {
+    Bad(where, "torchscript_channels", "a TorchScript encoder needs its channels and tokens");
+  }
+  if (c.cnn_width < 4 || c.cnn_width > 1024) Bad(where, "cnn_width", "must be in [4, 1024]");
+  if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
+  if (c.patch < 1 || c.grid % c.patch != 0) Bad(where, "patch", "must divide the grid");
+  if (c.latent_channels < 1 || c.latent_channels > 256)
+    Bad(where, "latent_channels", "must be in [1, 256]");
+  if (c.fourier_features < 2 || c.fourier_features % 2 != 0)
+    Bad(where, "fourier_features", "must be even and >= 2");
+  ValidateTransformer(c.vae_encoder, where, "vae_encoder");
+  ValidateTransformer(c.vae_decoder, where, "vae_decoder");
+  ValidateTransformer(c.denoiser, where, "denoiser");
+  if (c.sampling_steps < 1 || c.sampling_steps > 1000)
+    Bad(where, "sampling_steps", "must be in [1, 1000]");
+  if (c.sample_chunk < 1) Bad(where, "sample_chunk", "must be >= 1");
+  if (!(c.displacement_scale > 0)) Bad(where, "displacement_scale", "must be positive");
+  const std::size_t d = static_cast<std::size_t>(c.latent_channels);
+  if (!c.latent_mean.empty() && c.latent_mean.size() != d)
+    Bad(where, "latent_mean", "needs latent_channels values");
+  if (c.latent_std.size() != c.latent_mean.size())
+    Bad(where, "latent_std", "needs as many values as latent_mean");
+  for (double s : c.latent_std)
+    if (!(s > 0)) Bad(where, "latent_std", "values must be positive");
+}
+
+OrderedJson ToJson(const ModelConfig& c) {
+  OrderedJson j;
+  j["variant"] = VariantName(c.variant);
+  j["frames"] = c.frames;
+  j["grid"] = c.grid;
+  j["resolution"] = c.resolution;
+  j["grid_offset"] = c.grid_offset;
+  j["grid_stride"] = c.grid_stride;
+  j["image_size"] = c.image_size;
+  j["image_tokens"] = c.image_tokens;
+  j["cnn_width"] = c.cnn_width;
+  j["torchscript_encoder"] = c.torchscript_encoder;
+  j["torchscript_channels"] = c.torchscript_channels;
+  j["torchscript_tokens"] = c.torchscript_tokens;
+  j["cond_frames"] = c.cond_frames;
+  j["patch"] = c.patch;
+  j["latent_channels"] = c.latent_channels;
+  j["fourier_features"] = c.fourier_features;
+  j["vae_encoder"] = TransformerJson(c.vae_encoder);
+  j["vae_decoder"] = TransformerJson(c.vae_decoder);
+  j["denoiser"] = TransformerJson(c.denoiser);
+  j["sampling_steps"] = c.sampling_steps;
+  j["sample_chunk"] = c.sample_chunk;
+  j["displacement_scale"] = c.displacement_scale;
+  j["latent_mean"] = c.latent_mean;
+  j["latent_std"] = c.latent_std;
+  return j;
+}
+
+ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
+  if (!json.is_object()) throw InputError(where + ": expected a JSON object");
+  ModelConfig c;
+  JsonObjectReader r(json, where);
+  std::string variant = VariantName(c.variant);
+  r.Read("variant", &variant);
+  c.variant = VariantFromName(variant);
+  r.Read("frames", &c.frames);
+  r.Read("grid", &c.grid);
+  r.Read("resolution", &c.resolution);
+  r.Read("grid_offset", &c.grid_offset);
+  r.Read("grid_stride", &c.grid_stride);
+  r.Read("image_size", &c.image_size);
+  r.Read("image_tokens", &c.image_tokens);
+  r.Read("cnn_width", &c.cnn_width);
+  r.Read("torchscript_encoder", &c.torchscript_encoder);
+  r.Read("torchscript_channels", &c.torchscript_channels);
+  r.Read("torchscript_tokens", &c.torchscript_tokens);
+  r.Read("cond_frames", &c.cond_frames);
+  r.Read("patch", &c.patch);
+  r.Read("latent_channels", &c.latent_channels);
+  r.Read("fourier_features", &c.fourier_features);
+  ReadTransformer(r, "vae_encoder", &c.vae_encoder);
+  ReadTransformer(r, "vae_decoder", &c.vae_decoder);
+  ReadTransformer(r, "denoiser", &c.denoiser);
+  r.Read("sampling_steps", &c.sampling_steps);
+  r.Read("sample_chunk", &c.sample_chunk);
+  r.Read("displacement_scale", &c.displacement_scale);
+  c.latent_mean = ReadDoubles(r, "latent_mean");
+  c.latent_std = ReadDoubles(r, "latent_std");
+  r.Finish();
+  Validate(c, where);
+  return c;
+}
+
+}  // namespace ft::model

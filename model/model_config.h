@@ -1,0 +1,88 @@
+#pragma once
+// The forecaster's configuration: a plain struct with in-class defaults and one place that
+// (de)serialises it (config.json of a checkpoint). Sizes are chosen for a 2-core CPU (see
+// docs/forecaster.md for the cost model); every field can be changed at training time.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/json_io.h"
+
+namespace ft::model {
+
+// What the denoising network generates.
+//   kForecaster: latent flow matching in the trajectory VAE's latent space (the paper's method);
+//   kRawFlow:    flow matching on patchified raw displacements, no VAE (the "w/o VAE" ablation);
+//   kRegression: the same network, deterministic, trained with MSE to the one observed future
+//                (it predicts the conditional mean; every sample is the same).
+enum class Variant { kForecaster, kRawFlow, kRegression };
+const char* VariantName(Variant v);
+// Parses "forecaster" / "raw-flow" / "regression"; ft::InputError listing them otherwise.
+Variant VariantFromName(const std::string& name);
+
+// One factorised spatio-temporal transformer: `blocks` blocks alternating spatial and
+// temporal self-attention (spatial first), each with gated cross-attention to image tokens
+// and an MLP.
+struct TransformerConfig {
+  int width = 64;   // model dimension
+  int heads = 4;    // attention heads (width % heads == 0)
+  int blocks = 4;   // number of blocks (spatial, temporal, spatial, ...)
+  int mlp_ratio = 4;
+};
+
+struct ModelConfig {
+  Variant variant = Variant::kForecaster;
+
+  // the data the model is made for (a checkpoint only accepts exactly these)
+  int frames = 24;           // T, frames per future, frame 0 included
+  int grid = 32;             // Gy = Gx, query grid points per side
+  int resolution = 256;      // input frame width = height in pixels
+  double grid_offset = 4.0;  // query point i sits at pixel grid_offset + i * grid_stride
+  double grid_stride = 8.0;
+
+  // image encoder: the frame is area-downsampled to image_size and a CNN trained from
+  // scratch maps it to image_tokens x image_tokens tokens
+  int image_size = 128;
+  int image_tokens = 8;
+  int cnn_width = 32;        // channels of the first CNN stage (doubled once)
+  // optional user TorchScript encoder (file in the checkpoint folder; empty: the CNN). It maps
+  // float [B, 3, image_size, image_size] in [-1, 1] to [B, C, h, w]; it is frozen and a
+  // linear layer projects C to the model width.
+  std::string torchscript_encoder;
+  int torchscript_channels = 0;
+  int torchscript_tokens = 0;  // h = w of its output
+  // conditioning frames: 1 (frame 0) or 2 (frames 0 and 1); frame-index embeddings are added
+  // to the image tokens of the denoiser (the VAE sees frame 0 only, as in the paper)
+  int cond_frames = 1;
+
+  // trajectory representation
+  int patch = 8;             // r: spatial patch of the trajectory grid (grid % patch == 0)
+  int latent_channels = 8;   // D of the VAE latent
+  int fourier_features = 16; // learnable Fourier features per point (even)
+  TransformerConfig vae_encoder{64, 4, 2, 4};
+  TransformerConfig vae_decoder{64, 4, 4, 4};
+  TransformerConfig denoiser{64, 4, 4, 4};
+
+  // sampling
+  int sampling_steps = 10;  // Euler steps from t = 0 (noise) to t = 1 (data)
+  int sample_chunk = 64;    // samples per forward pass (bounds memory)
+
+  // statistics measured on the training split (set by training, stored in the checkpoint)
+  double displacement_scale = 0.05;   // std of normalised displacements x_t - x_0
+  std::vector<double> latent_mean;    // per latent channel (forecaster only)
+  std::vector<double> latent_std;
+
+  int LatentGrid() const { return grid / patch; }
+  int Tokens() const { return frames * LatentGrid() * LatentGrid(); }
+  // channels per generated token: latent D (forecaster) or r*r*2 raw displacements
+  int TokenChannels() const;
+};
+
+// Checks every field; throws ft::InputError naming the field ("<where>: patch: ...").
+void Validate(const ModelConfig& config, const std::string& where);
+
+OrderedJson ToJson(const ModelConfig& config);
+// Strict: unknown keys are an error. `where` names the source in messages.
+ModelConfig ModelConfigFromJson(const Json& json, const std::string& where);
+
+}  // namespace ft::model

@@ -1,0 +1,202 @@
+#include "model/network.h"
+
+#include <system_error>
+
+#include "core/atomic_file.h"
+#include "core/checksum.h"
+#include "core/error.h"
+
+namespace ft::model {
+
+namespace fs = std::filesystem;
+
+ForecasterNetImpl::ForecasterNetImpl(const ModelConfig& config, const fs::path& script_dir)
+    : config_(config) {
+  Validate(config_, "model::ForecasterNet");
+  if (config_.variant == Variant::kForecaster)
+    vae = register_module("vae", TrajectoryVae(config_, script_dir));
+  denoiser = register_module("denoiser", Denoiser(config_, script_dir));
+  const int d = config_.latent_channels;
+  latent_mean_ = register_buffer("latent_mean", torch::zeros({d}));
+  latent_std_ = register_buffer("latent_std", torch::ones({d}));
+  if (!config_.latent_mean.empty()) SetStatistics(config_.displacement_scale, config_.latent_mean,
+                                                  config_.latent_std);
+}
+
+void ForecasterNetImpl::SetStatistics(double displacement_scale, std::vector<double> mean,
+                                      std::vector<double> std) {
+  FT_CHECK(displacement_scale > 0);
+  config_.displacement_scale = displacement_scale;
+  if (!mean.empty()) {
+    FT_CHECK(mean.size() == static_cast<std::size_t>(config_.latent_channels));
+    FT_CHECK(std.size() == mean.size());
+    torch::NoGradGuard no_grad;
+    latent_mean_.copy_(torch::tensor(mean, torch::kFloat64).to(torch::kFloat32));
+    latent_std_.copy_(torch::tensor(std, torch::kFloat64).to(torch::kFloat32));
+    config_.latent_mean = std::move(mean);
+    config_.latent_std = std::move(std);
+  }
+}
+
+torch::Tensor ForecasterNetImpl::Grid(torch::Device device) const {
+  const int g = config_.grid;
+  torch::Tensor i = torch::arange(g, torch::kFloat32);
+  torch::Tensor px = (config_.grid_offset + config_.grid_stride * i) * (2.0 / config_.resolution) - 1.0;
+  // point [iy, ix] = (x_ix, y_iy)
+  torch::Tensor x = px.view({1, g}).expand({g, g});
+  torch::Tensor y = px.view({g, 1}).expand({g, g});
+  return torch::stack({x, y}, -1).to(device);
+}
+
+torch::Tensor ForecasterNetImpl::TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
+                                                const torch::Tensor& noise) {
+  const torch::Tensor grid = Grid(u.device());
+  if (config_.variant != Variant::kForecaster)
+    return PatchifyGrid((u - grid) / config_.displacement_scale, config_.patch);
+  auto ctx = vae->ImageContext(images);
+  auto [mean, logvar] = vae->Encode(u, grid, ctx);
+  torch::Tensor z = noise.defined() ? mean + torch::exp(0.5 * logvar) * noise : mean;
+  return (z - latent_mean_.to(z.device())) / latent_std_.to(z.device());
+}
+
+torch::Tensor ForecasterNetImpl::TokensToTracks(const torch::Tensor& tokens,
+                                                const TrajectoryVaeImpl::Context* vae_ctx) {
+  const torch::Tensor grid = Grid(tokens.device());
+  if (config_.variant != Variant::kForecaster)
+    return grid + UnpatchifyGrid(tokens, config_.patch, config_.grid, 2) * config_.displacement_scale;
+  FT_CHECK(vae_ctx != nullptr);
+  torch::Tensor z = tokens * latent_std_.to(tokens.device()) + latent_mean_.to(tokens.device());
+  return vae->Decode(z, grid, *vae_ctx);
+}
+
+torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch::Tensor& noise) {
+  FT_CHECK(images.size(0) == 1);
+  const int64_t k = noise.size(0);
+  const auto opts = noise.options();
+  const std::vector<ImageKv> kv = denoiser->ImageContext(images);
+  torch::Tensor x;
+  if (config_.variant == Variant::kRegression) {
+    // deterministic: one prediction from x = 0, t = 0, repeated K times
+    torch::Tensor zero = torch::zeros({1, noise.size(1), noise.size(2), noise.size(3)}, opts);
+    x = denoiser->forward(zero, torch::zeros({1}, opts), kv).expand({k, -1, -1, -1});
+  } else {
+    // Euler integration of the learnt velocity from t = 0 (noise) to t = 1 (data)
+    x = noise;
+    const int steps = config_.sampling_steps;
+    const double dt = 1.0 / steps;
+    for (int i = 0; i < steps; ++i) {
+      torch::Tensor t = torch::full({k}, i * dt, opts);
+      x = x + dt * denoiser->forward(x, t, kv);
+    }
+  }
+  if (config_.variant != Variant::kForecaster) return TokensToTracks(x, nullptr);
+  const auto ctx = vae->ImageContext(images);
+  return TokensToTracks(x, &ctx);
+}
+
+std::int64_t CountParameters(const torch::nn::Module& module) {
+  std::int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+void SaveModule(torch::nn::Module& module, const fs::path& path) {
+  torch::serialize::OutputArchive archive;
+  module.save(archive);
+  const fs::path tmp = TemporarySibling(path);
+  try {
+    archive.save_to(tmp.string());
+  } catch (const c10::Error& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw IoError("model::SaveModule(): cannot write " + path.string() + ": " +
+                  e.what_without_backtrace());
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw IoError("model::SaveModule(): cannot rename " + tmp.string() + ": " + ec.message());
+}
+
+void LoadModule(torch::nn::Module& module, const fs::path& path) {
+  // remember every tensor's shape: InputArchive replaces tensors wholesale
+  std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
+  for (const auto& p : module.named_parameters()) shapes.emplace_back(p.key(), p.value().sizes().vec());
+  for (const auto& b : module.named_buffers()) shapes.emplace_back(b.key(), b.value().sizes().vec());
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path.string());
+    module.load(archive);
+  } catch (const c10::Error& e) {
+    throw InputError("model::LoadModule(): " + path.string() +
+                     " is not a readable weights file for this network: " +
+                     e.what_without_backtrace());
+  }
+  std::size_t i = 0;
+  auto check = [&](const std::string& key, const torch::Tensor& t) {
+    if (i >= shapes.size() || shapes[i].first != key || shapes[i].second != t.sizes().vec())
+      throw InputError("model::LoadModule(): " + path.string() + ": tensor '" + key +
+                       "' has another shape than the configured network expects");
+    ++i;
+  };
+  for (const auto& p : module.named_parameters()) check(p.key(), p.value());
+  for (const auto& b : module.named_buffers()) check(b.key(), b.value());
+}
+
+void SaveCheckpoint(const fs::path& dir, ForecasterNet& net, const OrderedJson& training) {
+  std::error_code ec;
+  if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
+  const fs::path staged = TemporarySibling(dir);
+  fs::create_directories(staged, ec);
+  if (ec) throw IoError("model::SaveCheckpoint(): cannot create " + staged.string());
+  SaveModule(*net, staged / "weights.pt");
+  const ModelConfig& c = net->config();
+  if (!c.torchscript_encoder.empty())
+    throw InputError("model::SaveCheckpoint(): copy the TorchScript encoder " +
+                     c.torchscript_encoder + " into the checkpoint folder yourself");
+  OrderedJson j;
+  j["format"] = kCheckpointFormat;
+  j["format_version"] = kCheckpointFormatVersion;
+  j["model"] = ToJson(c);
+  j["weights"] = {{"file", "weights.pt"},
+                  {"sha256", Sha256File(staged / "weights.pt")},
+                  {"parameters", CountParameters(*net)}};
+  j["training"] = training;
+  WriteJsonFile(staged / "config.json", j);
+  CommitDirectory(staged, dir);
+}
+
+ForecasterNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
+  const std::string where = "model::LoadCheckpoint(" + dir.string() + ")";
+  const fs::path cfg_path = dir / "config.json";
+  if (!fs::is_regular_file(cfg_path))
+    throw InputError(where + ": no config.json (not a forecaster checkpoint folder)");
+  Json j;
+  try {
+    j = ReadJsonFile(cfg_path);
+  } catch (const Error& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != kCheckpointFormat)
+    throw InputError(where + ": config.json is not a '" + std::string(kCheckpointFormat) +
+                     "' file");
+  if (j.value("format_version", -1) != kCheckpointFormatVersion)
+    throw InputError(where + ": unsupported format_version (this build reads " +
+                     std::to_string(kCheckpointFormatVersion) + ")");
+  if (!j.contains("model") || !j.contains("weights") || !j["weights"].is_object())
+    throw InputError(where + ": config.json lacks 'model' or 'weights'");
+  const ModelConfig config = ModelConfigFromJson(j["model"], cfg_path.string() + ": model");
+  const fs::path weights = dir / j["weights"].value("file", "weights.pt");
+  if (!fs::is_regular_file(weights)) throw InputError(where + ": missing " + weights.string());
+  const std::string expected = j["weights"].value("sha256", "");
+  if (Sha256File(weights) != expected)
+    throw InputError(where + ": " + weights.string() +
+                     " is corrupted (its sha256 differs from the one in config.json)");
+  ForecasterNet net(config, dir);
+  LoadModule(*net, weights);
+  if (training)
+    *training = j.contains("training") ? OrderedJson::parse(j["training"].dump()) : OrderedJson::object();
+  net->eval();
+  return net;
+}
+
+}  // namespace ft::model

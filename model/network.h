@@ -1,0 +1,76 @@
+#pragma once
+// The whole forecaster as one LibTorch module (internal to ft::model): the trajectory VAE
+// (forecaster variant only) and the denoiser, the mapping between tracks and generated tokens,
+// the Euler sampler, and the checkpoint format.
+//
+// Checkpoint folder: config.json {"format": "futuretracks-forecaster", "format_version": 1,
+// "model": ModelConfig, "weights": {"file", "sha256", "parameters"}, "training": {...}} and
+// weights.pt (torch::save of this module).
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <filesystem>
+
+#include "core/json_io.h"
+#include "model/denoiser.h"
+#include "model/model_config.h"
+#include "model/trajectory_vae.h"
+
+namespace ft::model {
+
+inline constexpr const char* kCheckpointFormat = "futuretracks-forecaster";
+inline constexpr int kCheckpointFormatVersion = 1;
+
+class ForecasterNetImpl : public torch::nn::Module {
+ public:
+  // `script_dir`: folder of a TorchScript image encoder named in the config (if any).
+  ForecasterNetImpl(const ModelConfig& config, const std::filesystem::path& script_dir);
+
+  const ModelConfig& config() const { return config_; }
+  // Sets the statistics measured on the training data (latent mean/std: forecaster only).
+  void SetStatistics(double displacement_scale, std::vector<double> latent_mean,
+                     std::vector<double> latent_std);
+
+  // The normalised query grid [G, G, 2] (x, y) on `device`.
+  torch::Tensor Grid(torch::Device device) const;
+
+  // Generated tokens [N, T, S, C] of normalised tracks u [N, T, G, G, 2]: patchified
+  // displacements / displacement_scale (raw-flow, regression) or standardised VAE latents
+  // sampled from the posterior with `noise` (forecaster; `noise` may be undefined: the mean).
+  torch::Tensor TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
+                               const torch::Tensor& noise);
+  // The inverse mapping; vae_ctx from vae->ImageContext (forecaster only).
+  torch::Tensor TokensToTracks(const torch::Tensor& tokens, const TrajectoryVaeImpl::Context* vae_ctx);
+
+  // K samples for one scene, images [1, F, 3, S, S]; noise [K, T, S, C] is the t = 0 state.
+  // Returns normalised tracks [K, T, G, G, 2]. Image keys/values are computed once.
+  torch::Tensor Sample(const torch::Tensor& images, const torch::Tensor& noise);
+
+  TrajectoryVae vae{nullptr};  // forecaster only
+  Denoiser denoiser{nullptr};
+
+ private:
+  ModelConfig config_;
+  torch::Tensor latent_mean_, latent_std_;  // buffers [C] (forecaster)
+};
+TORCH_MODULE(ForecasterNet);
+
+// Number of parameters of a module.
+std::int64_t CountParameters(const torch::nn::Module& module);
+
+// Writes a checkpoint folder atomically (staged next to `dir`, then renamed into place).
+// `training` is recorded as is (command, data, losses, ...).
+void SaveCheckpoint(const std::filesystem::path& dir, ForecasterNet& net,
+                    const OrderedJson& training);
+
+// Reads a checkpoint folder. Throws ft::InputError naming the folder when config.json is
+// missing or malformed, the format is unknown, weights.pt does not match its recorded
+// checksum, or its tensors do not fit the configured network.
+ForecasterNet LoadCheckpoint(const std::filesystem::path& dir, OrderedJson* training = nullptr);
+
+// Saves / loads the parameters and buffers of any module to one file (atomic write);
+// ft::InputError naming `path` if the file is unreadable or does not fit the module.
+void SaveModule(torch::nn::Module& module, const std::filesystem::path& path);
+void LoadModule(torch::nn::Module& module, const std::filesystem::path& path);
+
+}  // namespace ft::model

@@ -1,0 +1,49 @@
+#include "model/model_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace ft::model {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+TEST(ModelConfigTest, JsonRoundTripKeepsEveryField) {
+  ModelConfig c;
+  c.variant = Variant::kRawFlow;
+  c.patch = 4;
+  c.denoiser.blocks = 6;
+  c.latent_mean = {0.5, 0, 0, 0, 0, 0, 0, 1};
+  c.latent_std = {1, 2, 3, 4, 5, 6, 7, 8};
+  const OrderedJson j = ToJson(c);
+  const ModelConfig back = ModelConfigFromJson(Json::parse(j.dump()), "test");
+  EXPECT_EQ(ToJson(back).dump(), j.dump());
+  EXPECT_EQ(back.variant, Variant::kRawFlow);
+  EXPECT_EQ(back.TokenChannels(), 4 * 4 * 2);
+}
+
+TEST(ModelConfigTest, UnknownKeyIsAnError) {
+  Json j = Json::parse(ToJson(ModelConfig{}).dump());
+  j["widht"] = 3;
+  EXPECT_THAT([&] { ModelConfigFromJson(j, "cfg.json"); },
+              ThrowsMessage<InputError>(HasSubstr("widht")));
+}
+
+TEST(ModelConfigTest, PatchMustDivideGrid) {
+  ModelConfig c;
+  c.patch = 5;
+  EXPECT_THAT([&] { Validate(c, "cfg"); }, ThrowsMessage<InputError>(HasSubstr("patch")));
+}
+
+TEST(ModelConfigTest, VariantNames) {
+  for (Variant v : {Variant::kForecaster, Variant::kRawFlow, Variant::kRegression})
+    EXPECT_EQ(VariantFromName(VariantName(v)), v);
+  EXPECT_THAT([] { VariantFromName("diffusion"); },
+              ThrowsMessage<InputError>(HasSubstr("forecaster, raw-flow, regression")));
+}
+
+}  // namespace
+}  // namespace ft::model
