@@ -35,11 +35,16 @@ std::vector<dataset::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& 
   eval.seed = config.seed;
   eval.frames = dataset::FramesKept::kFirst;
   eval.threads = metrics::ResolveThreads(config.threads);
+  // out-of-distribution shapes (the paper's second table), same rig and sizes
+  dataset::GenerateConfig ood = eval;
+  ood.split = "eval-ood";
+  ood.preset = "movi-a-ood";
+  ood.scenes = config.ood_scenes;
   dataset::GenerateConfig train = eval;
   train.split = "train";
   train.scenes = config.train_scenes;
   train.futures = 1;
-  return {eval, train};
+  return {eval, ood, train};
 }
 
 // Whether `dir` holds both splits, complete, made with exactly these settings.
@@ -89,7 +94,7 @@ RunConfig DefaultRunConfig(const DefaultBenchmarkConfig& config) {
   std::stable_sort(run.methods.begin(), run.methods.end(),
                    [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   run.samples = config.futures;
-  run.splits = {"eval-id"};
+  run.splits = {"eval-id", "eval-ood"};
   run.out = config.out;
   run.threads = config.threads;
   run.train_split = "train";

@@ -1,6 +1,7 @@
 #pragma once
-// The embedded default: `run-benchmark` with no arguments. It generates (once) a small
-// evaluation set and a small training split into a cache folder, then runs every built-in
+// The embedded default: `run-benchmark` with no arguments. It generates (once) two small
+// evaluation splits (eval-id on movi-a, eval-ood on movi-a-ood) and a small training split
+// into a cache folder, then runs every built-in
 // method that needs nothing the default data lacks, and writes the leaderboard.
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@ struct DefaultBenchmarkConfig {
   int threads = 0;                                                   // 0: all cores
   // sizes: the whole default run stays around two minutes on 2 cores (docs/benchmark.md)
   int eval_scenes = 8;     // eval-id scenes
+  int ood_scenes = 8;      // eval-ood scenes (movi-a-ood shapes)
   int futures = 32;        // true futures per eval scene = samples per method
   int train_scenes = 128;  // train split (nearest-neighbour's retrieval set), 1 future each
   std::uint64_t seed = 1;  // dataset seed
