@@ -1,6 +1,7 @@
 #include "core/png.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstring>
@@ -61,8 +62,13 @@ bool WriteRows(png_structp png, png_infop info, const std::uint8_t* pixels, int 
                channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, level);
-  // a single cheap filter at fast levels: trying all five filters per row dominates the cost
-  if (level <= 3) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  // fast levels: a single cheap row filter (trying all five per row dominates the cost) and
+  // run-length matching, which on rendered frames is both faster and smaller than level 1's
+  // hash chains (render_bench BM_PngRgb: 0.63 vs 0.73 ms, 17.9 vs 21.0 KB)
+  if (level <= 3) {
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_strategy(png, Z_RLE);
+  }
   png_write_info(png, info);
   const std::size_t stride = static_cast<std::size_t>(width) * channels;
   for (int y = 0; y < height; ++y) {

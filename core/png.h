@@ -22,8 +22,9 @@ struct Image8 {
 struct PngWriteOptions {
   // zlib level 0 (store) .. 9 (smallest). Level 1 is the fast setting used for frames.
   int compression_level = 6;
-  // At levels <= 3 only the "sub" row filter is tried (about twice as fast to encode for a
-  // small size cost); above, libpng's adaptive choice among all filters is used.
+  // At levels <= 3 only the "sub" row filter is tried and zlib matches runs only (Z_RLE):
+  // about twice as fast to encode, and on rendered frames smaller too; above, libpng's
+  // adaptive choice among all filters with zlib's default strategy.
   // The output is deterministic either way (same pixels and options -> same bytes).
 };
 

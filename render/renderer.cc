@@ -504,16 +504,14 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
   gl.UseProgram(g.object.program);
   gl.UniformMatrix4fv(g.object.u_shadow_matrix, 1, GL_FALSE, shadow_matrix.data());
   for (const ObjectDraw& d : objects_) draw_shaded(g.object, d);
-  // the floor last: objects hide many of its fragments before they are shaded (early z)
-  gl.UseProgram(g.floor.program);
-  draw_shaded(g.floor, floor_);
   // the sun's shadows on the floor: the objects flattened onto it along the sun's rays, drawn
   // in the floor's colour without sunlight, just in front of the floor (both sides: the
-  // flattened mesh has no orientation); objects still hide them by depth
+  // flattened mesh has no orientation); objects hide them by depth. Drawn before the floor and
+  // with a strict depth test, so each shadowed pixel is shaded once (the coplanar layers
+  // behind the first fail early z) and the floor is not shaded under them
   if (shadows_) {
     gl.UseProgram(g.floor_shadow.program);
     gl.Disable(GL_CULL_FACE);
-    gl.DepthFunc(GL_LEQUAL);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
     gl.PolygonOffset(-1.0f, -4.0f);
     for (const ObjectDraw& d : objects_) {
@@ -521,8 +519,11 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
       g.Draw(d.mesh);
     }
     gl.Disable(GL_POLYGON_OFFSET_FILL);
-    gl.DepthFunc(GL_LESS);
+    gl.Enable(GL_CULL_FACE);
   }
+  // the floor last: objects and shadows hide many of its fragments before they are shaded
+  gl.UseProgram(g.floor.program);
+  draw_shaded(g.floor, floor_);
 
   // resolve and read back (row 0 = top image row, see Camera)
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);

@@ -178,9 +178,11 @@ void BM_PngRgb(benchmark::State& state) {
   r.BeginScene(c.scene);
   Frame frame;
   r.RenderFrame(c.trajectory, kT - 1, true, &frame);
+  std::size_t bytes = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(EncodePng(frame.rgb.data(), 256, 256, 3, {1}));
+    bytes = EncodePng(frame.rgb.data(), 256, 256, 3, {1}).size();
   }
+  state.counters["bytes"] = bytes;
 }
 BENCHMARK(BM_PngRgb)->Unit(benchmark::kMillisecond);
 
@@ -190,9 +192,11 @@ void BM_PngMask(benchmark::State& state) {
   r.BeginScene(c.scene);
   Frame frame;
   r.RenderFrame(c.trajectory, kT - 1, false, &frame);
+  std::size_t bytes = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(EncodePng(frame.ids.data(), 256, 256, 1, {1}));
+    bytes = EncodePng(frame.ids.data(), 256, 256, 1, {1}).size();
   }
+  state.counters["bytes"] = bytes;
 }
 BENCHMARK(BM_PngMask)->Unit(benchmark::kMillisecond);
 
