@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -42,9 +43,9 @@ GLuint CompileShader(const GlApi& gl, GLenum type, const std::vector<const char*
   return shader;
 }
 
-GLuint LinkProgram(const GlApi& gl, const char* vertex, const std::vector<const char*>& fragment,
-                   const char* name) {
-  const GLuint vs = CompileShader(gl, GL_VERTEX_SHADER, {vertex}, name);
+GLuint LinkProgram(const GlApi& gl, const std::vector<const char*>& vertex,
+                   const std::vector<const char*>& fragment, const char* name) {
+  const GLuint vs = CompileShader(gl, GL_VERTEX_SHADER, vertex, name);
   const GLuint fs = CompileShader(gl, GL_FRAGMENT_SHADER, fragment, name);
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, vs);
@@ -111,7 +112,11 @@ struct Renderer::Gl {
           u_sky = -1, u_ground = -1, u_camera = -1, u_albedo = -1, u_shadow_enabled = -1,
           u_shadow_map = -1, u_metallic = -1, u_sunlit = -1;
   };
-  Shaded object, floor, floor_shadow;
+  Shaded object, floor, floor_shadow, floor_lit;
+
+  // the current scene's floor grid (world positions of image-space grid points)
+  GLuint floor_vao = 0, floor_vbo = 0, floor_ibo = 0;
+  GLsizei floor_index_count = 0;
 
   // render targets
   GLuint shadow_fbo = 0, shadow_texture = 0;
@@ -134,6 +139,10 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
     throw InputError(fn + "msaa_samples must be in 1.." + std::to_string(context.max_samples()) +
                      ", got " + std::to_string(options.msaa_samples));
   }
+  if (options.floor_grid_pixels < 0 || options.floor_grid_pixels > kMaxResolution) {
+    throw InputError(fn + "floor_grid_pixels must be in 0.." + std::to_string(kMaxResolution) +
+                     ", got " + std::to_string(options.floor_grid_pixels));
+  }
   if (options.shadow_map_size < 0 || options.shadow_map_size > 8192) {
     throw InputError(fn + "shadow_map_size must be in 0..8192, got " +
                      std::to_string(options.shadow_map_size));
@@ -149,10 +158,12 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
   UploadGeometry();
 
   // programs
-  g.shadow_program = LinkProgram(gl, shaders::kShadowVertex, {shaders::kShadowFragment}, "shadow");
+  g.shadow_program =
+      LinkProgram(gl, {shaders::kShadowVertex}, {shaders::kShadowFragment}, "shadow");
   g.u_light_mvp = gl.GetUniformLocation(g.shadow_program, "u_light_mvp");
-  auto shaded = [&](Gl::Shaded* p, const char* vertex, const char* body, const char* name) {
-    p->program = LinkProgram(gl, vertex, {shaders::kShadedCommon, body}, name);
+  auto shaded = [&](Gl::Shaded* p, const std::vector<const char*>& vertex,
+                    const std::vector<const char*>& fragment, const char* name) {
+    p->program = LinkProgram(gl, vertex, fragment, name);
     auto at = [&](const char* u) { return gl.GetUniformLocation(p->program, u); };
     p->u_model = at("u_model");
     p->u_normal_matrix = at("u_normal_matrix");
@@ -171,10 +182,24 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
     p->u_metallic = at("u_metallic");
     p->u_sunlit = at("u_sunlit");
   };
-  shaded(&g.object, shaders::kShadedVertex, shaders::kObjectFragment, "object");
-  shaded(&g.floor, shaders::kShadedVertex, shaders::kFloorFragment, "floor");
-  shaded(&g.floor_shadow, shaders::kFloorShadowVertex, shaders::kFloorFragment, "floor shadow");
-  g.label_program = LinkProgram(gl, shaders::kLabelVertex, {shaders::kLabelFragment}, "label");
+  using namespace shaders;
+  shaded(&g.object, {kShadedVertex}, {kShadedCommon, kLightRig, kObjectFragment}, "object");
+  shaded(&g.floor, {kShadedVertex}, {kShadedCommon, kLightRig, kFloorFragment}, "floor");
+  shaded(&g.floor_shadow, {kFloorShadowVertex}, {kShadedCommon, kLightRig, kFloorFragment},
+         "floor shadow");
+  shaded(&g.floor_lit, {kFloorLitVertexHead, kLightRig, kFloorLitVertexMain},
+         {kFloorLitFragment}, "floor lit");
+  g.label_program = LinkProgram(gl, {kLabelVertex}, {kLabelFragment}, "label");
+
+  gl.GenVertexArrays(1, &g.floor_vao);
+  gl.BindVertexArray(g.floor_vao);
+  gl.GenBuffers(1, &g.floor_vbo);
+  gl.GenBuffers(1, &g.floor_ibo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.floor_vbo);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.floor_ibo);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  gl.BindVertexArray(g.vao);
   g.u_mvp = gl.GetUniformLocation(g.label_program, "u_mvp");
   g.u_id = gl.GetUniformLocation(g.label_program, "u_id");
 
@@ -220,10 +245,12 @@ Renderer::~Renderer() {
   gl.DeleteProgram(g.object.program);
   gl.DeleteProgram(g.floor.program);
   gl.DeleteProgram(g.floor_shadow.program);
+  gl.DeleteProgram(g.floor_lit.program);
   gl.DeleteProgram(g.label_program);
-  const GLuint buffers[] = {g.vbo, g.ibo};
-  gl.DeleteBuffers(2, buffers);
-  gl.DeleteVertexArrays(1, &g.vao);
+  const GLuint buffers[] = {g.vbo, g.ibo, g.floor_vbo, g.floor_ibo};
+  gl.DeleteBuffers(4, buffers);
+  const GLuint arrays[] = {g.vao, g.floor_vao};
+  gl.DeleteVertexArrays(2, arrays);
 }
 
 void Renderer::ResizeTargets(int width, int height) {
@@ -316,6 +343,52 @@ void Renderer::UploadGeometry() {
   CheckGlError(gl, "Renderer::UploadGeometry()");
 }
 
+void Renderer::UploadFloorGrid(double half_extent) {
+  // the floor point seen through every grid point of the image (corners included); when one
+  // of them sees no floor inside the drawn quad and the clip range (a view reaching the
+  // horizon), the floor is shaded per pixel instead
+  Gl& g = *gl_;
+  const GlApi& gl = *g.api;
+  const Camera& cam = *camera_;
+  g.floor_index_count = 0;
+  if (options_.floor_grid_pixels == 0) return;
+  const int nx = std::clamp(cam.width() / options_.floor_grid_pixels, 1, kMaxResolution);
+  const int ny = std::clamp(cam.height() / options_.floor_grid_pixels, 1, kMaxResolution);
+  std::vector<float> vertices;
+  vertices.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1) * 3);
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      const Eigen::Vector2d pixel(cam.width() * static_cast<double>(i) / nx,
+                                  cam.height() * static_cast<double>(j) / ny);
+      const Ray ray = cam.RayThrough(pixel);
+      if (!(ray.direction.z() < 0.0)) return;
+      const Eigen::Vector3d p = ray.origin - (ray.origin.z() / ray.direction.z()) * ray.direction;
+      const double depth = cam.WorldToCamera(p).z();
+      const Eigen::Vector2d from_centre = p.head<2>() - cam.position().head<2>();
+      if (!(depth > cam.near_clip() && depth < cam.far_clip()) ||
+          from_centre.cwiseAbs().maxCoeff() > half_extent) {
+        return;
+      }
+      vertices.insert(vertices.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f});
+    }
+  }
+  std::vector<std::uint32_t> indices;
+  indices.reserve(static_cast<std::size_t>(nx) * ny * 6);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::uint32_t a = j * (nx + 1) + i, b = a + 1, c = a + (nx + 1), d = c + 1;
+      indices.insert(indices.end(), {a, b, d, a, d, c});
+    }
+  }
+  gl.BindVertexArray(g.floor_vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.floor_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(),
+                GL_STATIC_DRAW);
+  gl.BindVertexArray(g.vao);
+  g.floor_index_count = static_cast<GLsizei>(indices.size());
+}
+
 void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   const std::string fn = "render::Renderer::BeginScene(): ";
   if (scene.objects.size() > 255) {
@@ -355,6 +428,7 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   for (int c = 0; c < 3; ++c) {
     floor_.albedo_linear[c] = static_cast<float>(SrgbToLinear(scene.floor.color_rgb[c]));
   }
+  UploadFloorGrid(half);
 
   // lights: the sun is directional (and casts the mapped shadow), up to three others are
   // point lights
@@ -387,7 +461,7 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   const Gl& g = *gl_;
   const Eigen::Vector3f cam = camera_->position().cast<float>();
   const Eigen::Vector3f sun_dir = sun_direction.cast<float>();
-  for (const Gl::Shaded* p : {&g.object, &g.floor, &g.floor_shadow}) {
+  for (const Gl::Shaded* p : {&g.object, &g.floor, &g.floor_shadow, &g.floor_lit}) {
     gl.UseProgram(p->program);
     gl.UniformMatrix4fv(p->u_view_projection, 1, GL_FALSE, view_projection_.data());
     gl.Uniform3fv(p->u_sun_direction, 1, sun_dir.data());
@@ -522,8 +596,16 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
     gl.Enable(GL_CULL_FACE);
   }
   // the floor last: objects and shadows hide many of its fragments before they are shaded
-  gl.UseProgram(g.floor.program);
-  draw_shaded(g.floor, floor_);
+  if (g.floor_index_count > 0) {
+    gl.UseProgram(g.floor_lit.program);
+    gl.BindVertexArray(g.floor_vao);
+    gl.Disable(GL_CULL_FACE);
+    gl.DrawElements(GL_TRIANGLES, g.floor_index_count, GL_UNSIGNED_INT, nullptr);
+    gl.BindVertexArray(g.vao);
+  } else {
+    gl.UseProgram(g.floor.program);
+    draw_shaded(g.floor, floor_);
+  }
 
   // resolve and read back (row 0 = top image row, see Camera)
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);

@@ -33,6 +33,10 @@ namespace ft::render {
 struct RenderOptions {
   int msaa_samples = 4;       // shaded pass; 1 disables multisampling
   int shadow_map_size = 256;  // px per side (fitted to the objects each frame); 0: no shadows
+  // Spacing (px) of the image-space grid the sunlit floor is lit at per vertex (shaders.h,
+  // kFloorLitVertexHead); 0 shades it per pixel. Views that reach the horizon always use
+  // per-pixel shading.
+  int floor_grid_pixels = 32;
   Eigen::Vector3d background_srgb = Eigen::Vector3d::Constant(128.0 / 255.0);
 };
 
@@ -74,6 +78,9 @@ class Renderer {
   void UpdateModels(const std::vector<Pose>& poses);
   // Uploads the floor, the primitive meshes and the library's current scene meshes.
   void UploadGeometry();
+  // Uploads the current camera's floor grid (floor points under an image-space grid) for the
+  // per-vertex lit floor, or leaves it empty when the view is not all floor.
+  void UploadFloorGrid(double half_extent);
 
   OsmesaContext& context_;
   const MeshLibrary& meshes_;

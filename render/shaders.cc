@@ -38,12 +38,31 @@ void main() {
 
 // Shared by both shaded fragment programs: the light rig and the shadow lookup.
 // Light 0 is the directional, shadow-mapped sun; lights 1..3 are point lights.
+// Shared by both shaded fragment programs (followed by kLightRig): interpolants and the
+// shadow lookup.
 const char* const kShadedCommon = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_shadow;
 layout(location = 0) out vec4 o_color;  // sRGB-encoded
 
+uniform float u_shadow_enabled;  // 1 with a shadow map, 0 without
+uniform sampler2DShadow u_shadow_map;
+
+float SunVisibility() {
+  // one bilinear PCF tap (a 2x2-texel penumbra), only inside the casters' box (outside it
+  // nothing is between the point and the sun); receivers beyond the box's far plane clamp to it
+  float inside = u_shadow_enabled * step(0.0, v_shadow.x) * step(v_shadow.x, 1.0) *
+                 step(0.0, v_shadow.y) * step(v_shadow.y, 1.0);
+  float lit = 1.0;
+  if (inside > 0.5) lit = texture(u_shadow_map, vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0)));
+  return lit;
+}
+)";
+
+// The light rig and the floor's lighting, shared by fragment and vertex programs.
+// Light 0 is the directional, shadow-mapped sun; lights 1..3 are point lights.
+const char* const kLightRig = R"(
 // linear -> sRGB, a cheap fit (within 1/255 of the exact curve over most of the range):
 // 1.138 sqrt(x) - 0.138 x
 vec4 EncodeSrgb(vec3 linear) {
@@ -59,17 +78,16 @@ uniform vec3 u_sky;              // hemisphere ambient from above
 uniform vec3 u_ground;           // hemisphere ambient from below
 uniform vec3 u_camera;           // camera centre, world
 uniform vec3 u_albedo;           // linear RGB
-uniform float u_shadow_enabled;  // 1 with a shadow map, 0 without
-uniform sampler2DShadow u_shadow_map;
 
-float SunVisibility() {
-  // one bilinear PCF tap (a 2x2-texel penumbra), only inside the casters' box (outside it
-  // nothing is between the point and the sun); receivers beyond the box's far plane clamp to it
-  float inside = u_shadow_enabled * step(0.0, v_shadow.x) * step(v_shadow.x, 1.0) *
-                 step(0.0, v_shadow.y) * step(v_shadow.y, 1.0);
-  float lit = 1.0;
-  if (inside > 0.5) lit = texture(u_shadow_map, vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0)));
-  return lit;
+// Light reaching a floor point (z = 0, normal +z, matte): sky, the sun times `sunlit`, the
+// point lights.
+vec3 FloorLight(vec3 world, float sunlit) {
+  vec3 l1 = normalize(u_point_position[0] - world);
+  vec3 l2 = normalize(u_point_position[1] - world);
+  vec3 l3 = normalize(u_point_position[2] - world);
+  return u_sky + u_sun_color * (max(u_sun_direction.z, 0.0) * sunlit) +
+         u_point_color[0] * max(l1.z, 0.0) + u_point_color[1] * max(l2.z, 0.0) +
+         u_point_color[2] * max(l3.z, 0.0);
 }
 )";
 
@@ -121,14 +139,27 @@ const char* const kFloorFragment = R"(
 uniform float u_sunlit;  // 1 on the floor, 0 on the sun's shadows projected onto it
 void main() {
   // flat, matte, normal +z; no shadow-map lookup here (see kFloorShadowVertex)
-  vec3 l1 = normalize(u_point_position[0] - v_world);
-  vec3 l2 = normalize(u_point_position[1] - v_world);
-  vec3 l3 = normalize(u_point_position[2] - v_world);
-  vec3 light = u_sky + u_sun_color * (max(u_sun_direction.z, 0.0) * u_sunlit) +
-               u_point_color[0] * max(l1.z, 0.0) + u_point_color[1] * max(l2.z, 0.0) +
-               u_point_color[2] * max(l3.z, 0.0);
-  o_color = EncodeSrgb(u_albedo * light);
+  o_color = EncodeSrgb(u_albedo * FloorLight(v_world, u_sunlit));
 }
+)";
+
+const char* const kFloorLitVertexHead = R"(#version 330 core
+layout(location = 0) in vec3 a_position;  // world, on z = 0
+uniform mat4 u_view_projection;
+out vec3 v_color;  // sRGB-encoded
+)";
+
+const char* const kFloorLitVertexMain = R"(
+void main() {
+  v_color = EncodeSrgb(u_albedo * FloorLight(a_position, 1.0)).rgb;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+)";
+
+const char* const kFloorLitFragment = R"(#version 330 core
+in vec3 v_color;
+layout(location = 0) out vec4 o_color;
+void main() { o_color = vec4(v_color, 1.0); }
 )";
 
 const char* const kFloorShadowVertex = R"(#version 330 core

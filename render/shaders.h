@@ -6,13 +6,24 @@ namespace ft::render::shaders {
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
 
-// Shaded pass: one vertex shader; the fragment programs are kShadedCommon followed by
-// kObjectFragment (Lambert + Blinn-Phong per light, hemisphere ambient, environment reflection
-// for metals) or kFloorFragment (matte Lambert). The sun is shadow mapped. Linear output.
+// Shaded pass: one vertex shader; the fragment programs are kShadedCommon and kLightRig
+// followed by kObjectFragment (Lambert + Blinn-Phong per light, hemisphere ambient,
+// environment reflection for metals) or kFloorFragment (matte Lambert). The sun is shadow
+// mapped. Linear output.
 extern const char* const kShadedVertex;
 extern const char* const kShadedCommon;
+extern const char* const kLightRig;
 extern const char* const kObjectFragment;
 extern const char* const kFloorFragment;
+// The sunlit floor lit per vertex of a coarse grid laid out in image space (Renderer: a vertex
+// every 32 px): kFloorLitVertexHead + kLightRig + kFloorLitVertexMain, and kFloorLitFragment.
+// The floor's light varies slowly over the image, so this matches kFloorFragment to within two
+// units of 8-bit colour (measured on eval-id frames) at a fraction of its cost on the pixels
+// the floor covers. The grid is coarse on purpose: llvmpipe's cost per small triangle under
+// 4x MSAA outweighs the shading it saves at 8 px spacing.
+extern const char* const kFloorLitVertexHead;
+extern const char* const kFloorLitVertexMain;
+extern const char* const kFloorLitFragment;
 // The sun's shadows on the floor: each object projected onto z = 0 along the sun direction and
 // drawn with kFloorFragment unlit by the sun. A texture lookup is the most expensive thing an
 // llvmpipe fragment can do, and the floor covers most of the image; this way only the objects

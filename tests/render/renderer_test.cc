@@ -253,6 +253,76 @@ TEST_F(RendererTest, BadInputs) {
   options.msaa_samples = 64;
   EXPECT_THAT([&] { Renderer(*context_, *meshes_, options); },
               ThrowsMessage<InputError>(HasSubstr("msaa_samples")));
+  options = RenderOptions();
+  options.floor_grid_pixels = -1;
+  EXPECT_THAT([&] { Renderer(*context_, *meshes_, options); },
+              ThrowsMessage<InputError>(HasSubstr("floor_grid_pixels")));
+}
+
+// The sunlit floor lit per vertex of the image-space grid (the default) against the same
+// frames shaded per pixel: every open-floor pixel within two units of 8-bit colour.
+TEST_F(RendererTest, GridLitFloorMatchesPerPixelFloor) {
+  RenderOptions exact;
+  exact.floor_grid_pixels = 0;
+  Renderer per_pixel(*context_, *meshes_, exact);
+  for (std::uint64_t seed : {4u, 9u}) {
+    const auto scene = testing::MoviScene(seed);
+    const auto poses = PosesAt(testing::SyntheticTrajectory(scene, 4), 3);
+    std::vector<std::uint8_t> grid, pixel, ids;
+    renderer_->BeginScene(scene);
+    renderer_->RenderRgb(poses, &grid);
+    renderer_->RenderLabels(poses, &ids, nullptr);
+    per_pixel.BeginScene(scene);
+    per_pixel.RenderRgb(poses, &pixel);
+    ASSERT_EQ(grid.size(), pixel.size());
+    int floor = 0, close = 0, worst = 0;
+    for (int y = 1; y + 1 < 256; ++y) {
+      for (int x = 1; x + 1 < 256; ++x) {
+        // open floor: the pixel and its neighbours see the floor (no object edge to anti-alias)
+        bool open = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) open = open && ids[(y + dy) * 256 + x + dx] == 0;
+        if (!open) continue;
+        ++floor;
+        int diff = 0;
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = (static_cast<std::size_t>(y) * 256 + x) * 3 + c;
+          diff = std::max(diff, std::abs(grid[i] - pixel[i]));
+        }
+        worst = std::max(worst, diff);
+        if (diff <= 2) ++close;
+      }
+    }
+    EXPECT_GT(floor, 20000) << "seed " << seed;
+    // shadow edges may fall on other samples of a pixel: allow a few pixels along them
+    EXPECT_GE(close, 0.999 * floor) << "seed " << seed << ", worst " << worst;
+    EXPECT_NE(grid, pixel) << "the grid path was not used";
+  }
+}
+
+// A camera looking at the horizon sees floor points beyond the far plane: the renderer falls
+// back to per-pixel floor shading, byte for byte the output of floor_grid_pixels = 0.
+TEST_F(RendererTest, HorizonViewFallsBackToPerPixelFloor) {
+  auto scene = testing::MoviScene(5);
+  scene.camera.position = {12.0, 0.0, 1.0};
+  scene.camera.look_at = {0.0, 0.0, 0.8};
+  scene.camera.far_clip = 60.0;
+  RenderOptions exact;
+  exact.floor_grid_pixels = 0;
+  Renderer per_pixel(*context_, *meshes_, exact);
+  const auto poses = PosesAt(PlacementTrajectory(scene), 0);
+  std::vector<std::uint8_t> fallback, pixel;
+  renderer_->BeginScene(scene);
+  renderer_->RenderRgb(poses, &fallback);
+  per_pixel.BeginScene(scene);
+  per_pixel.RenderRgb(poses, &pixel);
+  EXPECT_EQ(fallback, pixel);
+  // the top row is sky (background), the bottom row floor
+  const std::uint8_t* top = &fallback[(0 * 256 + 128) * 3];
+  EXPECT_EQ(top[0], 128);
+  EXPECT_EQ(top[1], 128);
+  const std::uint8_t* bottom = &fallback[(255 * 256 + 128) * 3];
+  EXPECT_NE(bottom[1], 128);
 }
 
 }  // namespace
