@@ -50,9 +50,18 @@ TEST(ForecasterRegistry, IsSortedAndHoldsTheBuiltInMethods) {
 }
 
 TEST(ForecasterRegistry, UnknownNameListsTheValidOnes) {
+  // the list is sorted; the LibTorch methods appear in it when the build has LibTorch
   EXPECT_THAT([] { ResolveMethod("telepathy", {}); },
               ThrowsMessage<InputError>(HasSubstr("unknown forecaster 'telepathy' (valid: "
-                                                  "external:<name>=<dir>, nearest-neighbour")));
+                                                  "external:<name>=<dir>, ")));
+  try {
+    ResolveMethod("telepathy", {});
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.find("nearest-neighbour"), m.find("oracle-resim:bullet"));
+    EXPECT_LT(m.find("oracle-resim:bullet"), m.find("static"));
+    EXPECT_NE(m.find("static)"), std::string::npos) << m;
+  }
 }
 
 TEST(ForecasterRegistry, ExternalSpecMustHaveANameAndAFolder) {
