@@ -6,3 +6,5 @@ ft_add_test(model_config_test LIBS ft::model)
 ft_add_test(forecaster_test LIBS ft::model ${TORCH_LIBRARIES})
 ft_add_test(trainer_test LIBS ft::model ${TORCH_LIBRARIES})
 ft_add_test(trainer_slow_test LIBS ft::model ${TORCH_LIBRARIES} LABELS slow)
+# the checkpoints shipped in model/checkpoints load, fit the defaults and sample
+ft_add_test(shipped_checkpoint_test LIBS ft::model ${TORCH_LIBRARIES})
