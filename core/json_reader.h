@@ -57,4 +57,23 @@ class JsonObjectReader {
   std::vector<std::string> known_;  // every key asked for, present or not
 };
 
+// A config struct's JSON keys listed once, for both directions: `fields(obj, f)` calls
+// f(key, obj.member) for each field, e.g.
+//   auto fields = [](auto& o, auto&& f) { f("width", o.width); f("heads", o.heads); };
+//   OrderedJson j = FieldsToJson(config, fields);   ReadFields(reader, &config, fields);
+template <class T, class Fields>
+void FieldsToJson(const T& obj, Fields fields, OrderedJson* j) {
+  fields(obj, [&](const char* key, const auto& value) { (*j)[key] = value; });
+}
+template <class T, class Fields>
+OrderedJson FieldsToJson(const T& obj, Fields fields) {
+  OrderedJson j = OrderedJson::object();
+  FieldsToJson(obj, fields, &j);
+  return j;
+}
+template <class T, class Fields>
+void ReadFields(JsonObjectReader& reader, T* obj, Fields fields) {
+  fields(*obj, [&](const char* key, auto& value) { reader.Read(key, &value); });
+}
+
 }  // namespace ft

@@ -19,23 +19,39 @@ void ValidateTransformer(const TransformerConfig& t, const std::string& where, c
   if (t.mlp_ratio < 1 || t.mlp_ratio > 16) Bad(where, name, "mlp_ratio must be in [1, 16]");
 }
 
-OrderedJson TransformerJson(const TransformerConfig& t) {
-  OrderedJson j;
-  j["width"] = t.width;
-  j["heads"] = t.heads;
-  j["blocks"] = t.blocks;
-  j["mlp_ratio"] = t.mlp_ratio;
-  return j;
-}
+// The JSON keys of the config structs (core/json_reader.h: FieldsToJson, ReadFields).
+const auto kTransformerFields = [](auto& t, auto&& f) {
+  f("width", t.width);
+  f("heads", t.heads);
+  f("blocks", t.blocks);
+  f("mlp_ratio", t.mlp_ratio);
+};
+// ModelConfig's plain fields (variant, transformers and statistics are handled apart)
+const auto kModelFields = [](auto& c, auto&& f) {
+  f("frames", c.frames);
+  f("grid", c.grid);
+  f("resolution", c.resolution);
+  f("grid_offset", c.grid_offset);
+  f("grid_stride", c.grid_stride);
+  f("image_size", c.image_size);
+  f("image_tokens", c.image_tokens);
+  f("cnn_width", c.cnn_width);
+  f("torchscript_encoder", c.torchscript_encoder);
+  f("torchscript_channels", c.torchscript_channels);
+  f("torchscript_tokens", c.torchscript_tokens);
+  f("cond_frames", c.cond_frames);
+  f("patch", c.patch);
+  f("latent_channels", c.latent_channels);
+  f("fourier_features", c.fourier_features);
+  f("sampling_steps", c.sampling_steps);
+  f("sample_chunk", c.sample_chunk);
+  f("displacement_scale", c.displacement_scale);
+};
+constexpr const char* kTransformers[] = {"vae_encoder", "vae_decoder", "denoiser"};
 
-void ReadTransformer(JsonObjectReader& parent, const char* key, TransformerConfig* t) {
-  if (!parent.Has(key)) return;
-  JsonObjectReader r = parent.Child(key);
-  r.Read("width", &t->width);
-  r.Read("heads", &t->heads);
-  r.Read("blocks", &t->blocks);
-  r.Read("mlp_ratio", &t->mlp_ratio);
-  r.Finish();
+template <class Config>  // ModelConfig or const ModelConfig
+auto& TransformerOf(Config& c, int i) {
+  return i == 0 ? c.vae_encoder : i == 1 ? c.vae_decoder : c.denoiser;
 }
 
 std::vector<double> ReadDoubles(JsonObjectReader& r, const char* key) {
@@ -113,27 +129,9 @@ void Validate(const ModelConfig& c, const std::string& where) {
 OrderedJson ToJson(const ModelConfig& c) {
   OrderedJson j;
   j["variant"] = VariantName(c.variant);
-  j["frames"] = c.frames;
-  j["grid"] = c.grid;
-  j["resolution"] = c.resolution;
-  j["grid_offset"] = c.grid_offset;
-  j["grid_stride"] = c.grid_stride;
-  j["image_size"] = c.image_size;
-  j["image_tokens"] = c.image_tokens;
-  j["cnn_width"] = c.cnn_width;
-  j["torchscript_encoder"] = c.torchscript_encoder;
-  j["torchscript_channels"] = c.torchscript_channels;
-  j["torchscript_tokens"] = c.torchscript_tokens;
-  j["cond_frames"] = c.cond_frames;
-  j["patch"] = c.patch;
-  j["latent_channels"] = c.latent_channels;
-  j["fourier_features"] = c.fourier_features;
-  j["vae_encoder"] = TransformerJson(c.vae_encoder);
-  j["vae_decoder"] = TransformerJson(c.vae_decoder);
-  j["denoiser"] = TransformerJson(c.denoiser);
-  j["sampling_steps"] = c.sampling_steps;
-  j["sample_chunk"] = c.sample_chunk;
-  j["displacement_scale"] = c.displacement_scale;
+  FieldsToJson(c, kModelFields, &j);
+  for (int i = 0; i < 3; ++i)
+    j[kTransformers[i]] = FieldsToJson(TransformerOf(c, i), kTransformerFields);
   j["latent_mean"] = c.latent_mean;
   j["latent_std"] = c.latent_std;
   return j;
@@ -146,27 +144,13 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   std::string variant = VariantName(c.variant);
   r.Read("variant", &variant);
   c.variant = VariantFromName(variant);
-  r.Read("frames", &c.frames);
-  r.Read("grid", &c.grid);
-  r.Read("resolution", &c.resolution);
-  r.Read("grid_offset", &c.grid_offset);
-  r.Read("grid_stride", &c.grid_stride);
-  r.Read("image_size", &c.image_size);
-  r.Read("image_tokens", &c.image_tokens);
-  r.Read("cnn_width", &c.cnn_width);
-  r.Read("torchscript_encoder", &c.torchscript_encoder);
-  r.Read("torchscript_channels", &c.torchscript_channels);
-  r.Read("torchscript_tokens", &c.torchscript_tokens);
-  r.Read("cond_frames", &c.cond_frames);
-  r.Read("patch", &c.patch);
-  r.Read("latent_channels", &c.latent_channels);
-  r.Read("fourier_features", &c.fourier_features);
-  ReadTransformer(r, "vae_encoder", &c.vae_encoder);
-  ReadTransformer(r, "vae_decoder", &c.vae_decoder);
-  ReadTransformer(r, "denoiser", &c.denoiser);
-  r.Read("sampling_steps", &c.sampling_steps);
-  r.Read("sample_chunk", &c.sample_chunk);
-  r.Read("displacement_scale", &c.displacement_scale);
+  ReadFields(r, &c, kModelFields);
+  for (int i = 0; i < 3; ++i) {
+    if (!r.Has(kTransformers[i])) continue;
+    JsonObjectReader t = r.Child(kTransformers[i]);
+    ReadFields(t, &TransformerOf(c, i), kTransformerFields);
+    t.Finish();
+  }
   c.latent_mean = ReadDoubles(r, "latent_mean");
   c.latent_std = ReadDoubles(r, "latent_std");
   r.Finish();

@@ -8,6 +8,7 @@
 #include <deque>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -26,25 +27,30 @@ namespace {
 
 const std::vector<std::string> kStages = {"vae", "forecaster", "regression", "raw-flow"};
 
-OrderedJson StageJson(const StageConfig& s) {
-  OrderedJson j;
-  j["steps"] = s.steps;
-  j["batch_size"] = s.batch_size;
-  j["lr"] = s.lr;
-  j["warmup_steps"] = s.warmup_steps;
-  j["lr_final_fraction"] = s.lr_final_fraction;
-  return j;
-}
-
-void ReadStage(JsonObjectReader& parent, const char* key, StageConfig* s) {
-  if (!parent.Has(key)) return;
-  JsonObjectReader r = parent.Child(key);
-  r.Read("steps", &s->steps);
-  r.Read("batch_size", &s->batch_size);
-  r.Read("lr", &s->lr);
-  r.Read("warmup_steps", &s->warmup_steps);
-  r.Read("lr_final_fraction", &s->lr_final_fraction);
-  r.Finish();
+// The JSON keys of a stage's settings and of the recipe's plain fields (core/json_reader.h).
+const auto kStageFields = [](auto& s, auto&& f) {
+  f("steps", s.steps);
+  f("batch_size", s.batch_size);
+  f("lr", s.lr);
+  f("warmup_steps", s.warmup_steps);
+  f("lr_final_fraction", s.lr_final_fraction);
+};
+const auto kRecipeFields = [](auto& c, auto&& f) {
+  f("beta", c.beta);
+  f("huber_delta_px", c.huber_delta_px);
+  f("weight_decay", c.weight_decay);
+  f("clip_grad_norm", c.clip_grad_norm);
+  f("stats_scenes", c.stats_scenes);
+  f("checkpoint_every", c.checkpoint_every);
+  f("log_every", c.log_every);
+};
+// The stages' settings in a recipe: JSON key and member.
+template <class Config>  // TrainConfig or const TrainConfig
+auto Stages(Config& c) {
+  using S = std::remove_reference_t<decltype((c.vae))>;  // const for a const Config
+  return std::vector<std::pair<const char*, S*>>{
+      {"vae", &c.vae}, {"forecaster", &c.forecaster}, {"regression", &c.regression},
+      {"raw_flow", &c.raw_flow}};
 }
 
 void ValidateStage(const StageConfig& s, const char* name) {
@@ -284,17 +290,8 @@ OrderedJson ToJson(const TrainConfig& c) {
   OrderedJson m = ToJson(c.model);
   for (const char* k : {"variant", "displacement_scale", "latent_mean", "latent_std"}) m.erase(k);
   j["model"] = m;
-  j["vae"] = StageJson(c.vae);
-  j["forecaster"] = StageJson(c.forecaster);
-  j["regression"] = StageJson(c.regression);
-  j["raw_flow"] = StageJson(c.raw_flow);
-  j["beta"] = c.beta;
-  j["huber_delta_px"] = c.huber_delta_px;
-  j["weight_decay"] = c.weight_decay;
-  j["clip_grad_norm"] = c.clip_grad_norm;
-  j["stats_scenes"] = c.stats_scenes;
-  j["checkpoint_every"] = c.checkpoint_every;
-  j["log_every"] = c.log_every;
+  for (const auto& [key, stage] : Stages(c)) j[key] = FieldsToJson(*stage, kStageFields);
+  FieldsToJson(c, kRecipeFields, &j);
   j["resume"] = c.resume;
   j["stop_after_steps"] = c.stop_after_steps;
   j["command"] = c.command;
@@ -310,17 +307,13 @@ void ReadTrainConfigJson(const Json& json, const std::string& where, TrainConfig
     c->model = ModelConfigFromJson(m, where + ": model");
     r.Child("model");
   }
-  ReadStage(r, "vae", &c->vae);
-  ReadStage(r, "forecaster", &c->forecaster);
-  ReadStage(r, "regression", &c->regression);
-  ReadStage(r, "raw_flow", &c->raw_flow);
-  r.Read("beta", &c->beta);
-  r.Read("huber_delta_px", &c->huber_delta_px);
-  r.Read("weight_decay", &c->weight_decay);
-  r.Read("clip_grad_norm", &c->clip_grad_norm);
-  r.Read("stats_scenes", &c->stats_scenes);
-  r.Read("checkpoint_every", &c->checkpoint_every);
-  r.Read("log_every", &c->log_every);
+  for (const auto& [key, stage] : Stages(*c)) {
+    if (!r.Has(key)) continue;
+    JsonObjectReader child = r.Child(key);
+    ReadFields(child, stage, kStageFields);
+    child.Finish();
+  }
+  ReadFields(r, c, kRecipeFields);
   r.Finish();
 }
 
