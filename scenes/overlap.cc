@@ -92,7 +92,9 @@ Vec3 WorldSupport(const PosedShape& s, const Vec3& dir) {
 
 bool ShapesOverlap(const PosedShape& a, const PosedShape& b) {
   // support of the Minkowski difference A - B
-  auto support = [&](const Vec3& d) { return WorldSupport(a, d) - WorldSupport(b, -d); };
+  // "-> Vec3": the difference of two temporaries must be evaluated before they go away (an
+  // Eigen expression returned by value would refer to them after the return)
+  auto support = [&](const Vec3& d) -> Vec3 { return WorldSupport(a, d) - WorldSupport(b, -d); };
   Vec3 dir = b.position - a.position;
   if (dir.squaredNorm() < kTiny) dir = Vec3::UnitX();
   Simplex s;
