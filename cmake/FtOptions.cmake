@@ -13,11 +13,5 @@ find_package(OpenSSL REQUIRED)
 find_package(GTest)
 include(GoogleTest)
 
-# the generator version and git commit are stamped into every output
-execute_process(COMMAND git rev-parse HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _ft_git_rc)
-if(NOT _ft_git_rc EQUAL 0 OR FT_GIT_COMMIT STREQUAL "")
-  set(FT_GIT_COMMIT "unknown")
-endif()
+# the generator version and git commit are stamped into every output: core/CMakeLists.txt
+# regenerates the header at every build (cmake/FtVersion.cmake)

@@ -1,9 +1,21 @@
-configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+# core/version.h: the version and the current git commit, refreshed at every build
+set(_ft_version_args -DFT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DFT_VERSION_IN=${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
+    -DFT_VERSION_OUT=${CMAKE_BINARY_DIR}/generated/core/version.h
+    -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${_ft_version_args}
+                -P ${PROJECT_SOURCE_DIR}/cmake/FtVersion.cmake)  # present before the first build
+add_custom_target(ft_version
+  COMMAND ${CMAKE_COMMAND} ${_ft_version_args} -P ${PROJECT_SOURCE_DIR}/cmake/FtVersion.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/core/version.h
+  COMMENT "futuretracks: stamping the git commit"
+  VERBATIM)
 ft_add_library(core
   SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc rng.cc progress.cc checksum.cc
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto)
 target_include_directories(ft_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(ft_core ft_version)
 find_package(PNG REQUIRED)
 target_sources(ft_core PRIVATE png.cc)
 target_link_libraries(ft_core PRIVATE PNG::PNG)
