@@ -45,11 +45,15 @@ void RolloutRenderer::CheckTrajectory(const sim::Trajectory& trajectory, const c
   }
 }
 
-bool RolloutRenderer::FrameZeroCached(const sim::Trajectory& trajectory) const {
+void RolloutRenderer::KeyFrameZeroCache(const sim::Trajectory& trajectory) {
   const std::size_t n = static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
-  return frame0_key_.size() == n &&
-         (n == 0 ||
-          std::memcmp(frame0_key_.data(), trajectory.data().data(), n * sizeof(double)) == 0);
+  const bool same =
+      frame0_key_.size() == n &&
+      (n == 0 || std::memcmp(frame0_key_.data(), trajectory.data().data(), n * sizeof(double)) == 0);
+  if (same) return;
+  frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
+  frame0_points_.reset();
+  frame0_frame_.reset();
 }
 
 void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool rgb, Frame* out) {
@@ -61,13 +65,7 @@ void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool
   FT_CHECK(out != nullptr);
   // frame 0 of a scene is shared by all its futures: reuse it when the poses match bit for bit
   if (t == 0) {
-    if (!FrameZeroCached(trajectory)) {
-      const std::size_t n =
-          static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
-      frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
-      frame0_points_.reset();
-      frame0_frame_.reset();
-    }
+    KeyFrameZeroCache(trajectory);
     if (frame0_frame_ && (!rgb || !frame0_frame_->rgb.empty())) {
       out->ids = frame0_frame_->ids;
       out->depth = frame0_frame_->depth;
@@ -91,13 +89,7 @@ void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool
 
 const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const sim::Trajectory& trajectory) {
   CheckTrajectory(trajectory, "FrameZeroQueryPoints()");
-  if (!FrameZeroCached(trajectory)) {
-    const std::size_t n =
-        static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
-    frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
-    frame0_points_.reset();
-    frame0_frame_.reset();
-  }
+  KeyFrameZeroCache(trajectory);
   if (!frame0_points_) {
     frame0_points_ = CastQueryPoints(renderer_->camera(), *scene_, *meshes_, PosesAt(trajectory, 0),
                                      options_.tracks);

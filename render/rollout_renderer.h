@@ -100,7 +100,9 @@ class RolloutRenderer {
 
  private:
   void CheckTrajectory(const sim::Trajectory& trajectory, const char* fn) const;
-  bool FrameZeroCached(const sim::Trajectory& trajectory) const;
+  // Keeps the frame-0 caches (query points, frame) if `trajectory` starts at the poses they
+  // were made for, bit for bit; else drops them and keys them to its frame 0.
+  void KeyFrameZeroCache(const sim::Trajectory& trajectory);
 
   RolloutRendererOptions options_;
   std::unique_ptr<OsmesaContext> context_;

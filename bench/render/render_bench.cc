@@ -113,8 +113,10 @@ void BM_Physics(benchmark::State& state, const std::string& engine_name) {
 BENCHMARK_CAPTURE(BM_Physics, bullet, std::string("bullet"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Physics, ode, std::string("ode"))->Unit(benchmark::kMillisecond);
 
-// RGB (shadow pass, 4x MSAA shaded pass, resolve, readback) plus the label pass.
-void BM_FrameRgbAndLabels(benchmark::State& state) {
+// One frame of a scene: with `rgb`, the shadow pass, 4x MSAA shaded pass, resolve and
+// readback plus the label pass; without, the label pass alone (ids + depth, no shading, no
+// MSAA), what tracks-only frames cost.
+void BM_Frame(benchmark::State& state, bool rgb) {
   RolloutRenderer& r = ThreadRenderer();
   Frame frame;
   int i = 0;
@@ -123,25 +125,11 @@ void BM_FrameRgbAndLabels(benchmark::State& state) {
     state.PauseTiming();
     r.BeginScene(c.scene);
     state.ResumeTiming();
-    r.RenderFrame(c.trajectory, kT - 1, true, &frame);
+    r.RenderFrame(c.trajectory, kT - 1, rgb, &frame);
   }
 }
-BENCHMARK(BM_FrameRgbAndLabels)->Unit(benchmark::kMillisecond);
-
-// The label pass alone (ids + depth, no shading, no MSAA): what tracks-only frames cost.
-void BM_FrameLabelsOnly(benchmark::State& state) {
-  RolloutRenderer& r = ThreadRenderer();
-  Frame frame;
-  int i = 0;
-  for (auto _ : state) {
-    const Case& c = Cases()[i++ % kScenes];
-    state.PauseTiming();
-    r.BeginScene(c.scene);
-    state.ResumeTiming();
-    r.RenderFrame(c.trajectory, kT - 1, false, &frame);
-  }
-}
-BENCHMARK(BM_FrameLabelsOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, RgbAndLabels, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, LabelsOnly, false)->Unit(benchmark::kMillisecond);
 
 void BM_FrameZeroRayCasts(benchmark::State& state) {
   const MeshLibrary meshes;
@@ -172,33 +160,23 @@ void BM_TracksFromLabels(benchmark::State& state) {
 }
 BENCHMARK(BM_TracksFromLabels)->Unit(benchmark::kMillisecond);
 
-void BM_PngRgb(benchmark::State& state) {
+// PNG encoding of one rendered frame's RGB image (`rgb`) or its instance mask, as the
+// generator writes them (zlib level 1); reports the encoded size.
+void BM_Png(benchmark::State& state, bool rgb) {
   RolloutRenderer& r = ThreadRenderer();
   const Case& c = Cases()[1];
   r.BeginScene(c.scene);
   Frame frame;
-  r.RenderFrame(c.trajectory, kT - 1, true, &frame);
+  r.RenderFrame(c.trajectory, kT - 1, rgb, &frame);
+  const std::uint8_t* pixels = rgb ? frame.rgb.data() : frame.ids.data();
   std::size_t bytes = 0;
   for (auto _ : state) {
-    bytes = EncodePng(frame.rgb.data(), 256, 256, 3, {1}).size();
+    bytes = EncodePng(pixels, 256, 256, rgb ? 3 : 1, {1}).size();
   }
   state.counters["bytes"] = bytes;
 }
-BENCHMARK(BM_PngRgb)->Unit(benchmark::kMillisecond);
-
-void BM_PngMask(benchmark::State& state) {
-  RolloutRenderer& r = ThreadRenderer();
-  const Case& c = Cases()[1];
-  r.BeginScene(c.scene);
-  Frame frame;
-  r.RenderFrame(c.trajectory, kT - 1, false, &frame);
-  std::size_t bytes = 0;
-  for (auto _ : state) {
-    bytes = EncodePng(frame.ids.data(), 256, 256, 1, {1}).size();
-  }
-  state.counters["bytes"] = bytes;
-}
-BENCHMARK(BM_PngMask)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Png, Rgb, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Png, Mask, false)->Unit(benchmark::kMillisecond);
 
 // The generator's per-future work; `physics` adds the simulation of the future.
 void Pipeline(benchmark::State& state, RgbFrames rgb, bool physics) {
