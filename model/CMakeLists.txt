@@ -8,7 +8,7 @@ endif()
 message(STATUS "futuretracks: building model/ with LibTorch ${Torch_VERSION}")
 
 ft_add_library(model
-  SOURCES model_config.cc layers.cc image_encoder.cc trajectory_vae.cc denoiser.cc network.cc
+  SOURCES model_config.cc layers.cc image_encoder.cc trajectory_vae.cc denoiser.cc motion_mask.cc network.cc
           forecaster.cc train_data.cc trainer.cc
   PUBLIC_LIBS ft::core
   PRIVATE_LIBS ${TORCH_LIBRARIES})

@@ -15,6 +15,7 @@ DenoiserImpl::DenoiserImpl(const ModelConfig& c, const std::filesystem::path& sc
                                                           /*adaptive=*/true));
   final_mod_ = register_module("final_mod", nn::Linear(w, 2 * w));
   out_ = register_module("out", nn::Linear(w, ch));
+  if (c.motion_mask_width > 0) mask_ = register_module("motion_mask", MotionMask(c));
   torch::NoGradGuard no_grad;
   final_mod_->weight.zero_();
   final_mod_->bias.zero_();
@@ -24,6 +25,10 @@ DenoiserImpl::DenoiserImpl(const ModelConfig& c, const std::filesystem::path& sc
 
 std::vector<ImageKv> DenoiserImpl::ImageContext(const torch::Tensor& images) {
   return net_->ImageKeysValues(RmsNorm(image_->forward(images)));
+}
+
+torch::Tensor DenoiserImpl::MotionLogits(const torch::Tensor& images, const torch::Tensor& grid) {
+  return mask_ ? mask_->forward(images, grid) : torch::Tensor();
 }
 
 torch::Tensor DenoiserImpl::forward(const torch::Tensor& x, const torch::Tensor& t,

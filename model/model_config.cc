@@ -40,6 +40,7 @@ const auto kModelFields = [](auto& c, auto&& f) {
   f("torchscript_channels", c.torchscript_channels);
   f("torchscript_tokens", c.torchscript_tokens);
   f("cond_frames", c.cond_frames);
+  f("motion_mask_width", c.motion_mask_width);
   f("patch", c.patch);
   f("latent_channels", c.latent_channels);
   f("fourier_features", c.fourier_features);
@@ -105,6 +106,8 @@ void Validate(const ModelConfig& c, const std::string& where) {
   }
   if (c.cnn_width < 4 || c.cnn_width > 1024) Bad(where, "cnn_width", "must be in [4, 1024]");
   if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
+  if (c.motion_mask_width != 0 && (c.motion_mask_width < 2 || c.motion_mask_width > 512))
+    Bad(where, "motion_mask_width", "must be 0 (no motion mask) or in [2, 512]");
   if (c.patch < 1 || c.grid % c.patch != 0) Bad(where, "patch", "must divide the grid");
   if (c.latent_channels < 1 || c.latent_channels > 256)
     Bad(where, "latent_channels", "must be in [1, 256]");

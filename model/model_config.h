@@ -54,6 +54,9 @@ struct ModelConfig {
   // conditioning frames: 1 (frame 0) or 2 (frames 0 and 1); frame-index embeddings are added
   // to the image tokens of the denoiser (the VAE sees frame 0 only, as in the paper)
   int cond_frames = 1;
+  // motion mask (model/motion_mask.h): channels of its pixel-aligned CNN; 0 = none (every
+  // point's displacement is generated as is; checkpoints made before the mask existed)
+  int motion_mask_width = 0;
 
   // trajectory representation
   int patch = 8;             // r: spatial patch of the trajectory grid (grid % patch == 0)

@@ -60,13 +60,22 @@ torch::Tensor ForecasterNetImpl::TracksToTokens(const torch::Tensor& u, const to
 }
 
 torch::Tensor ForecasterNetImpl::TokensToTracks(const torch::Tensor& tokens,
-                                                const TrajectoryVaeImpl::Context* vae_ctx) {
+                                                const TrajectoryVaeImpl::Context* vae_ctx,
+                                                const torch::Tensor& gate) {
   const torch::Tensor grid = Grid(tokens.device());
-  if (config_.variant != Variant::kForecaster)
-    return grid + UnpatchifyGrid(tokens, config_.patch, config_.grid, 2) * config_.displacement_scale;
+  if (config_.variant != Variant::kForecaster) {
+    torch::Tensor delta = UnpatchifyGrid(tokens, config_.patch, config_.grid, 2);
+    if (gate.defined()) delta = delta * gate;
+    return grid + delta * config_.displacement_scale;
+  }
   FT_CHECK(vae_ctx != nullptr);
   torch::Tensor z = tokens * latent_std_.to(tokens.device()) + latent_mean_.to(tokens.device());
-  return vae->Decode(z, grid, *vae_ctx);
+  return vae->Decode(z, grid, *vae_ctx, gate);
+}
+
+torch::Tensor ForecasterNetImpl::MotionGate(const torch::Tensor& images) {
+  torch::Tensor logits = denoiser->MotionLogits(images, Grid(images.device()));
+  return logits.defined() ? GateFromLogits(logits) : logits;
 }
 
 torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch::Tensor& noise) {
@@ -89,9 +98,10 @@ torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch
       x = x + dt * denoiser->forward(x, t, kv);
     }
   }
-  if (config_.variant != Variant::kForecaster) return TokensToTracks(x, nullptr);
+  const torch::Tensor gate = MotionGate(images);
+  if (config_.variant != Variant::kForecaster) return TokensToTracks(x, nullptr, gate);
   const auto ctx = vae->ImageContext(images);
-  return TokensToTracks(x, &ctx);
+  return TokensToTracks(x, &ctx, gate);
 }
 
 std::int64_t CountParameters(const torch::nn::Module& module) {

@@ -39,8 +39,13 @@ class ForecasterNetImpl : public torch::nn::Module {
   // sampled from the posterior with `noise` (forecaster; `noise` may be undefined: the mean).
   torch::Tensor TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
                                const torch::Tensor& noise);
-  // The inverse mapping; vae_ctx from vae->ImageContext (forecaster only).
-  torch::Tensor TokensToTracks(const torch::Tensor& tokens, const TrajectoryVaeImpl::Context* vae_ctx);
+  // The inverse mapping; vae_ctx from vae->ImageContext (forecaster only). A defined `gate`
+  // (MotionGate) multiplies the displacements.
+  torch::Tensor TokensToTracks(const torch::Tensor& tokens, const TrajectoryVaeImpl::Context* vae_ctx,
+                               const torch::Tensor& gate = torch::Tensor());
+  // The motion mask's gate [B, 1, G, G, 1] (exactly 0 or 1) for images [B, F, 3, S, S];
+  // undefined without a motion mask.
+  torch::Tensor MotionGate(const torch::Tensor& images);
 
   // K samples for one scene, images [1, F, 3, S, S]; noise [K, T, S, C] is the t = 0 state.
   // Returns normalised tracks [K, T, G, G, 2]. Image keys/values are computed once.

@@ -11,6 +11,7 @@
 #include "core/npy.h"
 #include "core/png.h"
 #include "model/image_encoder.h"
+#include "model/motion_mask.h"
 
 namespace ft::model {
 
@@ -123,8 +124,17 @@ TrainData LoadTrainData(const fs::path& root, const std::string& split, const Mo
     for (int64_t f = 0; f < tracks[i].size(0); ++f) data.scene_of.push_back(i);
   data.tracks = torch::cat(tracks).contiguous();
   tracks.clear();
+  // the scale of the generated displacements: their RMS over all points, or, with a motion
+  // mask (which makes the static points exactly static), over the points that move
   torch::Tensor disp = data.tracks - data.tracks.narrow(1, 0, 1);
-  data.displacement_std = disp.pow(2).mean().sqrt().item<double>();
+  if (c.motion_mask_width > 0) {
+    torch::Tensor moving = MovingPoints(data.tracks).unsqueeze(1).unsqueeze(-1);
+    const double count = moving.sum().item<double>() * t * 2;
+    data.displacement_std = count > 0 ? std::sqrt((disp.pow(2) * moving).sum().item<double>() / count)
+                                      : 0.0;
+  } else {
+    data.displacement_std = disp.pow(2).mean().sqrt().item<double>();
+  }
   if (!(data.displacement_std > 1e-6)) data.displacement_std = 1e-3;  // a motionless split
   return data;
 }

@@ -18,7 +18,8 @@ struct TrainData {
   torch::Tensor tracks;               // float32 [rows, T, G, G, 2], u = 2 x / resolution - 1
   std::vector<std::int64_t> scene_of; // rows -> scene index into images
   std::vector<std::string> ids;       // scene ids
-  double displacement_std = 0;        // std of u_t - u_0 over all rows, frames and points
+  double displacement_std = 0;        // RMS of u_t - u_0 over all rows, frames and points
+                                      // (with a motion mask: over the moving points)
 
   std::int64_t Scenes() const { return images.size(0); }
   std::int64_t Rows() const { return tracks.size(0); }

@@ -16,6 +16,7 @@
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/version.h"
+#include "model/motion_mask.h"
 #include "model/network.h"
 #include "model/train_data.h"
 
@@ -270,6 +271,37 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
   return result;
 }
 
+// How well the motion mask of `net` separates moving from static points on the first
+// stats_scenes training rows (a training-set figure, for the log).
+std::string MotionMaskReport(ForecasterNet& net, const TrainData& data, const torch::Tensor& qgrid,
+                             const TrainConfig& cfg, const std::string& stage) {
+  torch::NoGradGuard no_grad;
+  net->denoiser->eval();
+  const torch::Device device = qgrid.device();
+  const int64_t n = std::min<int64_t>(cfg.stats_scenes, data.Rows());
+  double right = 0, all = 0, moving = 0, found = 0, predicted = 0;
+  for (int64_t i = 0; i < n; i += 32) {
+    const int64_t m = std::min<int64_t>(32, n - i);
+    std::vector<int64_t> sc(data.scene_of.begin() + i, data.scene_of.begin() + i + m);
+    torch::Tensor im = data.images.index_select(0, torch::tensor(sc)).to(torch::kFloat32)
+                           .div_(127.5).sub_(1.0).to(device);
+    torch::Tensor truth = MovingPoints(data.tracks.narrow(0, i, m).to(device));
+    torch::Tensor pred = (net->denoiser->MotionLogits(im, qgrid) > 0).to(truth.dtype());
+    right += (pred == truth).sum().item<double>();
+    all += truth.numel();
+    moving += truth.sum().item<double>();
+    predicted += pred.sum().item<double>();
+    found += (pred * truth).sum().item<double>();
+  }
+  net->denoiser->train();
+  std::ostringstream os;
+  os.precision(4);
+  os << "[" << stage << "] motion mask on " << n << " training futures: " << 100 * right / all
+     << " % of points right; moving points found " << 100 * found / std::max(1.0, moving)
+     << " %, predicted moving that move " << 100 * found / std::max(1.0, predicted) << " %";
+  return os.str();
+}
+
 OrderedJson ResultJson(const StageResult& r) {
   return {{"stage", r.stage}, {"steps", r.steps}, {"first_loss", r.first_loss},
           {"final_loss", r.final_loss}, {"seconds", r.seconds}};
@@ -388,6 +420,7 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
       ModelConfig mc = cfg.model;
       ForecasterNetImpl grid_maker(mc, fs::path());  // only for the query grid
       const torch::Tensor qgrid = grid_maker.Grid(device);
+      const bool gated = cfg.model.motion_mask_width > 0;
       StageRun run;
       run.name = stage;
       run.stage = cfg.vae;
@@ -398,7 +431,11 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
         auto ctx = vae->ImageContext(b.images);
         auto [mean, logvar] = vae->Encode(b.u, qgrid, ctx);
         torch::Tensor z = mean + torch::exp(0.5 * logvar) * Randn(mean.sizes(), seed ^ 1, device);
-        torch::Tensor rec = vae->Decode(z, qgrid, ctx);
+        // with a motion mask the decoder only has to produce the moving points' motion: the
+        // static points are gated by the truth here, by the mask's prediction when sampling
+        torch::Tensor gate;
+        if (gated) gate = MovingPoints(b.u).unsqueeze(1).unsqueeze(-1);
+        torch::Tensor rec = vae->Decode(z, qgrid, ctx, gate);
         torch::Tensor rec_loss = torch::huber_loss((rec - b.u) * px_per_unit,
                                                    torch::zeros_like(rec), at::Reduction::Mean,
                                                    cfg.huber_delta_px);
@@ -416,7 +453,7 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
       torch::Tensor sum = torch::zeros({cfg.model.latent_channels}, torch::kFloat64);
       torch::Tensor sq = torch::zeros_like(sum);
       int64_t count = 0;
-      double mae = 0;
+      double mae = 0, moving_err = 0, moving_count = 0;
       for (int64_t i = 0; i < n; i += 32) {
         const int64_t m = std::min<int64_t>(32, n - i);
         torch::Tensor u = data.tracks.narrow(0, i, m).to(device);
@@ -425,7 +462,13 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
                                .div_(127.5).sub_(1.0).to(device);
         auto ctx = vae->ImageContext(im);
         torch::Tensor mean = vae->Encode(u, qgrid, ctx).first;
-        mae += ((vae->Decode(mean, qgrid, ctx) - u).abs().mean().item<double>() * px_per_unit) * m;
+        torch::Tensor moving = MovingPoints(u);
+        torch::Tensor err = (vae->Decode(mean, qgrid, ctx,
+                                         gated ? moving.unsqueeze(1).unsqueeze(-1) : torch::Tensor()) -
+                             u).abs() * px_per_unit;  // [m, T, G, G, 2]
+        mae += err.mean().item<double>() * m;
+        moving_err += (err * moving.unsqueeze(1).unsqueeze(-1)).sum().item<double>();
+        moving_count += moving.sum().item<double>() * err.size(1) * 2;
         torch::Tensor flat = mean.reshape({-1, mean.size(-1)}).to(torch::kCPU).to(torch::kFloat64);
         sum += flat.sum(0);
         sq += flat.pow(2).sum(0);
@@ -437,11 +480,13 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
       latent_std.assign(sd.data_ptr<double>(), sd.data_ptr<double>() + sd.numel());
       std::ostringstream os;
       os << "[vae] reconstruction mean abs error (posterior mean) on " << n
-         << " training futures: " << mae / n << " px; latent std:";
+         << " training futures: " << mae / n << " px (moving points: "
+         << moving_err / std::max(1.0, moving_count) << " px); latent std:";
       for (double s : latent_std) os << " " << s;
       log(os.str());
       record["vae"] = ResultJson(vae_result);
       record["vae"]["recon_mae_px"] = mae / n;
+      record["vae"]["recon_mae_moving_px"] = moving_err / std::max(1.0, moving_count);
       SaveModule(*vae, cfg.out / "state" / "vae" / "vae.pt");
       OrderedJson stats;
       stats["mean"] = latent_mean;
@@ -489,6 +534,7 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
     (void)t_frames;
     (void)cells;
     (void)g;
+    const torch::Tensor qgrid = net->Grid(device);
     StageRun run;
     run.name = stage;
     run.stage = sc;
@@ -509,17 +555,22 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
       }
       const auto kv = net->denoiser->ImageContext(b.images);
       const int64_t n = x1.size(0);
+      // the motion mask learns which points move, next to the denoiser (every variant)
+      torch::Tensor mask_loss = torch::zeros({}, x1.options());
+      if (mc.motion_mask_width > 0)
+        mask_loss = torch::binary_cross_entropy_with_logits(
+            net->denoiser->MotionLogits(b.images, qgrid), MovingPoints(b.u));
       if (variant == Variant::kRegression) {
         torch::Tensor pred = net->denoiser->forward(torch::zeros_like(x1),
                                                     torch::zeros({n}, x1.options()), kv);
-        return torch::mse_loss(pred, x1);
+        return torch::mse_loss(pred, x1) + mask_loss;
       }
       // rectified flow: x_t = (1 - t) x0 + t x1, target velocity x1 - x0, t logit-normal
       torch::Tensor x0 = Randn(x1.sizes(), seed ^ 2, device);
       torch::Tensor t = torch::sigmoid(Randn({n}, seed ^ 3, device));
       torch::Tensor tb = t.view({n, 1, 1, 1});
       torch::Tensor xt = (1 - tb) * x0 + tb * x1;
-      return torch::mse_loss(net->denoiser->forward(xt, t, kv), x1 - x0);
+      return torch::mse_loss(net->denoiser->forward(xt, t, kv), x1 - x0) + mask_loss;
     };
     const std::string variant_name = VariantName(mc.variant);
     run.save = [&](const StageResult& r) {
@@ -530,6 +581,7 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
     };
     StageResult r = RunStage(cfg, run, Identity(cfg, stage, disp), log);
     results.push_back(r);
+    if (r.complete && mc.motion_mask_width > 0) log(MotionMaskReport(net, data, qgrid, cfg, stage));
     log("[" + stage + "] checkpoint: " + (cfg.out / variant_name).string());
     if (!r.complete) break;
   }

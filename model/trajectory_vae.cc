@@ -61,9 +61,10 @@ std::pair<torch::Tensor, torch::Tensor> TrajectoryVaeImpl::Encode(const torch::T
 }
 
 torch::Tensor TrajectoryVaeImpl::Decode(const torch::Tensor& z, const torch::Tensor& grid,
-                                        const Context& ctx) {
+                                        const Context& ctx, const torch::Tensor& gate) {
   torch::Tensor h = decoder_->forward(from_latent_->forward(z), torch::Tensor(), ctx.decoder);
   torch::Tensor delta = UnpatchifyGrid(to_patch_->forward(h), config_.patch, config_.grid, 2);
+  if (gate.defined()) delta = delta * gate;
   return grid + delta * config_.displacement_scale;
 }
 

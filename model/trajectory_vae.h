@@ -30,8 +30,11 @@ class TrajectoryVaeImpl : public torch::nn::Module {
   // Returns (mean, logvar), each [N, T, S, D].
   std::pair<torch::Tensor, torch::Tensor> Encode(const torch::Tensor& u, const torch::Tensor& grid,
                                                  const Context& ctx);
-  // z [N, T, S, D] -> normalised tracks [N, T, G, G, 2].
-  torch::Tensor Decode(const torch::Tensor& z, const torch::Tensor& grid, const Context& ctx);
+  // z [N, T, S, D] -> normalised tracks [N, T, G, G, 2]. A defined `gate` [N or 1, 1, G, G, 1]
+  // multiplies the decoded displacements (model/motion_mask.h): the true moving points in
+  // training, the motion mask's prediction when sampling.
+  torch::Tensor Decode(const torch::Tensor& z, const torch::Tensor& grid, const Context& ctx,
+                       const torch::Tensor& gate = torch::Tensor());
 
   ImageEncoder image() { return image_; }
 

@@ -9,6 +9,8 @@
 #include "core/atomic_file.h"
 #include "core/checksum.h"
 #include "core/error.h"
+#include "model/image_encoder.h"
+#include "model/motion_mask.h"
 #include "model/network.h"
 #include "tests/model/tiny_model.h"
 
@@ -31,9 +33,13 @@ class ForecasterTest : public ::testing::TestWithParam<Variant> {
     // give the zero-initialised output layers some weight so samples depend on everything
     torch::NoGradGuard no_grad;
     for (auto& p : net->parameters()) p.add_(torch::randn_like(p) * 0.05);
-    SaveCheckpoint(dir_ / "ckpt", net, {{"note", "random weights"}});
     frame_ = Image8{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3)};
     for (std::size_t i = 0; i < frame_.pixels.size(); ++i) frame_.pixels[i] = (i * 37) % 251;
+    // centre the motion mask's logits on this frame, so that it gates about half the points
+    const torch::Tensor logits = net->denoiser->MotionLogits(
+        FramesToTensor({frame_.pixels.data()}, 32, 16), net->Grid(torch::kCPU));
+    net->denoiser->named_parameters()["motion_mask.head.2.bias"].sub_(logits.median());
+    SaveCheckpoint(dir_ / "ckpt", net, {{"note", "random weights"}});
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -66,6 +72,60 @@ TEST_P(ForecasterTest, FixedSeedIsDeterministic) {
     EXPECT_NE(a, c);
     EXPECT_FALSE(std::equal(a.begin(), a.begin() + per, a.begin() + per));  // samples differ
   }
+}
+
+TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
+  // the gate depends on the image only: a point is static (every frame exactly at its query
+  // position) in all samples or in none; with these random weights some points are gated
+  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const int k = 4, t = 4, g = 8;
+  const std::vector<float> s = f.Sample(frame_, k, 5);
+  int gated = 0, moving = 0;
+  for (int iy = 0; iy < g; ++iy)
+    for (int ix = 0; ix < g; ++ix) {
+      const float qx = 2.0f + 4.0f * ix, qy = 2.0f + 4.0f * iy;
+      int static_samples = 0;
+      for (int i = 0; i < k; ++i) {
+        bool still = true;
+        for (int f0 = 0; f0 < t; ++f0) {
+          const float* p = &s[(((static_cast<std::size_t>(i) * t + f0) * g + iy) * g + ix) * 2];
+          still = still && p[0] == qx && p[1] == qy;
+        }
+        static_samples += still;
+      }
+      ASSERT_TRUE(static_samples == 0 || static_samples == k) << "point " << iy << "," << ix;
+      (static_samples == k ? gated : moving) += 1;
+    }
+  EXPECT_GT(gated, 0);
+  EXPECT_GT(moving, 0);
+}
+
+TEST(MotionMaskTest, MovingPointsAndGate) {
+  // u [1, T=3, 1, 2, 2]: point 0 never moves (0.0 exactly), point 1 moves in frame 2 only
+  torch::Tensor u = torch::zeros({1, 3, 1, 2, 2});
+  u.index_put_({0, torch::indexing::Slice(), 0, 0, 0}, 0.25);
+  u.index_put_({0, 2, 0, 1, 1}, 0.5);
+  EXPECT_TRUE(torch::equal(MovingPoints(u), torch::tensor({{{0.0f, 1.0f}}})));
+  torch::Tensor gate = GateFromLogits(torch::tensor({{{-0.1f, 0.1f}}}));
+  EXPECT_EQ(gate.sizes().vec(), (std::vector<int64_t>{1, 1, 1, 2, 1}));
+  EXPECT_TRUE(torch::equal(gate.flatten(), torch::tensor({0.0f, 1.0f})));
+}
+
+TEST(MotionMaskTest, OneLogitPerQueryPoint) {
+  // a mask on a 16 px image with an 8 x 8 grid: one logit per point, and the logits differ
+  // between points (the features are sampled where the points are)
+  torch::manual_seed(1);
+  ModelConfig c = testing::TinyConfig();
+  MotionMask mask(c);
+  ForecasterNet net(c, fs::path());
+  const torch::Tensor grid = net->Grid(torch::kCPU);
+  torch::NoGradGuard no_grad;
+  torch::Tensor img = torch::zeros({1, 1, 3, 16, 16});
+  img.index_put_({0, 0, torch::indexing::Slice(), torch::indexing::Slice(0, 4),
+                  torch::indexing::Slice(0, 4)}, 1.0);
+  const torch::Tensor a = mask->forward(img, grid);
+  ASSERT_EQ(a.sizes().vec(), (std::vector<int64_t>{1, 8, 8}));
+  EXPECT_GT((a - a[0][7][7]).abs().max().item<float>(), 1e-4);
 }
 
 TEST_P(ForecasterTest, SaveLoadRoundTripGivesIdenticalSamples) {
