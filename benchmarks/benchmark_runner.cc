@@ -440,14 +440,8 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
 
       // the split's numbers, then each scene's
       const auto start = Clock::now();
-      ms.metrics = metrics::ComputeMetricSuite(scenes, suite);
-      // one scene's suite is mostly one serial Frechet distance: scenes go in parallel instead
-      std::vector<metrics::MetricSuiteResult> per_scene(scenes.size());
-      metrics::MetricSuiteOptions one = suite;
-      one.threads = 1;
-      metrics::ParallelFor(static_cast<std::int64_t>(scenes.size()), threads, [&](std::int64_t i) {
-        per_scene[i] = metrics::ComputeMetricSuite({scenes[i]}, one);
-      });
+      std::vector<metrics::MetricSuiteResult> per_scene;
+      ms.metrics = metrics::ComputeMetricSuite(scenes, suite, &per_scene);
       for (std::size_t i = 0; i < scenes.size(); ++i) {
         SceneScore sc;
         sc.id = split.scenes[scene_tasks[i]->scene].id;

@@ -26,7 +26,8 @@ struct SceneValues {
 }  // namespace
 
 MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
-                                     const MetricSuiteOptions& options) {
+                                     const MetricSuiteOptions& options,
+                                     std::vector<MetricSuiteResult>* per_scene) {
   if (scenes.empty()) throw std::invalid_argument("metrics::ComputeMetricSuite(): no scenes");
   const bool with_objects = scenes[0].objects != nullptr;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
@@ -65,6 +66,28 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
     v.kappa_gt = Kappa(gt[s]);
     if (with_objects) v.lrtl = LrtlValues(pred[s], scenes[s].objects, 1);
   });
+
+  if (per_scene) {
+    per_scene->assign(values.size(), MetricSuiteResult{});
+    for (std::size_t s = 0; s < values.size(); ++s) {
+      const SceneValues& v = values[s];
+      MetricSuiteResult& r = (*per_scene)[s];
+      r.fvmd = r.fvmd_s = fvmd.per_scene[s];
+      r.best_of_k = v.best_of_k;
+      r.mse_min = v.mse_min;
+      r.mse_mean = v.mse_mean;
+      r.mse_meant = v.mse_meant;
+      r.kappa = v.kappa;
+      r.kappa_gt = v.kappa_gt;
+      if (with_objects) {
+        double sum = 0.0;
+        for (const LrtlValue& l : v.lrtl) sum += l.value;
+        r.lrtl_count = static_cast<std::int64_t>(v.lrtl.size());
+        r.lrtl = r.lrtl_count > 0 ? sum / static_cast<double>(r.lrtl_count)
+                                  : std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
 
   // reduce in scene order
   MetricSuiteResult result;

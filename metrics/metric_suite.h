@@ -43,7 +43,11 @@ struct MetricSuiteResult {
 
 // Computes the suite (T >= 16, Gy, Gx >= 4, at least 2 clips per set). Results are
 // bit-identical for any thread count. Throws std::invalid_argument on a contract violation.
+// With `per_scene`, also each scene's own suite, from the same pass: what the suite of that
+// scene alone would give (its fvmd and fvmd_s are both the scene's Frechet distance, the one
+// averaged into fvmd_s).
 MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
-                                     const MetricSuiteOptions& options = {});
+                                     const MetricSuiteOptions& options = {},
+                                     std::vector<MetricSuiteResult>* per_scene = nullptr);
 
 }  // namespace ft::metrics

@@ -75,6 +75,32 @@ TEST(MetricSuiteTest, MatchesTheIndividualMetrics) {
   EXPECT_LE(r.mse_meant, r.mse_mean);
 }
 
+TEST(MetricSuiteTest, PerSceneResultsAreEachScenesOwnSuite) {
+  const Split split;
+  std::vector<MetricSuiteResult> per_scene;
+  const MetricSuiteResult all = ComputeMetricSuite(split.Scenes(true), {}, &per_scene);
+  ASSERT_EQ(per_scene.size(), 3u);
+  double fvmd_s = 0;
+  for (int s = 0; s < 3; ++s) {
+    const MetricSuiteResult alone = ComputeMetricSuite({split.Scenes(true)[s]});
+    const MetricSuiteResult& r = per_scene[s];
+    // one scene's FVMD is its Frechet distance; the pooled and per-scene routes may differ
+    // in the last bits
+    EXPECT_NEAR(r.fvmd, alone.fvmd, 1e-9 * std::abs(alone.fvmd));
+    EXPECT_EQ(r.fvmd_s, r.fvmd);
+    fvmd_s += r.fvmd_s / 3;
+    EXPECT_EQ(r.best_of_k, alone.best_of_k);
+    EXPECT_EQ(r.mse_min, alone.mse_min);
+    EXPECT_EQ(r.mse_mean, alone.mse_mean);
+    EXPECT_EQ(r.mse_meant, alone.mse_meant);
+    EXPECT_EQ(r.lrtl, alone.lrtl);
+    EXPECT_EQ(r.lrtl_count, alone.lrtl_count);
+    EXPECT_EQ(r.kappa, alone.kappa);
+    EXPECT_EQ(r.kappa_gt, alone.kappa_gt);
+  }
+  EXPECT_DOUBLE_EQ(all.fvmd_s, fvmd_s);
+}
+
 TEST(MetricSuiteTest, BitIdenticalForAnyThreadCount) {
   const Split split;
   MetricSuiteOptions options;
