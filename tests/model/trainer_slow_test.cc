@@ -1,6 +1,11 @@
 // A short training run lowers the loss by a stated factor (tiny model, synthetic scenes of
-// one moving square): the VAE's Huber reconstruction loss drops at least 1.5x in 150 steps (measured: 1.85x).
+// one moving square): the VAE's Huber reconstruction loss drops at least 1.5x in 150 steps
+// (measured: 1.85x), and the motion mask tells the square's points from the background's.
 #include "model/trainer.h"
+
+#include "core/npy.h"
+#include "core/png.h"
+#include "model/forecaster.h"
 
 #include <gtest/gtest.h>
 
@@ -31,6 +36,33 @@ TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
   ASSERT_EQ(results.size(), 2u);
   EXPECT_LT(results[0].final_loss * 1.5, results[0].first_loss) << "vae";
   EXPECT_LT(results[1].final_loss, results[1].first_loss) << "forecaster";
+
+  // the motion mask learnt which points move: in samples for the training images, a point is
+  // static exactly when it is outside the scene's square (the tracks tell which)
+  const Forecaster f = Forecaster::Load(cfg.out / "forecaster");
+  const ModelConfig& c = cfg.model;
+  const int g = c.grid, t = c.frames;
+  int right = 0, all = 0;
+  for (int i = 0; i < 8; ++i) {
+    char id[16];
+    std::snprintf(id, sizeof id, "%05d", i);
+    const fs::path dir = cfg.data / "train" / id;
+    const NpyArray truth = ReadNpy(dir / "tracks.npy");
+    const float* tr = truth.Data<float>();
+    const std::vector<float> s = f.Sample(ReadPng(dir / "image.png"), 1, 3);
+    for (int p = 0; p < g * g; ++p) {
+      bool moves = false, sample_moves = false;
+      for (int k = 1; k < t; ++k)
+        for (int d = 0; d < 2; ++d) {
+          const std::size_t at = (static_cast<std::size_t>(k) * g * g + p) * 2 + d;
+          moves = moves || tr[at] != tr[p * 2 + d];
+          sample_moves = sample_moves || s[at] != s[p * 2 + d];
+        }
+      right += moves == sample_moves;
+      ++all;
+    }
+  }
+  EXPECT_GT(right, 0.9 * all) << right << " of " << all << " points";
   fs::remove_all(root);
 }
 
