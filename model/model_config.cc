@@ -44,6 +44,7 @@ const auto kModelFields = [](auto& c, auto&& f) {
   f("patch", c.patch);
   f("latent_channels", c.latent_channels);
   f("fourier_features", c.fourier_features);
+  f("point_decoder_width", c.point_decoder_width);
   f("sampling_steps", c.sampling_steps);
   f("sample_chunk", c.sample_chunk);
   f("displacement_scale", c.displacement_scale);
@@ -108,6 +109,8 @@ void Validate(const ModelConfig& c, const std::string& where) {
   if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
   if (c.motion_mask_width != 0 && (c.motion_mask_width < 2 || c.motion_mask_width > 512))
     Bad(where, "motion_mask_width", "must be 0 (no motion mask) or in [2, 512]");
+  if (c.point_decoder_width != 0 && (c.point_decoder_width < 2 || c.point_decoder_width > 512))
+    Bad(where, "point_decoder_width", "must be 0 (linear patch decoder) or in [2, 512]");
   if (c.patch < 1 || c.grid % c.patch != 0) Bad(where, "patch", "must divide the grid");
   if (c.latent_channels < 1 || c.latent_channels > 256)
     Bad(where, "latent_channels", "must be in [1, 256]");

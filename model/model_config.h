@@ -62,6 +62,11 @@ struct ModelConfig {
   int patch = 8;             // r: spatial patch of the trajectory grid (grid % patch == 0)
   int latent_channels = 8;   // D of the VAE latent
   int fourier_features = 16; // learnable Fourier features per point (even)
+  // VAE decoder output (model/trajectory_vae.h): 0 = a linear map of each latent cell's token
+  // to its r x r points' displacements (checkpoints made before the point decoder existed);
+  // > 0 = the point decoder, with pixel-aligned image features of this many channels: each
+  // point attends over its sample's cells and takes an affine motion of its frame-0 position
+  int point_decoder_width = 0;
   TransformerConfig vae_encoder{64, 4, 2, 4};
   TransformerConfig vae_decoder{64, 4, 4, 4};
   TransformerConfig denoiser{64, 4, 4, 4};

@@ -21,7 +21,22 @@
 
 namespace ft::model {
 
-class MotionMaskImpl : public torch::nn::Module {
+// Pixel-aligned image features: the CNN (fine + coarse stages) and the bilinear sampling at
+// the query points. Shared by the motion mask and the VAE's point decoder.
+class PixelFeaturesImpl : public torch::nn::Module {
+ public:
+  explicit PixelFeaturesImpl(int width);
+  // images [B, F, 3, S, S] in [-1, 1] (frame 0 is used) -> feature map [B, width, S/2, S/2]
+  torch::Tensor Map(const torch::Tensor& images);
+  // The map sampled at the normalised query grid [G, G, 2] (x, y) -> [B, width, G, G].
+  static torch::Tensor AtPoints(const torch::Tensor& map, const torch::Tensor& grid);
+
+ private:
+  torch::nn::Sequential fine_{nullptr}, coarse_{nullptr};
+};
+TORCH_MODULE(PixelFeatures);
+
+class MotionMaskImpl : public PixelFeaturesImpl {
  public:
   explicit MotionMaskImpl(const ModelConfig& config);
   // images [B, F, 3, S, S] in [-1, 1] (frame 0 is used), grid [G, G, 2] the normalised query
@@ -29,7 +44,7 @@ class MotionMaskImpl : public torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& images, const torch::Tensor& grid);
 
  private:
-  torch::nn::Sequential fine_{nullptr}, coarse_{nullptr}, head_{nullptr};
+  torch::nn::Sequential head_{nullptr};
 };
 TORCH_MODULE(MotionMask);
 

@@ -13,6 +13,7 @@
 #include "model/image_encoder.h"
 #include "model/layers.h"
 #include "model/model_config.h"
+#include "model/motion_mask.h"
 
 namespace ft::model {
 
@@ -22,6 +23,7 @@ class TrajectoryVaeImpl : public torch::nn::Module {
 
   struct Context {
     std::vector<ImageKv> encoder, decoder;
+    torch::Tensor pixel_map;  // point decoder: pixel-aligned feature map [B, C, h, w]
   };
   // Image keys/values of frame 0, images [B, F, 3, S, S] (only frame 0 is used).
   Context ImageContext(const torch::Tensor& images);
@@ -46,6 +48,10 @@ class TrajectoryVaeImpl : public torch::nn::Module {
   SpatioTemporalTransformer encoder_{nullptr}, decoder_{nullptr};
   torch::nn::Linear to_latent_{nullptr}, from_latent_{nullptr}, to_patch_{nullptr};
   torch::nn::Linear enc_image_{nullptr}, dec_image_{nullptr};
+  // point decoder (point_decoder_width > 0)
+  torch::Tensor PointDecode(const torch::Tensor& h, const torch::Tensor& grid, const Context& ctx);
+  PixelFeatures pixel_{nullptr};
+  torch::nn::Linear point_query_{nullptr}, cell_key_{nullptr}, to_motion_{nullptr};
 };
 TORCH_MODULE(TrajectoryVae);
 

@@ -100,6 +100,49 @@ TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
   EXPECT_GT(moving, 0);
 }
 
+TEST(ForecasterLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample) {
+  // the first shipped checkpoints: linear patch decoder, no motion mask
+  const fs::path dir = fs::temp_directory_path() / ("ft_forecaster_old_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ModelConfig c = testing::TinyConfig();
+  c.motion_mask_width = 0;
+  c.point_decoder_width = 0;
+  torch::manual_seed(4);
+  ForecasterNet net(c, fs::path());
+  SaveCheckpoint(dir, net, {{"note", "linear decoder"}});
+  const Forecaster f = Forecaster::Load(dir);
+  EXPECT_EQ(f.config().point_decoder_width, 0);
+  Image8 frame{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3, 90)};
+  const std::vector<float> s = f.Sample(frame, 2, 1);
+  ASSERT_EQ(s.size(), 2u * 4 * 8 * 8 * 2);
+  for (float v : s) ASSERT_TRUE(std::isfinite(v));
+  fs::remove_all(dir);
+}
+
+TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
+  // with the point decoder, a point's motion is an affine map of its frame-0 position mixed
+  // over cells; where every point takes the same cells (equal attention), a frame's motion is
+  // one affine map, so the track matrix of all points has rank <= 3 (LRTL 0)
+  ModelConfig c = testing::TinyConfig();
+  torch::manual_seed(5);
+  ForecasterNet net(c, fs::path());
+  torch::NoGradGuard no_grad;
+  for (auto& p : net->vae->parameters()) p.add_(torch::randn_like(p) * 0.05);
+  net->vae->named_parameters()["point_query.weight"].zero_();  // equal attention for all points
+  net->vae->named_parameters()["point_query.bias"].zero_();
+  const torch::Tensor images = torch::rand({1, 1, 3, 16, 16}) * 2 - 1;
+  const auto ctx = net->vae->ImageContext(images);
+  const torch::Tensor z = torch::randn({1, 4, 4, 4});
+  const torch::Tensor u = net->vae->Decode(z, net->Grid(torch::kCPU), ctx);  // [1, 4, 8, 8, 2]
+  EXPECT_TRUE(torch::equal(u[0][0], net->Grid(torch::kCPU)));  // frame 0 is the query grid
+  // rows: points, columns: x_0..x_3, y_0..y_3
+  const torch::Tensor m = torch::cat({u[0].select(-1, 0).reshape({4, 64}).t(),
+                                      u[0].select(-1, 1).reshape({4, 64}).t()}, 1).to(torch::kFloat64);
+  const torch::Tensor sv = torch::linalg::svdvals(m, c10::nullopt);
+  EXPECT_GT(sv[2].item<double>(), 1e-3);
+  EXPECT_LT(sv[3].item<double>(), 1e-6 * sv[0].item<double>());
+}
+
 TEST(MotionMaskTest, MovingPointsAndGate) {
   // u [1, T=3, 1, 2, 2]: point 0 never moves (0.0 exactly), point 1 moves in frame 2 only
   torch::Tensor u = torch::zeros({1, 3, 1, 2, 2});

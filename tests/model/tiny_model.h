@@ -15,7 +15,8 @@
 
 namespace ft::model::testing {
 
-// T = 4 frames, 8 x 8 grid on 32 x 32 px frames, widths 16, with a motion mask.
+// T = 4 frames, 8 x 8 grid on 32 x 32 px frames, widths 16, with a motion mask and
+// the point decoder.
 inline ModelConfig TinyConfig(Variant variant = Variant::kForecaster) {
   ModelConfig c;
   c.variant = variant;
@@ -28,6 +29,7 @@ inline ModelConfig TinyConfig(Variant variant = Variant::kForecaster) {
   c.image_tokens = 4;
   c.cnn_width = 8;
   c.motion_mask_width = 8;
+  c.point_decoder_width = 8;
   c.patch = 4;
   c.latent_channels = 4;
   c.fourier_features = 4;
