@@ -118,20 +118,29 @@ struct Batch {
   torch::Tensor u, images;
 };
 
+// The images of training rows `rows` as float [N, F, 3, S, S] in [-1, 1] on `device`.
+torch::Tensor RowImages(const TrainData& data, const std::vector<int64_t>& rows,
+                        torch::Device device) {
+  std::vector<int64_t> scenes(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) scenes[i] = data.scene_of[rows[i]];
+  return data.images.index_select(0, torch::tensor(scenes)).to(torch::kFloat32).div_(127.5)
+      .sub_(1.0).to(device);
+}
+
+// Rows i .. i + m - 1.
+std::vector<int64_t> RowRange(int64_t i, int64_t m) {
+  std::vector<int64_t> rows(m);
+  for (int64_t k = 0; k < m; ++k) rows[k] = i + k;
+  return rows;
+}
+
 Batch MakeBatch(const TrainData& data, int batch, std::uint64_t seed, torch::Device device) {
   Rng rng(seed);
-  std::vector<int64_t> rows(batch), scenes(batch);
-  for (int i = 0; i < batch; ++i) {
-    rows[i] = rng.UniformInt(0, data.Rows() - 1);
-    scenes[i] = data.scene_of[rows[i]];
-  }
+  std::vector<int64_t> rows(batch);
+  for (int i = 0; i < batch; ++i) rows[i] = rng.UniformInt(0, data.Rows() - 1);
   Batch b;
   b.u = data.tracks.index_select(0, torch::tensor(rows)).to(device);
-  b.images = data.images.index_select(0, torch::tensor(scenes))
-                 .to(torch::kFloat32)
-                 .div_(127.5)
-                 .sub_(1.0)
-                 .to(device);
+  b.images = RowImages(data, rows, device);
   return b;
 }
 
@@ -282,9 +291,7 @@ std::string MotionMaskReport(ForecasterNet& net, const TrainData& data, const to
   double right = 0, all = 0, moving = 0, found = 0, predicted = 0;
   for (int64_t i = 0; i < n; i += 32) {
     const int64_t m = std::min<int64_t>(32, n - i);
-    std::vector<int64_t> sc(data.scene_of.begin() + i, data.scene_of.begin() + i + m);
-    torch::Tensor im = data.images.index_select(0, torch::tensor(sc)).to(torch::kFloat32)
-                           .div_(127.5).sub_(1.0).to(device);
+    torch::Tensor im = RowImages(data, RowRange(i, m), device);
     torch::Tensor truth = MovingPoints(data.tracks.narrow(0, i, m).to(device));
     torch::Tensor pred = (net->denoiser->MotionLogits(im, qgrid) > 0).to(truth.dtype());
     right += (pred == truth).sum().item<double>();
@@ -457,9 +464,7 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
       for (int64_t i = 0; i < n; i += 32) {
         const int64_t m = std::min<int64_t>(32, n - i);
         torch::Tensor u = data.tracks.narrow(0, i, m).to(device);
-        std::vector<int64_t> sc(data.scene_of.begin() + i, data.scene_of.begin() + i + m);
-        torch::Tensor im = data.images.index_select(0, torch::tensor(sc)).to(torch::kFloat32)
-                               .div_(127.5).sub_(1.0).to(device);
+        torch::Tensor im = RowImages(data, RowRange(i, m), device);
         auto ctx = vae->ImageContext(im);
         torch::Tensor mean = vae->Encode(u, qgrid, ctx).first;
         torch::Tensor moving = MovingPoints(u);
