@@ -81,11 +81,10 @@ std::vector<float> Forecaster::Sample(const Image8& frame0, int k, std::uint64_t
   return Sample(std::vector<Image8>{frame0}, k, seed);
 }
 
-std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
-                                      std::uint64_t seed) const {
-  const ModelConfig& c = config();
-  const char* fn = "model::Forecaster::Sample(): ";
-  if (k < 1) throw InputError(std::string(fn) + "k must be >= 1");
+namespace {
+
+// The first cond_frames of `frames` as the network's image tensor [1, F, 3, S, S].
+torch::Tensor ImagesOf(const std::vector<Image8>& frames, const ModelConfig& c, const char* fn) {
   if (static_cast<int>(frames.size()) < c.cond_frames)
     throw InputError(std::string(fn) + "the checkpoint conditions on " +
                      std::to_string(c.cond_frames) + " frames, got " +
@@ -101,10 +100,19 @@ std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
                        std::to_string(c.resolution) + "x" + std::to_string(c.resolution));
     rgb.push_back(im.pixels.data());
   }
+  return FramesToTensor(rgb, c.resolution, c.image_size);
+}
 
+}  // namespace
+
+std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
+                                      std::uint64_t seed) const {
+  const ModelConfig& c = config();
+  const char* fn = "model::Forecaster::Sample(): ";
+  if (k < 1) throw InputError(std::string(fn) + "k must be >= 1");
   torch::NoGradGuard no_grad;
   ForecasterNet& net = impl_->net;
-  const torch::Tensor images = FramesToTensor(rgb, c.resolution, c.image_size).to(impl_->device);
+  const torch::Tensor images = ImagesOf(frames, c, fn).to(impl_->device);
   const int64_t t = c.frames, s = c.LatentGrid() * c.LatentGrid(), ch = c.TokenChannels();
   const int64_t per = t * c.grid * c.grid * 2;
   std::vector<float> out(static_cast<std::size_t>(k) * per);
@@ -122,6 +130,39 @@ std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
     // normalised -> pixels
     torch::Tensor px = ((u + 1.0) * (0.5 * c.resolution)).to(torch::kCPU).contiguous();
     std::copy(px.data_ptr<float>(), px.data_ptr<float>() + n * per, out.begin() + start * per);
+  }
+  return out;
+}
+
+std::vector<float> Forecaster::Reconstruct(const std::vector<Image8>& frames,
+                                           const std::vector<float>& tracks, int k) const {
+  const ModelConfig& c = config();
+  const char* fn = "model::Forecaster::Reconstruct(): ";
+  if (c.variant != Variant::kForecaster)
+    throw InputError(std::string(fn) + "checkpoint " + impl_->dir.string() + " is a " +
+                     VariantName(c.variant) + " model; only the forecaster has a VAE");
+  const int64_t per = static_cast<int64_t>(c.frames) * c.grid * c.grid * 2;
+  if (k < 1 || tracks.size() != static_cast<std::size_t>(k * per))
+    throw InputError(std::string(fn) + "expected " + std::to_string(k) + " futures of [T=" +
+                     std::to_string(c.frames) + ", " + std::to_string(c.grid) + ", " +
+                     std::to_string(c.grid) + ", 2] floats, got " + std::to_string(tracks.size()) +
+                     " floats");
+  torch::NoGradGuard no_grad;
+  ForecasterNet& net = impl_->net;
+  const torch::Tensor images = ImagesOf(frames, c, fn).to(impl_->device);
+  const auto ctx = net->vae->ImageContext(images);
+  const torch::Tensor gate = net->MotionGate(images);
+  std::vector<float> out(tracks.size());
+  for (int start = 0; start < k; start += c.sample_chunk) {
+    const int n = std::min(c.sample_chunk, k - start);
+    torch::Tensor px = torch::from_blob(const_cast<float*>(tracks.data()) + start * per,
+                                        {n, c.frames, c.grid, c.grid, 2}, torch::kFloat32);
+    torch::Tensor u = (px * (2.0 / c.resolution) - 1.0).to(impl_->device);
+    const torch::Tensor tokens = net->TracksToTokens(u, images.expand({n, -1, -1, -1, -1}),
+                                                     torch::Tensor());
+    torch::Tensor v = net->TokensToTracks(tokens, &ctx, gate);
+    torch::Tensor back = ((v + 1.0) * (0.5 * c.resolution)).to(torch::kCPU).contiguous();
+    std::copy(back.data_ptr<float>(), back.data_ptr<float>() + n * per, out.begin() + start * per);
   }
   return out;
 }

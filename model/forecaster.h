@@ -65,6 +65,14 @@ class Forecaster {
   // Same with the first cond_frames() frames of a future (frames[0] = frame 0).
   std::vector<float> Sample(const std::vector<Image8>& frames, int k, std::uint64_t seed) const;
 
+  // The trajectory VAE's round trip of K given futures (forecaster variant only): each future
+  // `tracks` [K, T, Gy, Gx, 2] (pixels) is encoded to its posterior mean and decoded, gated by
+  // the motion mask as in Sample(). What sampling could give at best with this decoder: the
+  // tool behind `train-forecaster sample --reconstruct`. Throws ft::InputError for another
+  // variant or a size that does not fit the checkpoint.
+  std::vector<float> Reconstruct(const std::vector<Image8>& frames, const std::vector<float>& tracks,
+                                 int k) const;
+
  private:
   struct Impl;
   explicit Forecaster(std::unique_ptr<Impl> impl);

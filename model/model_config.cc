@@ -47,6 +47,7 @@ const auto kModelFields = [](auto& c, auto&& f) {
   f("point_decoder_width", c.point_decoder_width);
   f("sampling_steps", c.sampling_steps);
   f("sample_chunk", c.sample_chunk);
+  f("motion_gate_threshold", c.motion_gate_threshold);
   f("displacement_scale", c.displacement_scale);
 };
 constexpr const char* kTransformers[] = {"vae_encoder", "vae_decoder", "denoiser"};
@@ -119,6 +120,8 @@ void Validate(const ModelConfig& c, const std::string& where) {
   ValidateTransformer(c.vae_encoder, where, "vae_encoder");
   ValidateTransformer(c.vae_decoder, where, "vae_decoder");
   ValidateTransformer(c.denoiser, where, "denoiser");
+  if (!(c.motion_gate_threshold > 0.0 && c.motion_gate_threshold < 1.0))
+    Bad(where, "motion_gate_threshold", "must be a probability in (0, 1)");
   if (c.sampling_steps < 1 || c.sampling_steps > 1000)
     Bad(where, "sampling_steps", "must be in [1, 1000]");
   if (c.sample_chunk < 1) Bad(where, "sample_chunk", "must be >= 1");

@@ -74,6 +74,10 @@ struct ModelConfig {
   // sampling
   int sampling_steps = 10;  // Euler steps from t = 0 (noise) to t = 1 (data)
   int sample_chunk = 64;    // samples per forward pass (bounds memory)
+  // motion mask: a point moves in the samples when its predicted probability of moving
+  // exceeds this (0.5: the most likely label; lower keeps more of the objects' edge points
+  // moving with them, at the price of floor points near the objects)
+  double motion_gate_threshold = 0.5;
 
   // statistics measured on the training split (set by training, stored in the checkpoint)
   double displacement_scale = 0.05;   // std of normalised displacements x_t - x_0

@@ -1,5 +1,7 @@
 #include "model/motion_mask.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace ft::model {
@@ -61,8 +63,11 @@ torch::Tensor MovingPoints(const torch::Tensor& u) {
   return (disp.amax({1, 4}) > kMovingThreshold).to(u.dtype());
 }
 
-torch::Tensor GateFromLogits(const torch::Tensor& logits) {
-  return (logits > 0).to(logits.dtype()).unsqueeze(1).unsqueeze(-1);
+torch::Tensor GateFromLogits(const torch::Tensor& logits, double threshold) {
+  FT_CHECK(threshold > 0.0 && threshold < 1.0);
+  // p > threshold  <=>  logit > log(threshold / (1 - threshold))
+  const double cut = std::log(threshold / (1.0 - threshold));
+  return (logits > cut).to(logits.dtype()).unsqueeze(1).unsqueeze(-1);
 }
 
 }  // namespace ft::model

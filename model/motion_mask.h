@@ -52,8 +52,9 @@ TORCH_MODULE(MotionMask);
 // (by more than 1e-5 normalised units, about 0.001 px at 256 px), else 0. float [N, G, G].
 torch::Tensor MovingPoints(const torch::Tensor& u);
 
-// The gate for logits [N, G, G]: 1 where the predicted probability of moving is above one
-// half, else exactly 0; float [N, 1, G, G, 1] (broadcasts over frames and coordinates).
-torch::Tensor GateFromLogits(const torch::Tensor& logits);
+// The gate for logits [N, G, G]: 1 where the predicted probability of moving is above
+// `threshold` (ModelConfig::motion_gate_threshold), else exactly 0; float [N, 1, G, G, 1]
+// (broadcasts over frames and coordinates).
+torch::Tensor GateFromLogits(const torch::Tensor& logits, double threshold = 0.5);
 
 }  // namespace ft::model

@@ -53,7 +53,7 @@ torch::Tensor ForecasterNetImpl::TracksToTokens(const torch::Tensor& u, const to
   const torch::Tensor grid = Grid(u.device());
   if (config_.variant != Variant::kForecaster)
     return PatchifyGrid((u - grid) / config_.displacement_scale, config_.patch);
-  auto ctx = vae->ImageContext(images);
+  auto ctx = vae->ImageContext(images, /*for_decoding=*/false);
   auto [mean, logvar] = vae->Encode(u, grid, ctx);
   torch::Tensor z = noise.defined() ? mean + torch::exp(0.5 * logvar) * noise : mean;
   return (z - latent_mean_.to(z.device())) / latent_std_.to(z.device());
@@ -75,7 +75,7 @@ torch::Tensor ForecasterNetImpl::TokensToTracks(const torch::Tensor& tokens,
 
 torch::Tensor ForecasterNetImpl::MotionGate(const torch::Tensor& images) {
   torch::Tensor logits = denoiser->MotionLogits(images, Grid(images.device()));
-  return logits.defined() ? GateFromLogits(logits) : logits;
+  return logits.defined() ? GateFromLogits(logits, config_.motion_gate_threshold) : logits;
 }
 
 torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch::Tensor& noise) {

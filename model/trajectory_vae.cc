@@ -49,10 +49,12 @@ TrajectoryVaeImpl::TrajectoryVaeImpl(const ModelConfig& c,
   dec_image_ = register_module("dec_image", nn::Linear(we, wd));
 }
 
-TrajectoryVaeImpl::Context TrajectoryVaeImpl::ImageContext(const torch::Tensor& images) {
+TrajectoryVaeImpl::Context TrajectoryVaeImpl::ImageContext(const torch::Tensor& images,
+                                                           bool for_decoding) {
   torch::Tensor tokens = RmsNorm(image_->forward(images.narrow(1, 0, 1)));
   Context ctx;
   ctx.encoder = encoder_->ImageKeysValues(tokens);
+  if (!for_decoding) return ctx;
   ctx.decoder = decoder_->ImageKeysValues(RmsNorm(dec_image_->forward(tokens)));
   if (pixel_) ctx.pixel_map = pixel_->Map(images);
   return ctx;
@@ -79,6 +81,7 @@ std::pair<torch::Tensor, torch::Tensor> TrajectoryVaeImpl::Encode(const torch::T
 
 torch::Tensor TrajectoryVaeImpl::Decode(const torch::Tensor& z, const torch::Tensor& grid,
                                         const Context& ctx, const torch::Tensor& gate) {
+  FT_CHECK(!ctx.decoder.empty());  // a context made with for_decoding = true
   torch::Tensor h = decoder_->forward(from_latent_->forward(z), torch::Tensor(), ctx.decoder);
   torch::Tensor delta = pixel_ ? PointDecode(h, grid, ctx)
                                : UnpatchifyGrid(to_patch_->forward(h), config_.patch, config_.grid, 2);

@@ -25,8 +25,9 @@ class TrajectoryVaeImpl : public torch::nn::Module {
     std::vector<ImageKv> encoder, decoder;
     torch::Tensor pixel_map;  // point decoder: pixel-aligned feature map [B, C, h, w]
   };
-  // Image keys/values of frame 0, images [B, F, 3, S, S] (only frame 0 is used).
-  Context ImageContext(const torch::Tensor& images);
+  // Image keys/values of frame 0, images [B, F, 3, S, S] (only frame 0 is used). With
+  // `for_decoding` false only the encoder's part is made (what Encode needs).
+  Context ImageContext(const torch::Tensor& images, bool for_decoding = true);
 
   // u [N, T, G, G, 2] normalised tracks; grid [G, G, 2] the normalised query grid.
   // Returns (mean, logvar), each [N, T, S, D].

@@ -5,7 +5,9 @@
 //       --split eval-id --k 64 --pred pred.npy [--gt gt.npy --objects objects.npy]
 // `sample` writes a checkpoint's samples for every scene of a split as one .npy
 // [S, K, T, Gy, Gx, 2] (and optionally the true futures and frame-0 object ids), the input
-// of `run-benchmark score`.
+// of `run-benchmark score`. With --reconstruct it writes instead the VAE's round trip of the
+// first K true futures of each scene (forecaster checkpoints only): how much of the futures'
+// detail and spread the decoder keeps.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -29,6 +31,7 @@ struct SampleConfig {
   std::uint64_t seed = 0;
   int threads = 2;
   int max_scenes = 0;
+  bool reconstruct = false;
 };
 
 int RunSample(const SampleConfig& c) {
@@ -53,19 +56,31 @@ int RunSample(const SampleConfig& c) {
     const ft::Image8 frame = ft::ReadPng(dir / "image.png");
     f.CheckCompatible(t, g, g, frame.width);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<float> s = f.Sample(frame, c.k, ft::DeriveSeed(c.seed, i));
-    std::printf("scene %s: %d samples in %.1f s\n", ids[i].c_str(), c.k,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    pred.insert(pred.end(), s.begin(), s.end());
-    if (!c.gt.empty()) {
-      const ft::NpyArray a = ft::ReadNpy(dir / "tracks.npy");
+    ft::NpyArray a;
+    if (!c.gt.empty() || c.reconstruct) {
+      a = ft::ReadNpy(dir / "tracks.npy");
       if (a.dtype != ft::DType::kFloat32 || a.shape.size() != 5 || a.shape[1] != t ||
-          a.shape[2] != g || a.shape[3] != g || (k_gt >= 0 && a.shape[0] != k_gt))
+          a.shape[2] != g || a.shape[3] != g || a.shape[4] != 2 || (k_gt >= 0 && a.shape[0] != k_gt))
         throw ft::InputError("train-forecaster sample: " + (dir / "tracks.npy").string() +
                              " does not match the checkpoint or the other scenes");
+      if (c.reconstruct && a.shape[0] < c.k)
+        throw ft::InputError("train-forecaster sample --reconstruct: " +
+                             (dir / "tracks.npy").string() + " has " + std::to_string(a.shape[0]) +
+                             " futures, fewer than --k " + std::to_string(c.k));
       k_gt = a.shape[0];
-      gt.insert(gt.end(), a.Data<float>(), a.Data<float>() + a.NumElements());
     }
+    std::vector<float> s;
+    if (c.reconstruct) {
+      const std::vector<float> truth(a.Data<float>(), a.Data<float>() + c.k * t * g * g * 2);
+      s = f.Reconstruct({frame}, truth, c.k);
+    } else {
+      s = f.Sample(frame, c.k, ft::DeriveSeed(c.seed, i));
+    }
+    std::printf("scene %s: %d %s in %.1f s\n", ids[i].c_str(), c.k,
+                c.reconstruct ? "reconstructions" : "samples",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    pred.insert(pred.end(), s.begin(), s.end());
+    if (!c.gt.empty()) gt.insert(gt.end(), a.Data<float>(), a.Data<float>() + a.NumElements());
     if (!c.objects.empty()) {
       const ft::NpyArray o = ft::ReadNpy(dir / "query_objects.npy");
       if (o.dtype != ft::DType::kUInt8 || o.NumElements() != g * g)
@@ -129,6 +144,8 @@ int main(int argc, char** argv) {
   sample->add_option("--pred", sc.pred, "output .npy of the samples")->required();
   sample->add_option("--gt", sc.gt, "also write the true futures here");
   sample->add_option("--objects", sc.objects, "also write frame-0 object ids here");
+  sample->add_flag("--reconstruct", sc.reconstruct,
+                   "write the VAE round trip of the first K true futures instead of samples");
   CLI11_PARSE(app, argc, argv);
   if (sample->parsed()) {
     try {

@@ -152,6 +152,11 @@ TEST(MotionMaskTest, MovingPointsAndGate) {
   torch::Tensor gate = GateFromLogits(torch::tensor({{{-0.1f, 0.1f}}}));
   EXPECT_EQ(gate.sizes().vec(), (std::vector<int64_t>{1, 1, 1, 2, 1}));
   EXPECT_TRUE(torch::equal(gate.flatten(), torch::tensor({0.0f, 1.0f})));
+  // threshold 0.25: logit(0.25) = -1.0986; -1.0 passes, -1.2 does not
+  torch::Tensor low = GateFromLogits(torch::tensor({{{-1.2f, -1.0f}}}), 0.25);
+  EXPECT_TRUE(torch::equal(low.flatten(), torch::tensor({0.0f, 1.0f})));
+  EXPECT_TRUE(torch::equal(GateFromLogits(torch::tensor({{{-1.0f, 0.1f}}}), 0.5).flatten(),
+                           torch::tensor({0.0f, 1.0f})));
 }
 
 TEST(MotionMaskTest, OneLogitPerQueryPoint) {

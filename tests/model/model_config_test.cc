@@ -38,6 +38,19 @@ TEST(ModelConfigTest, PatchMustDivideGrid) {
   EXPECT_THAT([&] { Validate(c, "cfg"); }, ThrowsMessage<InputError>(HasSubstr("patch")));
 }
 
+TEST(ModelConfigTest, GateThresholdMustBeAProbability) {
+  for (double bad : {0.0, 1.0, -0.5, 1.5}) {
+    ModelConfig c;
+    c.motion_gate_threshold = bad;
+    EXPECT_THAT([&] { Validate(c, "cfg"); },
+                ThrowsMessage<InputError>(HasSubstr("motion_gate_threshold")));
+  }
+  // checkpoints written before the field existed read as 0.5
+  Json j = Json::parse(ToJson(ModelConfig{}).dump());
+  j.erase("motion_gate_threshold");
+  EXPECT_EQ(ModelConfigFromJson(j, "cfg.json").motion_gate_threshold, 0.5);
+}
+
 TEST(ModelConfigTest, VariantNames) {
   for (Variant v : {Variant::kForecaster, Variant::kRawFlow, Variant::kRegression})
     EXPECT_EQ(VariantFromName(VariantName(v)), v);
