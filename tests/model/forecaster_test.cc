@@ -100,6 +100,47 @@ TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
   EXPECT_GT(moving, 0);
 }
 
+TEST_P(ForecasterTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
+  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const int k = 3, t = 4, g = 8;
+  // futures: the query grid drifting right by (i + 1) * f0 px
+  std::vector<float> tracks(static_cast<std::size_t>(k) * t * g * g * 2);
+  for (int i = 0; i < k; ++i)
+    for (int f0 = 0; f0 < t; ++f0)
+      for (int iy = 0; iy < g; ++iy)
+        for (int ix = 0; ix < g; ++ix) {
+          float* p = &tracks[(((static_cast<std::size_t>(i) * t + f0) * g + iy) * g + ix) * 2];
+          p[0] = 2.0f + 4.0f * ix + (i + 1.0f) * f0;
+          p[1] = 2.0f + 4.0f * iy;
+        }
+  if (GetParam() != Variant::kForecaster) {
+    EXPECT_THAT([&] { f.Reconstruct({frame_}, tracks, k); },
+                ThrowsMessage<InputError>(HasSubstr("only the forecaster has a VAE")));
+    return;
+  }
+  const std::vector<float> r = f.Reconstruct({frame_}, tracks, k);
+  ASSERT_EQ(r.size(), tracks.size());
+  for (float v : r) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(r, f.Reconstruct({frame_}, tracks, k));  // the posterior mean: no randomness
+  // different futures give different reconstructions, and the mask's static points stay put
+  const std::size_t per = r.size() / k;
+  EXPECT_FALSE(std::equal(r.begin(), r.begin() + per, r.begin() + per));
+  const std::vector<float> s = f.Sample(frame_, 1, 5);
+  int gated = 0;
+  for (std::size_t j = 0; j < per; j += 2) {
+    const std::size_t q = j % (static_cast<std::size_t>(g) * g * 2);  // frame 0 position
+    const bool sample_static = s[j] == s[q] && s[j + 1] == s[q + 1];
+    if (j >= static_cast<std::size_t>(g) * g * 2 && sample_static) {
+      ++gated;
+      EXPECT_EQ(r[j], s[q]);
+      EXPECT_EQ(r[j + 1], s[q + 1]);
+    }
+  }
+  EXPECT_GT(gated, 0);
+  EXPECT_THAT([&] { f.Reconstruct({frame_}, std::vector<float>(7), 1); },
+              ThrowsMessage<InputError>(HasSubstr("expected 1 futures")));
+}
+
 TEST(ForecasterLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample) {
   // the first shipped checkpoints: linear patch decoder, no motion mask
   const fs::path dir = fs::temp_directory_path() / ("ft_forecaster_old_" + std::to_string(::getpid()));
