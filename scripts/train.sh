@@ -2,9 +2,10 @@
 # Reproduces the shipped forecaster checkpoints (model/checkpoints/, PROVENANCE.md there):
 # generates the train split (10^4 scenes, seed 1000, disjoint from the eval seeds), then trains
 # the trajectory VAE and the latent denoiser (forecaster), and the regression and raw-flow
-# variants with the recipe in model/recipe.json. The two chains run side by side with one
-# LibTorch thread each (what the shipped run did on 2 cores); every random choice depends only
-# on (seed, stage, step), so the order does not matter. A killed run resumes where its last
+# variants with the recipe in model/recipe.json. The two chains run side by side, with the
+# thread counts the shipped checkpoints were trained with (VAE/forecaster 2, regression/raw-flow
+# 1: parallel reductions can round differently with another thread count);
+# every random choice depends only on (seed, stage, step), so the order does not matter. A killed run resumes where its last
 # checkpoint left off when started again.
 #   scripts/train.sh                 everything, into out/train-data and out/model
 #   FT_TRAIN_OUT=dir scripts/train.sh
@@ -24,10 +25,12 @@ if [ ! -f "$DATA/dataset.json" ]; then
     --frames first --threads "$(nproc)"
 fi
 mkdir -p "$OUT"
-common=(--data "$DATA" --out "$OUT" --config model/recipe.json --threads 1 --seed 0)
-"$BUILD_DIR/bin/train-forecaster" "${common[@]}" --stages vae,forecaster > "$OUT/train-a.log" 2>&1 &
+common=(--data "$DATA" --out "$OUT" --config model/recipe.json --seed 0)
+"$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 2 --stages vae,forecaster \
+  > "$OUT/train-a.log" 2>&1 &
 a=$!
-"$BUILD_DIR/bin/train-forecaster" "${common[@]}" --stages regression,raw-flow > "$OUT/train-b.log" 2>&1 &
+"$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 1 --stages regression,raw-flow \
+  > "$OUT/train-b.log" 2>&1 &
 b=$!
 status=0
 wait "$a" || status=$?
