@@ -36,4 +36,10 @@ status=0
 wait "$a" || status=$?
 wait "$b" || status=$?
 tail -n 3 "$OUT/train-a.log" "$OUT/train-b.log"
+# the forecaster's sampling setting chosen after training on a validation split (seed 3000,
+# PROVENANCE.md): the motion mask's cut at p > 0.3. Sampling-time only: weights unchanged.
+cfg="$OUT/forecaster/config.json"
+if [ "$status" -eq 0 ] && ! grep -q '"motion_gate_threshold"' "$cfg"; then
+  sed -i '0,/"sample_chunk": 64,/s//"sample_chunk": 64,\n    "motion_gate_threshold": 0.3,/' "$cfg"
+fi
 exit "$status"
