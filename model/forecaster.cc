@@ -150,17 +150,19 @@ std::vector<float> Forecaster::Reconstruct(const std::vector<Image8>& frames,
   torch::NoGradGuard no_grad;
   ForecasterNet& net = impl_->net;
   const torch::Tensor images = ImagesOf(frames, c, fn).to(impl_->device);
+  // one image context for every chunk: the attention blocks share a scene's keys/values
+  // across its samples, in encoding as in decoding
   const auto ctx = net->vae->ImageContext(images);
   const torch::Tensor gate = net->MotionGate(images);
+  const torch::Tensor grid = net->Grid(impl_->device);
   std::vector<float> out(tracks.size());
   for (int start = 0; start < k; start += c.sample_chunk) {
     const int n = std::min(c.sample_chunk, k - start);
     torch::Tensor px = torch::from_blob(const_cast<float*>(tracks.data()) + start * per,
                                         {n, c.frames, c.grid, c.grid, 2}, torch::kFloat32);
     torch::Tensor u = (px * (2.0 / c.resolution) - 1.0).to(impl_->device);
-    const torch::Tensor tokens = net->TracksToTokens(u, images.expand({n, -1, -1, -1, -1}),
-                                                     torch::Tensor());
-    torch::Tensor v = net->TokensToTracks(tokens, &ctx, gate);
+    const torch::Tensor z = net->vae->Encode(u, grid, ctx).first;  // the posterior mean
+    torch::Tensor v = net->vae->Decode(z, grid, ctx, gate);
     torch::Tensor back = ((v + 1.0) * (0.5 * c.resolution)).to(torch::kCPU).contiguous();
     std::copy(back.data_ptr<float>(), back.data_ptr<float>() + n * per, out.begin() + start * per);
   }

@@ -4,9 +4,9 @@
 # the trajectory VAE and the latent denoiser (forecaster), and the regression and raw-flow
 # variants with the recipe in model/recipe.json. The two chains run side by side, with the
 # thread counts the shipped checkpoints were trained with (VAE/forecaster 2, regression/raw-flow
-# 1: parallel reductions can round differently with another thread count);
-# every random choice depends only on (seed, stage, step), so the order does not matter. A killed run resumes where its last
-# checkpoint left off when started again.
+# 1: parallel reductions can round differently with another thread count); every random choice
+# depends only on (seed, stage, step), so the order does not matter. A killed run resumes where
+# its last checkpoint left off when started again.
 #   scripts/train.sh                 everything, into out/train-data and out/model
 #   FT_TRAIN_OUT=dir scripts/train.sh
 #   then: cp -r out/model/{forecaster,regression,raw-flow} model/checkpoints/
