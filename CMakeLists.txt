@@ -16,11 +16,12 @@ include(FtHelpers)
 
 enable_testing()
 
-# libraries in data-flow order: scenes -> sim -> render -> dataset -> benchmarks -> metrics
-ft_add_subdirectories(core scenes sim render metrics model dataset benchmarks tools)
+# libraries in data-flow order: scenes -> sim -> render -> dataset (format) -> generator;
+# benchmarks -> metrics -> reports
+ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks tools)
 if(FT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FT_BUILD_BENCH)
-  add_subdirectory(bench)
+  add_subdirectory(perf)
 endif()

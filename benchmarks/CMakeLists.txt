@@ -17,7 +17,7 @@ ft_add_library(benchmarks
     leaderboard_html.cc
     default_benchmark.cc
   PUBLIC_LIBS ft::core ft::metrics ft::scenes
-  PRIVATE_LIBS ft::sim ft::engines ft::render ft::dataset)
+  PRIVATE_LIBS ft::sim ft::engines ft::render ft::dataset ft::generator)
 
 # compiled-in methods: the oracles follow the engines, the learned methods need LibTorch
 if(FT_WITH_BULLET)

@@ -22,7 +22,7 @@
 #include "core/version.h"
 #include "dataset/manifest.h"
 #include "metrics/fvmd_features.h"
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 #include "sim/engine_registry.h"
 
 namespace ft::benchmarks {
@@ -228,7 +228,7 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
   if (!config.out.empty() && fs::is_directory(config.out, ec)) RemoveStaleLeaderboard(config.out);
   metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
   Validate(config, &accel);
-  const int threads = metrics::ResolveThreads(config.threads);
+  const int threads = ResolveThreads(config.threads);
 
   fs::create_directories(config.out, ec);
   if (ec || !fs::is_directory(config.out)) {

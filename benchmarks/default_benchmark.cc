@@ -4,10 +4,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "dataset/generate_config.h"
-#include "dataset/generator.h"
+#include "generator/generate_config.h"
+#include "generator/generator.h"
 #include "dataset/manifest.h"
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 #include "sim/engine_registry.h"
 
 namespace ft::benchmarks {
@@ -23,9 +23,9 @@ std::string DefaultEngine(const DefaultBenchmarkConfig& config) {
   return engines.entries().front().name;
 }
 
-std::vector<dataset::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& config,
+std::vector<generator::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& config,
                                                   const fs::path& out) {
-  dataset::GenerateConfig eval;
+  generator::GenerateConfig eval;
   eval.out = out;
   eval.split = "eval-id";
   eval.preset = "movi-a";
@@ -33,14 +33,14 @@ std::vector<dataset::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& 
   eval.futures = config.futures;
   eval.engine = DefaultEngine(config);
   eval.seed = config.seed;
-  eval.frames = dataset::FramesKept::kFirst;
-  eval.threads = metrics::ResolveThreads(config.threads);
+  eval.frames = generator::FramesKept::kFirst;
+  eval.threads = ResolveThreads(config.threads);
   // out-of-distribution shapes (the paper's second table), same rig and sizes
-  dataset::GenerateConfig ood = eval;
+  generator::GenerateConfig ood = eval;
   ood.split = "eval-ood";
   ood.preset = "movi-a-ood";
   ood.scenes = config.ood_scenes;
-  dataset::GenerateConfig train = eval;
+  generator::GenerateConfig train = eval;
   train.split = "train";
   train.scenes = config.train_scenes;
   train.futures = 1;
@@ -48,13 +48,13 @@ std::vector<dataset::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& 
 }
 
 // Whether `dir` holds both splits, complete, made with exactly these settings.
-bool Complete(const fs::path& dir, const std::vector<dataset::GenerateConfig>& configs) {
+bool Complete(const fs::path& dir, const std::vector<generator::GenerateConfig>& configs) {
   if (!fs::is_regular_file(dir / "dataset.json")) return false;
   try {
     const OrderedJson m = dataset::ReadManifest(dir / "dataset.json");
     for (const auto& c : configs) {
       const OrderedJson& s = m.at("splits").at(c.split);
-      if (s.at("config") != dataset::OutputDefiningJson(c)) return false;
+      if (s.at("config") != generator::OutputDefiningJson(c)) return false;
       if (static_cast<int>(s.at("scenes").size()) != c.scenes) return false;
       for (const auto& scene : s.at("scenes")) {
         if (!fs::is_directory(dir / c.split / scene.at("id").get<std::string>())) return false;
@@ -76,7 +76,7 @@ bool EnsureDefaultData(const DefaultBenchmarkConfig& config) {
   staging += ".staging";
   std::error_code ec;
   fs::remove_all(staging, ec);
-  for (const auto& c : SplitConfigs(config, staging)) dataset::GenerateDataset(c);
+  for (const auto& c : SplitConfigs(config, staging)) generator::GenerateDataset(c);
   fs::create_directories(
       config.cache.parent_path().empty() ? fs::path(".") : config.cache.parent_path(), ec);
   CommitDirectory(staging, config.cache);

@@ -28,11 +28,11 @@ function(ft_add_test name)
 endfunction()
 
 # ft_add_subdirectories(a b c): adds each listed folder that has a CMakeLists.txt, so test and
-# benchmark trees can mirror the source tree one folder at a time.
+# perf trees can mirror the source tree one folder at a time.
 macro(ft_add_subdirectories)
   foreach(_ft_dir ${ARGN})
     if(_ft_dir STREQUAL "model" AND NOT FT_WITH_TORCH)
-      continue()  # the forecaster folders (model/, tests/model, bench/model) need LibTorch
+      continue()  # the forecaster folders (model/, tests/model, perf/model) need LibTorch
     endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_ft_dir}/CMakeLists.txt)
       add_subdirectory(${_ft_dir})
@@ -40,7 +40,7 @@ macro(ft_add_subdirectories)
   endforeach()
 endmacro()
 
-# ft_add_bench(name SOURCES ... LIBS ...): a Google Benchmark program in build/bench.
+# ft_add_bench(name SOURCES ... LIBS ...): a Google Benchmark program in build/perf.
 function(ft_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -48,5 +48,5 @@ function(ft_add_bench name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/perf)
 endfunction()

@@ -12,6 +12,7 @@ add_custom_target(ft_version
   VERBATIM)
 ft_add_library(core
   SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc rng.cc progress.cc checksum.cc
+          parallel_for.cc tool_main.cc data_dir.cc
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto)
 target_include_directories(ft_core PUBLIC ${CMAKE_BINARY_DIR}/generated)

@@ -1,5 +1,6 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# ft::dataset: the dataset format (docs/format.md), read and write side: the file layout, the
+# manifest, typed and checked loads of every scene file. Depends on core only, so every
+# reader (benchmarks, model, tools) uses it without pulling in sim or render.
 ft_add_library(dataset
-  SOURCES generate_config.cc scene_generator.cc manifest.cc generator.cc preview.cc
-  PUBLIC_LIBS ft::scenes ft::sim
-  PRIVATE_LIBS ft::engines ft::render opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  SOURCES layout.cc manifest.cc scene_files.cc
+  PUBLIC_LIBS ft::core)

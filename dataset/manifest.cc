@@ -7,29 +7,114 @@
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/version.h"
-#include "sim/rollout_check.h"
+#include "dataset/layout.h"
 
 namespace ft::dataset {
 namespace fs = std::filesystem;
 
 namespace {
 
-}  // namespace
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
 
-OrderedJson SceneEntry(const SceneRecord& r) {
-  OrderedJson rejections = OrderedJson::object();
-  for (int k = 1; k < sim::kRolloutFaultCount; ++k) {
-    rejections[sim::RolloutFaultName(static_cast<sim::RolloutFault>(k))] = r.rejections[k];
+// A required field of `object` (`where` names it in errors), of the JSON type `is`.
+template <typename Check>
+const OrderedJson& Field(const OrderedJson& object, const char* key, Check is, const char* type,
+                         const fs::path& path, const std::string& where) {
+  if (!object.is_object() || !object.contains(key) || !is(object[key])) {
+    throw InputError(Quote(path) + ": " + where + "." + key + " must be " + type);
   }
-  OrderedJson files = OrderedJson::object();
-  for (const auto& [name, sha] : r.files) files[name] = {{"sha256", sha}};
-  return {{"index", r.index},           {"id", r.id},
-          {"seed", r.seed},             {"objects", r.objects},
-          {"placement_attempt", r.placement_attempt},
-          {"rejected_futures", rejections}, {"files", files}};
+  return object[key];
 }
 
-namespace {
+int IntField(const OrderedJson& object, const char* key, const fs::path& path,
+             const std::string& where, int min) {
+  const OrderedJson& v =
+      Field(object, key, [](const OrderedJson& j) { return j.is_number_integer(); },
+            "an integer", path, where);
+  const long long x = v.get<long long>();
+  if (x < min || x > 1000000000) {
+    throw InputError(Quote(path) + ": " + where + "." + key + " = " + std::to_string(x) +
+                     " is out of range (expected " + std::to_string(min) + " .. 1e9)");
+  }
+  return static_cast<int>(x);
+}
+
+std::string StringField(const OrderedJson& object, const char* key, const fs::path& path,
+                        const std::string& where) {
+  return Field(object, key, [](const OrderedJson& j) { return j.is_string(); }, "a string",
+               path, where)
+      .get<std::string>();
+}
+
+const OrderedJson& ObjectField(const OrderedJson& object, const char* key, const fs::path& path,
+                               const std::string& where) {
+  return Field(object, key, [](const OrderedJson& j) { return j.is_object(); }, "an object",
+               path, where);
+}
+
+SceneEntry ParseScene(const OrderedJson& s, const fs::path& path, const std::string& where) {
+  SceneEntry e;
+  e.index = IntField(s, "index", path, where, 0);
+  e.id = StringField(s, "id", path, where);
+  if (e.id != SceneId(e.index)) {
+    throw InputError(Quote(path) + ": " + where + ".id '" + e.id + "' does not match its index " +
+                     std::to_string(e.index) + " (expected '" + SceneId(e.index) + "')");
+  }
+  e.seed = Field(s, "seed", [](const OrderedJson& j) { return j.is_number_unsigned(); },
+                 "an unsigned integer", path, where)
+               .get<std::uint64_t>();
+  e.objects = IntField(s, "objects", path, where, 0);
+  for (const auto& [name, file] : ObjectField(s, "files", path, where).items()) {
+    e.sha256[name] = StringField(file, "sha256", path, where + ".files['" + name + "']");
+  }
+  return e;
+}
+
+SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const fs::path& path) {
+  const std::string where = "splits['" + name + "']";
+  SplitEntry s;
+  s.name = name;
+  s.config = ObjectField(entry, "config", path, where);
+  s.preset_config = ObjectField(entry, "preset", path, where);
+  s.engine_json = ObjectField(entry, "engine", path, where);
+  s.preset = StringField(s.config, "preset", path, where + ".config");
+  s.frames_kept = StringField(s.config, "frames", path, where + ".config");
+  s.futures = IntField(s.config, "futures", path, where + ".config", 1);
+  s.grid = IntField(s.config, "grid", path, where + ".config", 1);
+  s.engine = StringField(s.engine_json, "name", path, where + ".engine");
+  s.engine_version = StringField(s.engine_json, "version", path, where + ".engine");
+  const OrderedJson& timing = ObjectField(s.preset_config, "timing", path, where + ".preset");
+  s.frames = IntField(timing, "frames", path, where + ".preset.timing", 2);
+  const OrderedJson& camera = ObjectField(s.preset_config, "camera", path, where + ".preset");
+  s.width = IntField(camera, "width", path, where + ".preset.camera", 1);
+  s.height = IntField(camera, "height", path, where + ".preset.camera", 1);
+  const OrderedJson& scenes = Field(
+      entry, "scenes", [](const OrderedJson& j) { return j.is_array(); }, "an array", path, where);
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    s.scenes.push_back(ParseScene(scenes[i], path, where + ".scenes[" + std::to_string(i) + "]"));
+  }
+  return s;
+}
+
+OrderedJson ReadManifestJson(const fs::path& path) {
+  OrderedJson m;
+  try {
+    m = OrderedJson::parse(ReadFile(path));
+  } catch (const OrderedJson::parse_error& e) {
+    throw InputError("'" + path.string() + "' is not valid JSON: " + e.what());
+  }
+  if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" ||
+      !m.contains("splits") || !m["splits"].is_object()) {
+    throw InputError("'" + path.string() + "' is not a futuretracks dataset manifest "
+                     "(expected an object with format \"futuretracks-dataset\" and \"splits\")");
+  }
+  if (m.value("format_version", 0) != kManifestFormatVersion) {
+    throw InputError("'" + path.string() + "': format_version " +
+                     m.value("format_version", OrderedJson(0)).dump() + " is not supported (expected " +
+                     std::to_string(kManifestFormatVersion) + ")");
+  }
+  return m;
+}
 
 // Totals over a split's scenes, recomputed from the scene entries on every write.
 OrderedJson Statistics(const OrderedJson& scenes) {
@@ -50,31 +135,54 @@ OrderedJson Statistics(const OrderedJson& scenes) {
 
 }  // namespace
 
-OrderedJson ReadManifest(const fs::path& path) {
-  OrderedJson m;
-  try {
-    m = OrderedJson::parse(ReadFile(path));
-  } catch (const OrderedJson::parse_error& e) {
-    throw InputError("'" + path.string() + "' is not valid JSON: " + e.what());
+std::string SceneEntry::Sha256(const std::string& file) const {
+  const auto it = sha256.find(file);
+  return it == sha256.end() ? std::string() : it->second;
+}
+
+Manifest Manifest::Read(const fs::path& root) { return ReadFile(ManifestPath(root)); }
+
+Manifest Manifest::ReadFile(const fs::path& path) {
+  if (!fs::is_regular_file(path)) {
+    throw InputError(Quote(path) + " not found (not a dataset root; run generate-dataset first)");
   }
-  if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" ||
-      !m.contains("splits") || !m["splits"].is_object()) {
-    throw InputError("'" + path.string() + "' is not a futuretracks dataset manifest "
-                     "(expected an object with format \"futuretracks-dataset\" and \"splits\")");
-  }
-  if (m.value("format_version", 0) != kManifestFormatVersion) {
-    throw InputError("'" + path.string() + "': format_version " +
-                     m.value("format_version", OrderedJson(0)).dump() + " is not supported (expected " +
-                     std::to_string(kManifestFormatVersion) + ")");
+  Manifest m;
+  m.path_ = path;
+  m.json_ = ReadManifestJson(path);
+  for (const auto& [name, entry] : m.json_["splits"].items()) {
+    m.splits_.push_back(ParseSplit(name, entry, path));
   }
   return m;
+}
+
+std::vector<std::string> Manifest::SplitNames() const {
+  std::vector<std::string> names;
+  for (const SplitEntry& s : splits_) names.push_back(s.name);
+  return names;
+}
+
+bool Manifest::HasSplit(const std::string& name) const {
+  for (const SplitEntry& s : splits_) {
+    if (s.name == name) return true;
+  }
+  return false;
+}
+
+const SplitEntry& Manifest::Split(const std::string& name) const {
+  std::string names;
+  for (const SplitEntry& s : splits_) {
+    if (s.name == name) return s;
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError(Quote(path_) + ": no split '" + name +
+                   "' (the dataset has: " + (names.empty() ? "none" : names) + ")");
 }
 
 void MergeIntoManifest(const fs::path& path, const std::string& split,
                        const SplitIdentity& identity, const std::vector<OrderedJson>& entries) {
   OrderedJson manifest;
   if (fs::exists(path)) {
-    manifest = ReadManifest(path);
+    manifest = ReadManifestJson(path);
   } else {
     manifest = {{"format", "futuretracks-dataset"},
                 {"format_version", kManifestFormatVersion},
@@ -127,7 +235,7 @@ int MergeShardManifests(const fs::path& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("dataset.shard-", 0) == 0 && e.path().extension() == ".json") shards.push_back(e.path());
+    if (IsShardManifestName(name)) shards.push_back(e.path());
   }
   if (ec) throw IoError("generate-dataset merge: cannot read '" + dir.string() + "': " + ec.message());
   if (shards.empty()) {
@@ -135,12 +243,12 @@ int MergeShardManifests(const fs::path& dir) {
   }
   std::sort(shards.begin(), shards.end());
   for (const auto& shard : shards) {
-    const OrderedJson m = ReadManifest(shard);
+    const OrderedJson m = ReadManifestJson(shard);
     for (const auto& [split, entry] : m.at("splits").items()) {
       SplitIdentity identity{entry.at("config"), entry.at("preset"), entry.at("engine"),
                              entry.value("render", OrderedJson::object())};
       std::vector<OrderedJson> scenes(entry.at("scenes").begin(), entry.at("scenes").end());
-      MergeIntoManifest(dir / "dataset.json", split, identity, scenes);
+      MergeIntoManifest(ManifestPath(dir), split, identity, scenes);
     }
   }
   for (const auto& shard : shards) fs::remove(shard, ec);
@@ -148,12 +256,12 @@ int MergeShardManifests(const fs::path& dir) {
 }
 
 std::vector<std::string> VerifyDataset(const fs::path& dir, long* files_checked) {
-  const OrderedJson m = ReadManifest(dir / "dataset.json");
+  const OrderedJson m = ReadManifestJson(ManifestPath(dir));
   std::vector<std::string> problems;
   long checked = 0;
   for (const auto& [split, entry] : m.at("splits").items()) {
     for (const auto& scene : entry.at("scenes")) {
-      const fs::path scene_dir = dir / split / scene.at("id").get<std::string>();
+      const fs::path scene_dir = SceneDir(dir, split, scene.at("id").get<std::string>());
       const OrderedJson& files = scene.at("files");
       for (const auto& [name, file] : files.items()) {
         const fs::path path = scene_dir / name;

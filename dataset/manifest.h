@@ -1,39 +1,95 @@
 #pragma once
-// dataset.json: the manifest of a dataset root. It records the format version, generator
-// version and git commit, and per split the fully resolved config, the engine and its
+// dataset.json, the manifest of a dataset root (docs/format.md): the format version, the
+// generator's version and git commit, and per split the resolved config, the engine and its
 // version, every scene with its seed, rejection counts and the sha256 of every file.
-// Generating more scenes of a split (another --start range) merges into the same manifest;
-// a split can only be extended with the config it was made with.
+//
+// Read side: Manifest::Read parses and checks the file once into typed split and scene
+// entries. Write side: MergeIntoManifest adds scene entries (another --start range of the same
+// split, or a shard), MergeShardManifests joins shard manifests, VerifyDataset re-checks files.
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/json_io.h"
-#include "dataset/scene_generator.h"
 
 namespace ft::dataset {
 
 inline constexpr int kManifestFormatVersion = 1;
 
+// One scene as the manifest lists it.
+struct SceneEntry {
+  int index = 0;
+  std::string id;  // SceneId(index)
+  std::uint64_t seed = 0;
+  int objects = 0;                        // N, objects in the scene
+  std::map<std::string, std::string> sha256;  // file relative to the scene dir -> sha256
+
+  // The sha256 of `file`, or "" when the manifest does not list it.
+  std::string Sha256(const std::string& file) const;
+};
+
+// One split as the manifest lists it, with the sizes every scene's arrays must have.
+struct SplitEntry {
+  std::string name;            // "eval-id"
+  std::string preset;          // config.preset ("movi-a")
+  std::string engine;          // engine.name ("bullet")
+  std::string engine_version;  // engine.version
+  std::string frames_kept;     // config.frames: "all" | "first" | "none"
+  int futures = 0;             // F, config.futures
+  int frames = 0;              // T, preset.timing.frames (frame 0 included)
+  int grid = 0;                // Gy = Gx, config.grid
+  int width = 0;               // preset.camera.width, px
+  int height = 0;              // preset.camera.height, px
+  OrderedJson config;          // the split's entries as written, for identity checks
+  OrderedJson preset_config;
+  OrderedJson engine_json;
+  std::vector<SceneEntry> scenes;  // in index order
+
+  // Whether every frame's PNGs were kept (frames/fFFF/..., frames_kept == "all").
+  bool has_frames() const { return frames_kept == "all"; }
+};
+
+class Manifest {
+ public:
+  // Reads ROOT/dataset.json. Throws ft::InputError naming the file and the field when it is
+  // missing, not JSON, not a futuretracks manifest, of another format version or malformed.
+  static Manifest Read(const std::filesystem::path& root);
+  // Reads a manifest file by path (a shard manifest, for example).
+  static Manifest ReadFile(const std::filesystem::path& path);
+
+  const std::filesystem::path& path() const { return path_; }
+  // The dataset root (the manifest's folder).
+  std::filesystem::path root() const { return path_.parent_path(); }
+  const OrderedJson& json() const { return json_; }
+
+  // Split names in the manifest's order (sorted by name, as written).
+  std::vector<std::string> SplitNames() const;
+  bool HasSplit(const std::string& name) const;
+  // A split; ft::InputError naming the file and the splits it has when there is none.
+  const SplitEntry& Split(const std::string& name) const;
+
+ private:
+  std::filesystem::path path_;
+  OrderedJson json_;
+  std::vector<SplitEntry> splits_;
+};
+
 // Everything that identifies how a split was made (must match to extend it).
 struct SplitIdentity {
-  OrderedJson config;  // OutputDefiningJson
-  OrderedJson preset;  // resolved PresetConfig
+  OrderedJson config;  // the generator's output-defining config
+  OrderedJson preset;  // resolved preset config
   OrderedJson engine;  // {"name", "version"}
   OrderedJson render;  // {"renderer"}: recorded, not compared (a newer Mesa may extend a split)
 };
 
-// A scene's manifest entry.
-OrderedJson SceneEntry(const SceneRecord& record);
-
-// Merges scene entries (any order; a scene index already present is replaced) into the
-// manifest at `path` (created if missing) under `split` and writes it atomically. Throws
-// ft::InputError if the split exists with another identity, naming the file and the field.
+// Merges scene entries (JSON objects with at least "index"; any order; an index already
+// present is replaced) into the manifest at `path` (created if missing) under `split` and
+// writes it atomically. Throws ft::InputError if the split exists with another identity,
+// naming the file and the field.
 void MergeIntoManifest(const std::filesystem::path& path, const std::string& split,
                        const SplitIdentity& identity, const std::vector<OrderedJson>& scenes);
-
-// Reads a manifest (ft::InputError naming the file if it is not one).
-OrderedJson ReadManifest(const std::filesystem::path& path);
 
 // `generate-dataset merge DIR`: folds every DIR/dataset.shard-I-of-N.json into
 // DIR/dataset.json (the result is byte-identical to an unsharded run) and removes the shard

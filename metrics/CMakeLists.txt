@@ -1,9 +1,8 @@
-# ft::metrics: the evaluation metrics of METRICS.md, one metric per file. Depends on Eigen
-# only (no core/, sim/, render/ or model/); threads come from the standard library.
+# ft::metrics: the evaluation metrics of docs/metrics.md, one metric per file. Depends on Eigen
+# and core (its parallel loop) only: no sim/, render/, dataset/ or model/
 ft_add_library(metrics
   SOURCES
     track_set.cc
-    parallel_for.cc
     frechet_distance.cc
     fvmd_features.cc
     fvmd.cc
@@ -15,5 +14,5 @@ ft_add_library(metrics
     kappa.cc
     lrtl.cc
     metric_suite.cc
-  PUBLIC_LIBS Eigen3::Eigen
+  PUBLIC_LIBS Eigen3::Eigen ft::core
   PRIVATE_LIBS Threads::Threads)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "metrics/frechet_distance.h"
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 
 namespace ft::metrics {
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 
 namespace ft::metrics {
 

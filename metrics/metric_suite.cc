@@ -11,7 +11,7 @@
 #include "metrics/mse_meant.h"
 #include "metrics/mse_min.h"
 #include "metrics/pairwise_mse.h"
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 
 namespace ft::metrics {
 namespace {

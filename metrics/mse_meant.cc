@@ -1,6 +1,6 @@
 #include "metrics/mse_meant.h"
 
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 
 namespace ft::metrics {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "metrics/parallel_for.h"
+#include "core/parallel_for.h"
 
 namespace ft::metrics {
 namespace {

@@ -6,7 +6,7 @@ function(ft_add_tool name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} CLI11::CLI11)
 endfunction()
 
-ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::dataset)
+ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::generator)
 if(TARGET ft_benchmarks)
   ft_add_tool(run-benchmark SOURCES run_benchmark.cc LIBS ft::benchmarks)
 endif()

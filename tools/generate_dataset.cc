@@ -6,16 +6,16 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
-#include "dataset/generator.h"
+#include "generator/generator.h"
 #include "dataset/manifest.h"
-#include "dataset/preview.h"
+#include "generator/preview.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
 
 namespace {
 
 // "i/N" -> (i, N).
-void ParseShard(const std::string& text, ft::dataset::GenerateConfig* c) {
+void ParseShard(const std::string& text, ft::generator::GenerateConfig* c) {
   int i = 0, n = 0;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2) {
@@ -28,7 +28,7 @@ void ParseShard(const std::string& text, ft::dataset::GenerateConfig* c) {
 int Run(int argc, char** argv) {
   CLI::App app{"generate-dataset: simulate, render and export futuretracks scenes"};
   app.set_version_flag("--version", std::string("futuretracks generate-dataset"));
-  ft::dataset::GenerateConfig c;
+  ft::generator::GenerateConfig c;
   std::optional<int> scenes, futures;
   std::optional<std::string> frames, preset;
   std::string shard;
@@ -57,7 +57,7 @@ int Run(int argc, char** argv) {
   // generate-dataset preview SCENE_DIR: an MP4 and a trajectory PNG of one future
   CLI::App* preview = app.add_subcommand("preview", "write an MP4 and a trajectory PNG of a generated scene");
   std::string preview_scene, preview_out;
-  ft::dataset::PreviewOptions preview_options;
+  ft::generator::PreviewOptions preview_options;
   preview->add_option("scene_dir", preview_scene, "a generated scene directory")->required();
   preview->add_option("--future", preview_options.future, "which future")->capture_default_str();
   preview->add_option("--stride", preview_options.stride, "draw every n-th grid point")->capture_default_str();
@@ -93,7 +93,7 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (preview->parsed()) {
-    const auto files = ft::dataset::WritePreview(
+    const auto files = ft::generator::WritePreview(
         preview_scene, preview_out.empty() ? preview_scene : preview_out, preview_options);
     std::printf("wrote %s\nwrote %s\n", files.video.c_str(), files.trajectories.c_str());
     return 0;
@@ -106,14 +106,14 @@ int Run(int argc, char** argv) {
     return 0;
   }
 
-  const ft::dataset::SplitDefaults d = ft::dataset::DefaultsForSplit(c.split);
+  const ft::generator::SplitDefaults d = ft::generator::DefaultsForSplit(c.split);
   c.scenes = scenes.value_or(d.scenes);
   c.futures = futures.value_or(d.futures);
-  c.frames = frames ? ft::dataset::FramesKeptFromName(*frames) : d.frames;
+  c.frames = frames ? ft::generator::FramesKeptFromName(*frames) : d.frames;
   c.preset = preset.value_or(d.preset);
   if (!shard.empty()) ParseShard(shard, &c);
 
-  const ft::dataset::GenerateSummary s = ft::dataset::GenerateDataset(c);
+  const ft::generator::GenerateSummary s = ft::generator::GenerateDataset(c);
   std::printf("wrote %d scene(s) of split '%s' to %s in %.2f s\nmanifest: %s\n", s.scenes_written,
               c.split.c_str(), s.split_dir.c_str(), s.seconds, s.manifest.c_str());
   return 0;

@@ -4,4 +4,4 @@ ft_add_test(benchmarks_score_arrays_test SOURCES score_arrays_test.cc LIBS ft::b
 ft_add_test(benchmarks_forecaster_registry_test SOURCES forecaster_registry_test.cc LIBS ft::benchmarks)
 # the embedded default: eval-id + eval-ood + train data, both eval splits on the leaderboard
 ft_add_test(benchmarks_default_benchmark_test SOURCES default_benchmark_test.cc
-            LIBS ft::benchmarks ft::dataset)
+            LIBS ft::benchmarks ft::dataset ft::generator)

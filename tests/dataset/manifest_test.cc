@@ -8,8 +8,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "dataset/generator.h"
-#include "tests/dataset/dataset_test_util.h"
+#include "generator/generator.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::dataset {
 namespace {
@@ -17,8 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-using testing::ReadTree;
-using testing::TempDir;
+using test_support::ReadTree;
+using test_support::TempDir;
+using generator::FramesKept;
+using generator::GenerateConfig;
+using generator::GenerateDataset;
 
 GenerateConfig Tiny(const fs::path& out) {
   GenerateConfig c;

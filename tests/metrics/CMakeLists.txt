@@ -1,5 +1,5 @@
 # Unit tests of ft::metrics, one file per metrics/<file>.cc, plus the NumPy cross-check.
-foreach(_test track_set parallel_for frechet_distance fvmd_features fvmd pairwise_mse best_of_k
+foreach(_test track_set frechet_distance fvmd_features fvmd pairwise_mse best_of_k
               mse_min mse_mean mse_meant kappa lrtl metric_suite)
   ft_add_test(metrics_${_test}_test SOURCES ${_test}_test.cc LIBS ft::metrics)
 endforeach()

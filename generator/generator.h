@@ -3,9 +3,9 @@
 // The output never depends on the thread count or on how scene ranges are split between runs.
 #include <filesystem>
 
-#include "dataset/generate_config.h"
+#include "generator/generate_config.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 
 struct GenerateSummary {
   int scenes_written = 0;
@@ -19,4 +19,4 @@ struct GenerateSummary {
 // when complete, and the manifest is rewritten atomically at the end.
 GenerateSummary GenerateDataset(const GenerateConfig& config);
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the dataset tests: temporary roots and whole-tree byte comparison.
+// Helpers shared by the tests that write dataset trees: temporary roots and whole-tree byte comparison.
 #include <unistd.h>
 
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include "core/atomic_file.h"
 
-namespace ft::dataset::testing {
+namespace ft::test_support {
 
 // A fresh temporary directory, removed when the object goes away.
 class TempDir {
@@ -37,4 +37,4 @@ inline std::map<std::string, std::string> ReadTree(const std::filesystem::path& 
   return files;
 }
 
-}  // namespace ft::dataset::testing
+}  // namespace ft::test_support

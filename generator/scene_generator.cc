@@ -1,4 +1,4 @@
-#include "dataset/scene_generator.h"
+#include "generator/scene_generator.h"
 
 #include <cstdio>
 #include <vector>
@@ -10,19 +10,27 @@
 #include "core/npy.h"
 #include "core/png.h"
 #include "core/rng.h"
+#include "dataset/layout.h"
 #include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
 #include "sim/engine_registry.h"
 #include "sim/future_rollout.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace fs = std::filesystem;
 
-std::string SceneId(int index) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%05d", index);
-  return buf;
+OrderedJson SceneEntry(const SceneRecord& r) {
+  OrderedJson rejections = OrderedJson::object();
+  for (int k = 1; k < sim::kRolloutFaultCount; ++k) {
+    rejections[sim::RolloutFaultName(static_cast<sim::RolloutFault>(k))] = r.rejections[k];
+  }
+  OrderedJson files = OrderedJson::object();
+  for (const auto& [name, sha] : r.files) files[name] = {{"sha256", sha}};
+  return {{"index", r.index},           {"id", r.id},
+          {"seed", r.seed},             {"objects", r.objects},
+          {"placement_attempt", r.placement_attempt},
+          {"rejected_futures", rejections}, {"files", files}};
 }
 
 SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset,
@@ -47,7 +55,7 @@ class StagingDir {
     fs::remove_all(path_, ec);
     fs::create_directories(path_, ec);
     if (ec) {
-      throw IoError("dataset::SceneWorker: cannot create '" + path_.string() + "': " + ec.message());
+      throw IoError("generator::SceneWorker: cannot create '" + path_.string() + "': " + ec.message());
     }
   }
   ~StagingDir() {
@@ -79,7 +87,7 @@ OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
 SceneRecord SceneWorker::Generate(int index) {
   SceneRecord record;
   record.index = index;
-  record.id = SceneId(index);
+  record.id = dataset::SceneId(index);
   record.seed = SceneSeed(config_.seed, config_.split, static_cast<std::uint64_t>(index));
 
   // sample the initial state shared by every future
@@ -88,8 +96,7 @@ SceneRecord SceneWorker::Generate(int index) {
   record.placement_attempt = scene.placement_attempt;
   renderer_->BeginScene(scene);
 
-  const fs::path split_dir = config_.out / config_.split;
-  StagingDir staging(split_dir / ("." + record.id + ".staging"));
+  StagingDir staging(dataset::SceneStagingDir(config_.out, config_.split, record.id));
   const fs::path& dir = staging.path();
   const int frames = scene.timing.frames, n = record.objects, futures = config_.futures;
   const int w = scene.camera.width, h = scene.camera.height, g = config_.grid;
@@ -120,21 +127,15 @@ SceneRecord SceneWorker::Generate(int index) {
     visible.insert(visible.end(), rendered.tracks.visible.begin(), rendered.tracks.visible.end());
     if (f == 0) {
       // frame 0 is shared by every future: the conditioning image and its mask
-      WritePng(dir / "image.png", rendered.frames[0].rgb.data(), w, h, 3, png);
-      WritePng(dir / "mask.png", rendered.frames[0].ids.data(), w, h, 1, png);
-      WriteNpy(dir / "query_objects.npy", {g, g}, rendered.tracks.query_objects);
+      WritePng(dir / dataset::kImagePng, rendered.frames[0].rgb.data(), w, h, 3, png);
+      WritePng(dir / dataset::kMaskPng, rendered.frames[0].ids.data(), w, h, 1, png);
+      WriteNpy(dir / dataset::kQueryObjectsNpy, {g, g}, rendered.tracks.query_objects);
     }
     if (all_frames) {
-      char sub[16];
-      std::snprintf(sub, sizeof sub, "f%03d", f);
-      const fs::path fdir = dir / "frames" / sub;
-      fs::create_directories(fdir);
+      fs::create_directories(dir / dataset::FutureFramesDir(f));
       for (int t = 0; t < frames; ++t) {
-        char name[32];
-        std::snprintf(name, sizeof name, "rgb_%05d.png", t);
-        WritePng(fdir / name, rendered.frames[t].rgb.data(), w, h, 3, png);
-        std::snprintf(name, sizeof name, "mask_%05d.png", t);
-        WritePng(fdir / name, rendered.frames[t].ids.data(), w, h, 1, png);
+        WritePng(dir / dataset::FrameRgbPath(f, t), rendered.frames[t].rgb.data(), w, h, 3, png);
+        WritePng(dir / dataset::FrameMaskPath(f, t), rendered.frames[t].ids.data(), w, h, 1, png);
       }
     }
   }
@@ -142,16 +143,16 @@ SceneRecord SceneWorker::Generate(int index) {
   // arrays and the scene description, then the directory is renamed into place
   OrderedJson scene_json = scenes::ToJson(scene);
   scene_json["futures"] = future_records;
-  WriteJsonFile(dir / "scene.json", scene_json);
-  WriteNpy(dir / "poses.npy", {futures, frames, n, std::int64_t{sim::Trajectory::kPoseSize}}, poses);
-  WriteNpy(dir / "tracks.npy", DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
-  WriteNpy(dir / "visible.npy", DType::kUInt8, {futures, frames, g, g}, visible.data());
+  WriteJsonFile(dir / dataset::kSceneJson, scene_json);
+  WriteNpy(dir / dataset::kPosesNpy, {futures, frames, n, std::int64_t{sim::Trajectory::kPoseSize}}, poses);
+  WriteNpy(dir / dataset::kTracksNpy, DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
+  WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {futures, frames, g, g}, visible.data());
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     record.files[fs::relative(entry.path(), dir).generic_string()] = Sha256File(entry.path());
   }
-  staging.CommitTo(split_dir / record.id);
+  staging.CommitTo(dataset::SceneDir(config_.out, config_.split, record.id));
   return record;
 }
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

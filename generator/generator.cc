@@ -1,22 +1,20 @@
-#include "dataset/generator.h"
+#include "generator/generator.h"
 
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/progress.h"
+#include "dataset/layout.h"
 #include "dataset/manifest.h"
-#include "dataset/scene_generator.h"
+#include "generator/scene_generator.h"
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
 #include "sim/engine_registry.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace fs = std::filesystem;
 
 namespace {
@@ -58,58 +56,43 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   }
 
   GenerateSummary summary;
-  summary.split_dir = config.out / config.split;
+  summary.split_dir = dataset::SplitDir(config.out, config.split);
   CreateOutputDirectory(summary.split_dir);
 
-  // scenes are claimed from a shared counter; each result lands in its own slot
+  // one SceneWorker (engine, renderer, OSMesa context) per worker thread, each made before any
+  // scene is generated, so a missing OSMesa fails before any work; each record lands in its
+  // scene's slot
   std::vector<SceneRecord> records(indices.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mu;
+  std::string renderer_info;
   Progress progress("generate " + config.split, static_cast<std::int64_t>(indices.size()));
-  // the calling thread's worker is made first, so a missing OSMesa fails before any work
-  SceneWorker main_worker(config, preset, shapes);
-  const std::string renderer_info = main_worker.renderer_info();
-  auto work = [&](SceneWorker* given) {
-    try {
-      std::unique_ptr<SceneWorker> own;
-      if (given == nullptr) own = std::make_unique<SceneWorker>(config, preset, shapes);
-      SceneWorker& worker = given != nullptr ? *given : *own;
-      while (!failed) {
-        const std::size_t k = next++;
-        if (k >= indices.size()) break;
-        records[k] = worker.Generate(indices[k]);
+  ParallelForEach(
+      static_cast<std::int64_t>(indices.size()), ParallelOptions{config.threads, true},
+      [&](int w) {
+        auto worker = std::make_unique<SceneWorker>(config, preset, shapes);
+        if (w == 0) renderer_info = worker->renderer_info();
+        return worker;
+      },
+      [&](std::unique_ptr<SceneWorker>& worker, std::int64_t k) {
+        records[k] = worker->Generate(indices[k]);
         progress.Advance();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mu);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
-  };
-  const int threads = std::min<int>(config.threads, std::max<std::size_t>(1, indices.size()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, nullptr);
-  work(&main_worker);
-  for (auto& th : pool) th.join();
+      });
   progress.Finish();
-  if (error) std::rethrow_exception(error);
+  if (indices.empty()) renderer_info = SceneWorker(config, preset, shapes).renderer_info();
 
   // the manifest (one per shard when sharded; `merge` joins them)
-  SplitIdentity identity{OutputDefiningJson(config), scenes::ToJson(preset),
+  dataset::SplitIdentity identity{OutputDefiningJson(config), scenes::ToJson(preset),
                          {{"name", config.engine}, {"version", engine_version}},
                          {{"renderer", renderer_info}}};
   summary.manifest = config.shard_count == 1
-                         ? config.out / "dataset.json"
-                         : config.out / ("dataset.shard-" + std::to_string(config.shard_index) +
-                                         "-of-" + std::to_string(config.shard_count) + ".json");
+                         ? dataset::ManifestPath(config.out)
+                         : dataset::ShardManifestPath(config.out, config.shard_index,
+                                                      config.shard_count);
   std::vector<OrderedJson> entries;
   for (const auto& r : records) entries.push_back(SceneEntry(r));
-  MergeIntoManifest(summary.manifest, config.split, identity, entries);
+  dataset::MergeIntoManifest(summary.manifest, config.split, identity, entries);
   summary.scenes_written = static_cast<int>(indices.size());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

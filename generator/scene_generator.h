@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dataset/generate_config.h"
+#include "core/json_io.h"
+#include "generator/generate_config.h"
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
 #include "sim/engine.h"
@@ -19,7 +20,7 @@ namespace ft::render {
 class RolloutRenderer;
 }
 
-namespace ft::dataset {
+namespace ft::generator {
 
 // What the manifest records about a finished scene.
 struct SceneRecord {
@@ -57,7 +58,7 @@ class SceneWorker {
   std::unique_ptr<render::RolloutRenderer> renderer_;
 };
 
-// "%05d".
-std::string SceneId(int index);
+// The manifest's entry of a finished scene (dataset::MergeIntoManifest).
+OrderedJson SceneEntry(const SceneRecord& record);
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

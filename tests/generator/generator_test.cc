@@ -1,4 +1,4 @@
-#include "dataset/generator.h"
+#include "generator/generator.h"
 
 #include <filesystem>
 
@@ -9,17 +9,17 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/npy.h"
-#include "tests/dataset/dataset_test_util.h"
+#include "tests/support/temp_tree.h"
 #include "sim/engine_registry.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-using testing::ReadTree;
-using testing::TempDir;
+using test_support::ReadTree;
+using test_support::TempDir;
 
 GenerateConfig Small(const fs::path& out, const std::string& engine) {
   GenerateConfig c;
@@ -196,4 +196,4 @@ TEST(GeneratorTest, ExtendingASplitWithAnotherConfigIsRefused) {
 }
 
 }  // namespace
-}  // namespace ft::dataset
+}  // namespace ft::generator

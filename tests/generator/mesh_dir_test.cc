@@ -10,11 +10,11 @@
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "core/png.h"
-#include "dataset/generator.h"
+#include "generator/generator.h"
 #include "scenes/scene_json.h"
-#include "tests/dataset/dataset_test_util.h"
+#include "tests/support/temp_tree.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace {
 
 namespace fs = std::filesystem;
@@ -43,7 +43,7 @@ std::string BoxStl() {
 }
 
 TEST(MeshDirTest, UserMeshesRenderWithConsistentTracksAndMasks) {
-  testing::TempDir dir("mesh_dir");
+  test_support::TempDir dir("mesh_dir");
   const fs::path meshes = dir.path() / "meshes";
   fs::create_directories(meshes);
   WriteFileAtomic(meshes / "pyramid.obj", kPyramidObj);
@@ -99,7 +99,7 @@ TEST(MeshDirTest, UserMeshesRenderWithConsistentTracksAndMasks) {
 }
 
 TEST(MeshDirTest, BadMeshFileFailsBeforeAnythingIsWritten) {
-  testing::TempDir dir("mesh_dir_bad");
+  test_support::TempDir dir("mesh_dir_bad");
   const fs::path meshes = dir.path() / "meshes";
   fs::create_directories(meshes);
   WriteFileAtomic(meshes / "broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
@@ -112,4 +112,4 @@ TEST(MeshDirTest, BadMeshFileFailsBeforeAnythingIsWritten) {
 }
 
 }  // namespace
-}  // namespace ft::dataset
+}  // namespace ft::generator

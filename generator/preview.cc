@@ -1,4 +1,4 @@
-#include "dataset/preview.h"
+#include "generator/preview.h"
 
 #include <cstdio>
 #include <vector>
@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/npy.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace fs = std::filesystem;
 
 namespace {
@@ -27,7 +27,7 @@ cv::Scalar TimeColour(double s) {
 
 cv::Mat ReadImage(const fs::path& path) {
   cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (m.empty()) throw InputError("dataset::WritePreview(): cannot read image '" + path.string() + "'");
+  if (m.empty()) throw InputError("generator::WritePreview(): cannot read image '" + path.string() + "'");
   return m;
 }
 
@@ -50,13 +50,13 @@ TrackArrays LoadTracks(const fs::path& scene_dir) {
   a.visible = ReadNpy(scene_dir / "visible.npy");
   const auto& s = a.xy.shape;
   if (a.xy.dtype != DType::kFloat32 || s.size() != 5 || s[4] != 2) {
-    throw InputError("dataset::WritePreview(): '" + (scene_dir / "tracks.npy").string() +
+    throw InputError("generator::WritePreview(): '" + (scene_dir / "tracks.npy").string() +
                      "': expected float32 [F, T, Gy, Gx, 2], got " + DTypeName(a.xy.dtype) + " " +
                      ShapeToString(s));
   }
   const std::vector<std::int64_t> vis_shape(s.begin(), s.end() - 1);
   if (a.visible.dtype != DType::kUInt8 || a.visible.shape != vis_shape) {
-    throw InputError("dataset::WritePreview(): '" + (scene_dir / "visible.npy").string() +
+    throw InputError("generator::WritePreview(): '" + (scene_dir / "visible.npy").string() +
                      "': expected uint8 " + ShapeToString(vis_shape));
   }
   a.futures = static_cast<int>(s[0]);
@@ -72,14 +72,14 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
                           const PreviewOptions& o) {
   const TrackArrays tracks = LoadTracks(scene_dir);
   if (o.future < 0 || o.future >= tracks.futures) {
-    throw InputError("dataset::WritePreview(): future " + std::to_string(o.future) +
+    throw InputError("generator::WritePreview(): future " + std::to_string(o.future) +
                      " does not exist in '" + scene_dir.string() + "' (it has " +
                      std::to_string(tracks.futures) + ")");
   }
-  if (o.stride < 1 || o.scale < 1) throw InputError("dataset::WritePreview(): stride and scale must be >= 1");
+  if (o.stride < 1 || o.scale < 1) throw InputError("generator::WritePreview(): stride and scale must be >= 1");
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) throw IoError("dataset::WritePreview(): cannot create '" + out_dir.string() + "'");
+  if (ec) throw IoError("generator::WritePreview(): cannot create '" + out_dir.string() + "'");
 
   cv::Mat frame0 = ReadImage(scene_dir / "image.png");
   cv::resize(frame0, frame0, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
@@ -111,7 +111,7 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   cv::VideoWriter video(tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
                         frame0.size());
   if (!video.isOpened()) {
-    throw IoError("dataset::WritePreview(): OpenCV cannot write MP4 video '" + files.video.string() + "'");
+    throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" + files.video.string() + "'");
   }
   std::snprintf(name, sizeof name, "f%03d", f);
   const fs::path frames_dir = scene_dir / "frames" / name;
@@ -140,9 +140,9 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   fs::rename(tmp, files.video, ec);
   if (ec) {
     fs::remove(tmp);
-    throw IoError("dataset::WritePreview(): cannot rename into '" + files.video.string() + "'");
+    throw IoError("generator::WritePreview(): cannot rename into '" + files.video.string() + "'");
   }
   return files;
 }
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

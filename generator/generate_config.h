@@ -8,7 +8,7 @@
 #include "core/json_io.h"
 #include "scenes/preset.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 
 // Which rendered frames are written to disk (frame 0's image.png and mask.png always are,
 // once rendering is part of the build).
@@ -59,4 +59,4 @@ void ApplyToPreset(const GenerateConfig& config, scenes::PresetConfig* preset);
 // The fields that determine the output (threads and shards do not), for the manifest.
 OrderedJson OutputDefiningJson(const GenerateConfig& config);
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

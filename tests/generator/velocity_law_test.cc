@@ -9,12 +9,12 @@
 
 #include "core/json_io.h"
 #include "core/npy.h"
-#include "tests/dataset/dataset_test_util.h"
-#include "dataset/generator.h"
+#include "tests/support/temp_tree.h"
+#include "generator/generator.h"
 #include "sim/engine_registry.h"
 #include "tests/support/statistics.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 namespace {
 
 using ft::testing::KsCritical;
@@ -24,7 +24,7 @@ class VelocityLawTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
   if (!sim::Engines().Contains(GetParam())) GTEST_SKIP() << GetParam() << " not built";
-  testing::TempDir dir("velocity_law");
+  test_support::TempDir dir("velocity_law");
   GenerateConfig c;
   c.out = dir.path();
   c.split = "stats";
@@ -79,4 +79,4 @@ TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
 INSTANTIATE_TEST_SUITE_P(Engines, VelocityLawTest, ::testing::Values("bullet", "ode"));
 
 }  // namespace
-}  // namespace ft::dataset
+}  // namespace ft::generator

@@ -11,7 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dataset/generator.h"
+#include "generator/generator.h"
 
 namespace {
 
@@ -22,12 +22,12 @@ int Threads() {
   return t ? std::atoi(t) : 2;
 }
 
-void RunPipeline(benchmark::State& state, ft::dataset::FramesKept frames, int scenes, int futures) {
+void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int scenes, int futures) {
   const fs::path out = fs::temp_directory_path() / ("ft_pipeline_bench_" + std::to_string(::getpid()));
   int run = 0;
   for (auto _ : state) {
     fs::remove_all(out);
-    ft::dataset::GenerateConfig c;
+    ft::generator::GenerateConfig c;
     c.out = out;
     c.split = "eval-id";
     c.scenes = scenes;
@@ -35,7 +35,7 @@ void RunPipeline(benchmark::State& state, ft::dataset::FramesKept frames, int sc
     c.frames = frames;
     c.seed = static_cast<std::uint64_t>(run++);  // fresh scenes each iteration
     c.threads = Threads();
-    ft::dataset::GenerateDataset(c);
+    ft::generator::GenerateDataset(c);
   }
   fs::remove_all(out);
   state.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * scenes * futures,
@@ -43,8 +43,8 @@ void RunPipeline(benchmark::State& state, ft::dataset::FramesKept frames, int sc
   state.counters["threads"] = Threads();
 }
 
-void BM_FullPipeline(benchmark::State& state) { RunPipeline(state, ft::dataset::FramesKept::kAll, 4, 8); }
-void BM_TracksOnly(benchmark::State& state) { RunPipeline(state, ft::dataset::FramesKept::kFirst, 4, 32); }
+void BM_FullPipeline(benchmark::State& state) { RunPipeline(state, ft::generator::FramesKept::kAll, 4, 8); }
+void BM_TracksOnly(benchmark::State& state) { RunPipeline(state, ft::generator::FramesKept::kFirst, 4, 32); }
 
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_TracksOnly)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);

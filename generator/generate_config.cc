@@ -1,8 +1,8 @@
-#include "dataset/generate_config.h"
+#include "generator/generate_config.h"
 
 #include "core/error.h"
 
-namespace ft::dataset {
+namespace ft::generator {
 
 const char* FramesKeptName(FramesKept f) {
   switch (f) {
@@ -79,4 +79,4 @@ OrderedJson OutputDefiningJson(const GenerateConfig& c) {
           {"grid", c.grid}};
 }
 
-}  // namespace ft::dataset
+}  // namespace ft::generator

@@ -1,2 +1,0 @@
-find_package(benchmark REQUIRED)
-ft_add_subdirectories(core scenes sim render metrics model dataset benchmarks)

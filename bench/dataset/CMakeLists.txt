@@ -1,1 +1,0 @@
-ft_add_bench(pipeline_bench LIBS ft::dataset)

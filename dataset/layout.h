@@ -1,0 +1,52 @@
+#pragma once
+// The dataset's file layout (docs/format.md), stated once: every path into a dataset root is
+// built here, by the generator that writes it and by every reader.
+//
+//   ROOT/dataset.json                        the manifest (dataset/manifest.h)
+//   ROOT/dataset.shard-I-of-N.json           a shard's manifest, until `merge`
+//   ROOT/<split>/<scene>/                    one scene, <scene> = SceneId(index) ("00042")
+//   ROOT/<split>/.<scene>.staging/           a scene being written (renamed into place)
+//   .../<scene>/scene.json, image.png, mask.png, poses.npy, tracks.npy, visible.npy,
+//               query_objects.npy
+//   .../<scene>/frames/fFFF/rgb_TTTTT.png, mask_TTTTT.png   (frames kept "all")
+#include <filesystem>
+#include <string>
+
+namespace ft::dataset {
+
+// File names inside a scene directory.
+inline constexpr char kSceneJson[] = "scene.json";
+inline constexpr char kImagePng[] = "image.png";
+inline constexpr char kMaskPng[] = "mask.png";
+inline constexpr char kPosesNpy[] = "poses.npy";
+inline constexpr char kTracksNpy[] = "tracks.npy";
+inline constexpr char kVisibleNpy[] = "visible.npy";
+inline constexpr char kQueryObjectsNpy[] = "query_objects.npy";
+inline constexpr char kManifestJson[] = "dataset.json";
+
+// "%05d" of a scene index.
+std::string SceneId(int index);
+
+// ROOT/dataset.json.
+std::filesystem::path ManifestPath(const std::filesystem::path& root);
+// ROOT/dataset.shard-I-of-N.json.
+std::filesystem::path ShardManifestPath(const std::filesystem::path& root, int shard_index,
+                                        int shard_count);
+// Whether `name` is a shard manifest's file name.
+bool IsShardManifestName(const std::string& name);
+// ROOT/<split>.
+std::filesystem::path SplitDir(const std::filesystem::path& root, const std::string& split);
+// ROOT/<split>/<scene id>.
+std::filesystem::path SceneDir(const std::filesystem::path& root, const std::string& split,
+                               const std::string& scene_id);
+// ROOT/<split>/.<scene id>.staging: where a scene is written before it is renamed into place.
+std::filesystem::path SceneStagingDir(const std::filesystem::path& root, const std::string& split,
+                                      const std::string& scene_id);
+
+// Paths of a kept frame relative to a scene directory: frames/fFFF/rgb_TTTTT.png and
+// frames/fFFF/mask_TTTTT.png (future F, frame T; frame 0 is the initial state).
+std::filesystem::path FutureFramesDir(int future);
+std::filesystem::path FrameRgbPath(int future, int frame);
+std::filesystem::path FrameMaskPath(int future, int frame);
+
+}  // namespace ft::dataset

@@ -1,0 +1,125 @@
+#include "dataset/scene_files.h"
+
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "dataset/layout.h"
+
+namespace ft::dataset {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace
+
+SceneFiles::SceneFiles(const fs::path& root, const SplitEntry& split, const SceneEntry& scene)
+    : scene_(scene), dir_(SceneDir(root, split.name, scene.id)) {
+  split_.name = split.name;
+  split_.preset = split.preset;
+  split_.engine = split.engine;
+  split_.engine_version = split.engine_version;
+  split_.frames_kept = split.frames_kept;
+  split_.futures = split.futures;
+  split_.frames = split.frames;
+  split_.grid = split.grid;
+  split_.width = split.width;
+  split_.height = split.height;
+}
+
+void SceneFiles::CheckExists() const {
+  if (!fs::is_directory(dir_)) {
+    throw InputError("scene directory " + Quote(dir_) + " is listed in " + kManifestJson +
+                     " but missing");
+  }
+}
+
+OrderedJson SceneFiles::ReadSceneJson() const {
+  const fs::path path = Path(kSceneJson);
+  OrderedJson j;
+  try {
+    j = OrderedJson::parse(ReadFile(path));
+  } catch (const OrderedJson::parse_error& e) {
+    throw InputError(Quote(path) + " is not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw InputError(Quote(path) + ": expected a JSON object");
+  return j;
+}
+
+Image8 SceneFiles::ReadImageFile(const fs::path& relative, int channels) const {
+  const fs::path path = Path(relative);
+  Image8 im = ReadPng(path);
+  if (im.channels != channels || im.width != split_.width || im.height != split_.height) {
+    throw InputError(Quote(path) + ": expected " + (channels == 3 ? "an RGB" : "a one-channel") +
+                     " image of " + std::to_string(split_.width) + " x " +
+                     std::to_string(split_.height) + " px (the split's camera), got " +
+                     std::to_string(im.width) + " x " + std::to_string(im.height) + " x " +
+                     std::to_string(im.channels));
+  }
+  return im;
+}
+
+Image8 SceneFiles::ReadImage() const { return ReadImageFile(kImagePng, 3); }
+Image8 SceneFiles::ReadMask() const { return ReadImageFile(kMaskPng, 1); }
+
+bool SceneFiles::HasFrame(int future, int frame) const {
+  return fs::is_regular_file(Path(FrameRgbPath(future, frame)));
+}
+Image8 SceneFiles::ReadFrameRgb(int future, int frame) const {
+  return ReadImageFile(FrameRgbPath(future, frame), 3);
+}
+Image8 SceneFiles::ReadFrameMask(int future, int frame) const {
+  return ReadImageFile(FrameMaskPath(future, frame), 1);
+}
+
+NpyArray SceneFiles::ReadArray(const char* name, DType dtype,
+                               const std::vector<std::int64_t>& shape, const char* axes) const {
+  const fs::path path = Path(name);
+  NpyArray a = ReadNpy(path);
+  if (a.dtype != dtype || a.shape != shape) {
+    throw InputError(Quote(path) + ": expected " + DTypeName(dtype) + " " + ShapeToString(shape) +
+                     " = " + axes + " (from " + kManifestJson + "), got " + DTypeName(a.dtype) +
+                     " " + ShapeToString(a.shape));
+  }
+  return a;
+}
+
+NpyArray SceneFiles::ReadTracks() const {
+  const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid;
+  NpyArray a = ReadArray(kTracksNpy, DType::kFloat32, {f, t, g, g, 2}, "[F, T, Gy, Gx, 2]");
+  const float* x = a.Data<float>();
+  for (std::int64_t i = 0; i < a.NumElements(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw InputError(Quote(Path(kTracksNpy)) + ": non-finite value at flat index " +
+                       std::to_string(i));
+    }
+  }
+  return a;
+}
+
+NpyArray SceneFiles::ReadVisible() const {
+  const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid;
+  return ReadArray(kVisibleNpy, DType::kUInt8, {f, t, g, g}, "[F, T, Gy, Gx]");
+}
+
+NpyArray SceneFiles::ReadQueryObjects() const {
+  const std::int64_t g = split_.grid;
+  return ReadArray(kQueryObjectsNpy, DType::kUInt8, {g, g}, "[Gy, Gx]");
+}
+
+NpyArray SceneFiles::ReadPoses() const {
+  const std::int64_t f = split_.futures, t = split_.frames, n = scene_.objects;
+  return ReadArray(kPosesNpy, DType::kFloat32, {f, t, n, 7}, "[F, T, N, 7]");
+}
+
+std::vector<SceneFiles> SplitScenes(const Manifest& manifest, const std::string& name) {
+  const SplitEntry& split = manifest.Split(name);
+  std::vector<SceneFiles> scenes;
+  scenes.reserve(split.scenes.size());
+  for (const SceneEntry& s : split.scenes) scenes.emplace_back(manifest.root(), split, s);
+  return scenes;
+}
+
+}  // namespace ft::dataset

@@ -1,0 +1,1 @@
+ft_add_bench(pipeline_bench LIBS ft::generator)

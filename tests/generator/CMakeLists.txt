@@ -1,0 +1,3 @@
+ft_add_test(generator_test LIBS ft::generator ft::engines)
+ft_add_test(velocity_law_test LIBS ft::generator ft::engines)
+ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes)
