@@ -18,7 +18,7 @@ enable_testing()
 
 # libraries in data-flow order: scenes -> sim -> render -> dataset (format) -> generator;
 # benchmarks -> metrics -> reports
-ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks tools)
+ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks reports tools)
 if(FT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,7 +1,7 @@
 #include "benchmarks/model_forecaster.h"
 
 #include "core/error.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 
 namespace ft::benchmarks {
 namespace fs = std::filesystem;
@@ -11,7 +11,7 @@ namespace {
 class ModelForecaster final : public Forecaster {
  public:
   explicit ModelForecaster(const fs::path& checkpoint)
-      : model_(model::Forecaster::Load(checkpoint)), checkpoint_(checkpoint) {}
+      : model_(model::TrackModel::Load(checkpoint)), checkpoint_(checkpoint) {}
 
  private:
   std::vector<float> DoPredict(const ForecastInput& input) override {
@@ -30,7 +30,7 @@ class ModelForecaster final : public Forecaster {
     return model_.Sample(*input.frame0, input.samples, input.seed);
   }
 
-  model::Forecaster model_;
+  model::TrackModel model_;
   fs::path checkpoint_;
 };
 
@@ -47,7 +47,7 @@ MethodFactory ModelMethod(const std::string& variant) {
     m.spec = m.name = variant;
     m.slug = MethodSlug(variant);
     m.checkpoint = checkpoint;
-    model::Forecaster::Load(checkpoint);  // a missing or broken checkpoint fails here
+    model::TrackModel::Load(checkpoint);  // a missing or broken checkpoint fails here
     m.make = [checkpoint] { return std::make_unique<ModelForecaster>(checkpoint); };
     return m;
   };

@@ -1,6 +1,6 @@
 #pragma once
 // The built-in LibTorch forecasters (`forecaster`, `regression`, `raw-flow`) as benchmark
-// methods: a checkpoint folder loaded through model::Forecaster (model/forecaster.h), sampled
+// methods: a checkpoint folder loaded through model::TrackModel (model/track_model.h), sampled
 // from frame 0 (and frame 1 when the checkpoint was trained with two conditioning frames).
 // Compiled only when the build has LibTorch (FT_WITH_TORCH and the ft::model target).
 #include <memory>

@@ -9,7 +9,7 @@ message(STATUS "futuretracks: building model/ with LibTorch ${Torch_VERSION}")
 
 ft_add_library(model
   SOURCES model_config.cc layers.cc image_encoder.cc trajectory_vae.cc denoiser.cc motion_mask.cc network.cc
-          forecaster.cc train_data.cc trainer.cc
+          track_model.cc train_data.cc trainer.cc
   PUBLIC_LIBS ft::core
   PRIVATE_LIBS ${TORCH_LIBRARIES})
 target_compile_definitions(ft_model PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

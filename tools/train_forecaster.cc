@@ -19,7 +19,7 @@
 #include "core/npy.h"
 #include "core/png.h"
 #include "core/rng.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 #include "model/trainer.h"
 
 namespace {
@@ -37,7 +37,7 @@ struct SampleConfig {
 int RunSample(const SampleConfig& c) {
   namespace fs = std::filesystem;
   ft::model::SetNumThreads(c.threads);
-  const ft::model::Forecaster f = ft::model::Forecaster::Load(c.checkpoint);
+  const ft::model::TrackModel f = ft::model::TrackModel::Load(c.checkpoint);
   const ft::Json manifest = ft::ReadJsonFile(c.data / "dataset.json");
   if (!manifest.contains("splits") || !manifest["splits"].contains(c.split))
     throw ft::InputError("train-forecaster sample: " + (c.data / "dataset.json").string() +

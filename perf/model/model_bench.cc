@@ -14,7 +14,7 @@
 
 #include "core/json_io.h"
 #include "core/rng.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 #include "model/network.h"
 
 namespace ft::model {
@@ -67,7 +67,7 @@ void SetCounters(benchmark::State& state, const torch::nn::Module& m, double gfl
       benchmark::Counter(gflop * state.iterations(), benchmark::Counter::kIsRate);
 }
 
-// Sampling K = 64 futures of one scene (10 Euler steps + decoding), as Forecaster::Sample.
+// Sampling K = 64 futures of one scene (10 Euler steps + decoding), as TrackModel::Sample.
 void BM_Sample64(benchmark::State& state) {
   SetThreads();
   const Variant v = static_cast<Variant>(state.range(0));

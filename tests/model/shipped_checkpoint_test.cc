@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "core/json_io.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 
 namespace ft::model {
 namespace {
@@ -24,7 +24,7 @@ TEST_P(ShippedCheckpointTest, LoadsFitsTheDefaultsAndSamples) {
   EXPECT_TRUE(j["training"].contains("git_commit"));
   EXPECT_TRUE(j["training"]["stage"].value("complete", false)) << "an unfinished training run";
 
-  const Forecaster f = Forecaster::Load(dir);
+  const TrackModel f = TrackModel::Load(dir);
   EXPECT_EQ(f.variant(), GetParam());
   EXPECT_EQ(f.resolution(), 256);
   EXPECT_EQ(f.frames(), 24);

@@ -5,7 +5,7 @@
 
 #include "core/npy.h"
 #include "core/png.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
 
   // the motion mask learnt which points move: in samples for the training images, a point is
   // static exactly when it is outside the scene's square (the tracks tell which)
-  const Forecaster f = Forecaster::Load(cfg.out / "forecaster");
+  const TrackModel f = TrackModel::Load(cfg.out / "forecaster");
   const ModelConfig& c = cfg.model;
   const int g = c.grid, t = c.frames;
   int right = 0, all = 0;

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
-#include "model/forecaster.h"
+#include "model/track_model.h"
 #include "tests/model/tiny_model.h"
 
 namespace ft::model {
@@ -72,7 +72,7 @@ TEST_F(TrainerTest, AllStagesWriteLoadableCheckpointsAndResumeSkipsDoneWork) {
   const auto results = Train(cfg_);
   ASSERT_EQ(results.size(), 4u);
   for (const char* v : {"forecaster", "regression", "raw-flow"}) {
-    const Forecaster f = Forecaster::Load(cfg_.out / v);
+    const TrackModel f = TrackModel::Load(cfg_.out / v);
     EXPECT_EQ(f.grid(), 8);
     EXPECT_THAT(f.TrainingRecord(), HasSubstr("\"complete\": true"));
   }
@@ -104,8 +104,8 @@ TEST_F(TrainerTest, FixedSeedIsReproducibleAndResumeMatchesAnUninterruptedRun) {
   ASSERT_TRUE(rest[0].complete);
   EXPECT_DOUBLE_EQ(rest[0].final_loss, full[0].final_loss);
   Image8 frame{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3, 90)};
-  EXPECT_EQ(Forecaster::Load(cfg_.out / "regression").Sample(frame, 2, 5),
-            Forecaster::Load(b.out / "regression").Sample(frame, 2, 5));
+  EXPECT_EQ(TrackModel::Load(cfg_.out / "regression").Sample(frame, 2, 5),
+            TrackModel::Load(b.out / "regression").Sample(frame, 2, 5));
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Inference API: shapes, determinism, checkpoint round trip, bad checkpoints.
-#include "model/forecaster.h"
+#include "model/track_model.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ class ForecasterTest : public ::testing::TestWithParam<Variant> {
 };
 
 TEST_P(ForecasterTest, SampleShapeAndRange) {
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   EXPECT_EQ(f.variant(), GetParam());
   EXPECT_EQ(f.frames(), 4);
   EXPECT_EQ(f.grid(), 8);
@@ -59,7 +59,7 @@ TEST_P(ForecasterTest, SampleShapeAndRange) {
 }
 
 TEST_P(ForecasterTest, FixedSeedIsDeterministic) {
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   const auto a = f.Sample(frame_, 3, 7);
   const auto b = f.Sample(frame_, 3, 7);
   EXPECT_EQ(a, b);
@@ -77,7 +77,7 @@ TEST_P(ForecasterTest, FixedSeedIsDeterministic) {
 TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
   // the gate depends on the image only: a point is static (every frame exactly at its query
   // position) in all samples or in none; with these random weights some points are gated
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   const int k = 4, t = 4, g = 8;
   const std::vector<float> s = f.Sample(frame_, k, 5);
   int gated = 0, moving = 0;
@@ -101,7 +101,7 @@ TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
 }
 
 TEST_P(ForecasterTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   const int k = 3, t = 4, g = 8;
   // futures: the query grid drifting right by (i + 1) * f0 px
   std::vector<float> tracks(static_cast<std::size_t>(k) * t * g * g * 2);
@@ -151,7 +151,7 @@ TEST(ForecasterLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample)
   torch::manual_seed(4);
   ForecasterNet net(c, fs::path());
   SaveCheckpoint(dir, net, {{"note", "linear decoder"}});
-  const Forecaster f = Forecaster::Load(dir);
+  const TrackModel f = TrackModel::Load(dir);
   EXPECT_EQ(f.config().point_decoder_width, 0);
   Image8 frame{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3, 90)};
   const std::vector<float> s = f.Sample(frame, 2, 1);
@@ -218,15 +218,15 @@ TEST(MotionMaskTest, OneLogitPerQueryPoint) {
 }
 
 TEST_P(ForecasterTest, SaveLoadRoundTripGivesIdenticalSamples) {
-  const Forecaster a = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel a = TrackModel::Load(dir_ / "ckpt");
   a.Save(dir_ / "copy");
-  const Forecaster b = Forecaster::Load(dir_ / "copy");
+  const TrackModel b = TrackModel::Load(dir_ / "copy");
   EXPECT_EQ(a.Sample(frame_, 4, 99), b.Sample(frame_, 4, 99));
   EXPECT_THAT(b.TrainingRecord(), HasSubstr("random weights"));
 }
 
 TEST_P(ForecasterTest, WrongFrameSizeIsAnInputError) {
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   Image8 small{16, 16, 3, std::vector<std::uint8_t>(16 * 16 * 3)};
   EXPECT_THAT([&] { f.Sample(small, 2, 0); },
               ThrowsMessage<InputError>(HasSubstr("expects RGB 32x32")));
@@ -234,7 +234,7 @@ TEST_P(ForecasterTest, WrongFrameSizeIsAnInputError) {
 }
 
 TEST_P(ForecasterTest, OtherGridOrFramesIsAClearError) {
-  const Forecaster f = Forecaster::Load(dir_ / "ckpt");
+  const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   EXPECT_NO_THROW(f.CheckCompatible(4, 8, 8, 32));
   EXPECT_THAT([&] { f.CheckCompatible(24, 32, 32, 256); },
               ThrowsMessage<InputError>(HasSubstr("was trained for T=4, grid 8x8")));
@@ -246,7 +246,7 @@ TEST_P(ForecasterTest, CorruptedWeightsAreDetected) {
     w.seekp(200);
     w.put('\x5a');
   }
-  EXPECT_THAT([&] { Forecaster::Load(dir_ / "ckpt"); },
+  EXPECT_THAT([&] { TrackModel::Load(dir_ / "ckpt"); },
               ThrowsMessage<InputError>(HasSubstr("corrupted")));
 }
 
@@ -255,7 +255,7 @@ TEST_P(ForecasterTest, ConfigOfAnotherGridDoesNotFitTheWeights) {
   Json j = Json::parse(ReadFile(dir_ / "ckpt" / "config.json"));
   j["model"]["grid"] = 16;
   WriteJsonFile(dir_ / "ckpt" / "config.json", j);
-  EXPECT_THAT([&] { Forecaster::Load(dir_ / "ckpt"); },
+  EXPECT_THAT([&] { TrackModel::Load(dir_ / "ckpt"); },
               ThrowsMessage<InputError>(HasSubstr("another shape")));
 }
 
@@ -266,7 +266,7 @@ TEST_P(ForecasterTest, TruncatedWeightsAreAnInputError) {
   Json j = Json::parse(ReadFile(dir_ / "ckpt" / "config.json"));
   j["weights"]["sha256"] = Sha256File(dir_ / "ckpt" / "weights.pt");
   WriteJsonFile(dir_ / "ckpt" / "config.json", j);
-  EXPECT_THAT([&] { Forecaster::Load(dir_ / "ckpt"); },
+  EXPECT_THAT([&] { TrackModel::Load(dir_ / "ckpt"); },
               ThrowsMessage<InputError>(HasSubstr("not a readable weights file")));
 }
 
@@ -282,12 +282,12 @@ INSTANTIATE_TEST_SUITE_P(Variants, ForecasterTest,
 TEST(ForecasterLoadTest, MissingOrGarbageCheckpointIsAnInputError) {
   const fs::path dir = fs::temp_directory_path() / ("ft_forecaster_bad_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  EXPECT_THAT([&] { Forecaster::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("no config.json")));
+  EXPECT_THAT([&] { TrackModel::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("no config.json")));
   fs::create_directories(dir);
   WriteFileAtomic(dir / "config.json", std::string("{not json"));
-  EXPECT_THAT([&] { Forecaster::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("config.json")));
+  EXPECT_THAT([&] { TrackModel::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("config.json")));
   WriteFileAtomic(dir / "config.json", std::string("{\"format\": \"something-else\"}"));
-  EXPECT_THAT([&] { Forecaster::Load(dir); },
+  EXPECT_THAT([&] { TrackModel::Load(dir); },
               ThrowsMessage<InputError>(HasSubstr("futuretracks-forecaster")));
   fs::remove_all(dir);
 }

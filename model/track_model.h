@@ -3,7 +3,7 @@
 // futures of a scene from its frame 0. No LibTorch type appears here, so callers (the
 // benchmark registry) need not include or link it directly.
 //
-//   auto f = ft::model::Forecaster::Load("model/checkpoints/forecaster");
+//   auto f = ft::model::TrackModel::Load("model/checkpoints/forecaster");
 //   f.CheckCompatible(/*frames=*/24, /*grid_y=*/32, /*grid_x=*/32, /*resolution=*/256);
 //   std::vector<float> tracks = f.Sample(frame0, /*k=*/64, /*seed=*/7);  // [K, T, Gy, Gx, 2]
 #include <cstdint>
@@ -24,19 +24,19 @@ std::filesystem::path ShippedCheckpoint(Variant variant);
 // Sets LibTorch's intra-op thread count (0: leave LibTorch's default).
 void SetNumThreads(int threads);
 
-class Forecaster {
+class TrackModel {
  public:
   // Loads a checkpoint folder (config.json + weights.pt). `device`: "cpu", "cuda", "cuda:1"...
   // Throws ft::InputError naming the folder if it is missing, corrupted or inconsistent, and
   // if the device is not available in this LibTorch build.
-  static Forecaster Load(const std::filesystem::path& checkpoint_dir,
+  static TrackModel Load(const std::filesystem::path& checkpoint_dir,
                          const std::string& device = "cpu");
 
-  Forecaster(Forecaster&&) noexcept;
-  Forecaster& operator=(Forecaster&&) noexcept;
-  ~Forecaster();
-  Forecaster(const Forecaster&) = delete;
-  Forecaster& operator=(const Forecaster&) = delete;
+  TrackModel(TrackModel&&) noexcept;
+  TrackModel& operator=(TrackModel&&) noexcept;
+  ~TrackModel();
+  TrackModel(const TrackModel&) = delete;
+  TrackModel& operator=(const TrackModel&) = delete;
 
   const ModelConfig& config() const;
   Variant variant() const { return config().variant; }
@@ -75,7 +75,7 @@ class Forecaster {
 
  private:
   struct Impl;
-  explicit Forecaster(std::unique_ptr<Impl> impl);
+  explicit TrackModel(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

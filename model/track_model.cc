@@ -1,4 +1,4 @@
-#include "model/forecaster.h"
+#include "model/track_model.h"
 
 #include <torch/torch.h>
 
@@ -24,60 +24,60 @@ void SetNumThreads(int threads) {
   if (threads > 0) torch::set_num_threads(threads);
 }
 
-struct Forecaster::Impl {
+struct TrackModel::Impl {
   fs::path dir;
   torch::Device device{torch::kCPU};
   ForecasterNet net{nullptr};
   OrderedJson training;
 };
 
-Forecaster::Forecaster(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Forecaster::Forecaster(Forecaster&&) noexcept = default;
-Forecaster& Forecaster::operator=(Forecaster&&) noexcept = default;
-Forecaster::~Forecaster() = default;
+TrackModel::TrackModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+TrackModel::TrackModel(TrackModel&&) noexcept = default;
+TrackModel& TrackModel::operator=(TrackModel&&) noexcept = default;
+TrackModel::~TrackModel() = default;
 
-Forecaster Forecaster::Load(const fs::path& checkpoint_dir, const std::string& device) {
+TrackModel TrackModel::Load(const fs::path& checkpoint_dir, const std::string& device) {
   auto impl = std::make_unique<Impl>();
   impl->dir = checkpoint_dir;
   try {
     impl->device = torch::Device(device);
   } catch (const c10::Error& e) {
-    throw InputError("model::Forecaster::Load(): bad device '" + device + "'");
+    throw InputError("model::TrackModel::Load(): bad device '" + device + "'");
   }
   if (impl->device.is_cuda() && !torch::cuda::is_available())
-    throw InputError("model::Forecaster::Load(): device '" + device +
+    throw InputError("model::TrackModel::Load(): device '" + device +
                      "' requested but CUDA is not available in this LibTorch build");
   impl->net = LoadCheckpoint(checkpoint_dir, &impl->training);
   impl->net->to(impl->device);
   if (impl->net->vae) impl->net->vae->image()->MoveScript(impl->device);
-  return Forecaster(std::move(impl));
+  return TrackModel(std::move(impl));
 }
 
-const ModelConfig& Forecaster::config() const { return impl_->net->config(); }
+const ModelConfig& TrackModel::config() const { return impl_->net->config(); }
 
-std::int64_t Forecaster::NumParameters() const { return CountParameters(*impl_->net); }
+std::int64_t TrackModel::NumParameters() const { return CountParameters(*impl_->net); }
 
-std::string Forecaster::TrainingRecord() const { return impl_->training.dump(2); }
+std::string TrackModel::TrainingRecord() const { return impl_->training.dump(2); }
 
-void Forecaster::Save(const fs::path& checkpoint_dir) const {
+void TrackModel::Save(const fs::path& checkpoint_dir) const {
   impl_->net->to(torch::kCPU);
   SaveCheckpoint(checkpoint_dir, impl_->net, impl_->training);
   impl_->net->to(impl_->device);
 }
 
-void Forecaster::CheckCompatible(int frames, int grid_y, int grid_x, int resolution) const {
+void TrackModel::CheckCompatible(int frames, int grid_y, int grid_x, int resolution) const {
   const ModelConfig& c = config();
   if (frames == c.frames && grid_y == c.grid && grid_x == c.grid && resolution == c.resolution)
     return;
   std::ostringstream os;
-  os << "model::Forecaster: checkpoint " << impl_->dir.string() << " was trained for T="
+  os << "model::TrackModel: checkpoint " << impl_->dir.string() << " was trained for T="
      << c.frames << ", grid " << c.grid << "x" << c.grid << ", " << c.resolution
      << " px frames; the data has T=" << frames << ", grid " << grid_y << "x" << grid_x << ", "
      << resolution << " px";
   throw InputError(os.str());
 }
 
-std::vector<float> Forecaster::Sample(const Image8& frame0, int k, std::uint64_t seed) const {
+std::vector<float> TrackModel::Sample(const Image8& frame0, int k, std::uint64_t seed) const {
   return Sample(std::vector<Image8>{frame0}, k, seed);
 }
 
@@ -105,10 +105,10 @@ torch::Tensor ImagesOf(const std::vector<Image8>& frames, const ModelConfig& c, 
 
 }  // namespace
 
-std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
+std::vector<float> TrackModel::Sample(const std::vector<Image8>& frames, int k,
                                       std::uint64_t seed) const {
   const ModelConfig& c = config();
-  const char* fn = "model::Forecaster::Sample(): ";
+  const char* fn = "model::TrackModel::Sample(): ";
   if (k < 1) throw InputError(std::string(fn) + "k must be >= 1");
   torch::NoGradGuard no_grad;
   ForecasterNet& net = impl_->net;
@@ -134,10 +134,10 @@ std::vector<float> Forecaster::Sample(const std::vector<Image8>& frames, int k,
   return out;
 }
 
-std::vector<float> Forecaster::Reconstruct(const std::vector<Image8>& frames,
+std::vector<float> TrackModel::Reconstruct(const std::vector<Image8>& frames,
                                            const std::vector<float>& tracks, int k) const {
   const ModelConfig& c = config();
-  const char* fn = "model::Forecaster::Reconstruct(): ";
+  const char* fn = "model::TrackModel::Reconstruct(): ";
   if (c.variant != Variant::kForecaster)
     throw InputError(std::string(fn) + "checkpoint " + impl_->dir.string() + " is a " +
                      VariantName(c.variant) + " model; only the forecaster has a VAE");
