@@ -14,14 +14,26 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(FtOptions)
 include(FtHelpers)
 
+# core/config.h: the backends compiled into this build (one header, 1 or 0 each)
+configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/core/config.h @ONLY)
+
+# the files the programs ship with, where they look for them: <bin>/../share/futuretracks
+# (core/data_dir.h). Links into the source tree here; copies when installed.
+set(FT_SHARE_DIR ${CMAKE_BINARY_DIR}/share/futuretracks)
+file(MAKE_DIRECTORY ${FT_SHARE_DIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model/checkpoints ${FT_SHARE_DIR}/checkpoints SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model/recipe.json ${FT_SHARE_DIR}/recipe.json SYMBOLIC)
+
 enable_testing()
 
-# libraries in data-flow order: scenes -> sim -> render -> dataset (format) -> generator;
-# benchmarks -> metrics -> reports
+# libraries in data-flow order: scenes -> sim -> render -> dataset (the format) -> generator;
+# dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
 ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks reports tools)
 if(FT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(FT_BUILD_BENCH)
+if(FT_BUILD_PERF)
   add_subdirectory(perf)
 endif()
+
+include(FtInstall)

@@ -11,12 +11,10 @@ add_custom_target(ft_version
   COMMENT "futuretracks: stamping the git commit"
   VERBATIM)
 ft_add_library(core
-  SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc rng.cc progress.cc checksum.cc
-          parallel_for.cc tool_main.cc data_dir.cc
+  SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc png.cc rng.cc progress.cc
+          checksum.cc parallel_for.cc tool_main.cc data_dir.cc
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
-  PRIVATE_LIBS OpenSSL::Crypto)
-target_include_directories(ft_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+  PRIVATE_LIBS OpenSSL::Crypto PNG::PNG)
+# the generated headers: core/version.h (this file) and core/config.h (the top-level file)
+target_include_directories(ft_core PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 add_dependencies(ft_core ft_version)
-find_package(PNG REQUIRED)
-target_sources(ft_core PRIVATE png.cc)
-target_link_libraries(ft_core PRIVATE PNG::PNG)

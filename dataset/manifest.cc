@@ -116,6 +116,20 @@ OrderedJson ReadManifestJson(const fs::path& path) {
   return m;
 }
 
+// Throws unless the manifest entry `old` of `split` was made with `identity`.
+void CheckIdentity(const OrderedJson& old, const fs::path& path, const std::string& split,
+                   const SplitIdentity& identity) {
+  const std::pair<const char*, const OrderedJson*> fields[] = {
+      {"config", &identity.config}, {"preset", &identity.preset}, {"engine", &identity.engine}};
+  for (const auto& [key, want] : fields) {
+    if (old.value(key, OrderedJson()) != *want) {
+      throw InputError("'" + path.string() + "': split '" + split +
+                       "' was generated with a different " + key +
+                       "; write to a new --out or another --split");
+    }
+  }
+}
+
 // Totals over a split's scenes, recomputed from the scene entries on every write.
 OrderedJson Statistics(const OrderedJson& scenes) {
   long long placement = 0, objects = 0;
@@ -178,6 +192,15 @@ const SplitEntry& Manifest::Split(const std::string& name) const {
                    "' (the dataset has: " + (names.empty() ? "none" : names) + ")");
 }
 
+void CheckSplitIdentity(const fs::path& path, const std::string& split,
+                        const SplitIdentity& identity) {
+  if (!fs::exists(path)) return;
+  const OrderedJson manifest = ReadManifestJson(path);
+  if (manifest["splits"].contains(split)) {
+    CheckIdentity(manifest["splits"][split], path, split, identity);
+  }
+}
+
 void MergeIntoManifest(const fs::path& path, const std::string& split,
                        const SplitIdentity& identity, const std::vector<OrderedJson>& entries) {
   OrderedJson manifest;
@@ -194,14 +217,7 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
   std::map<int, OrderedJson> scenes;
   if (splits.contains(split)) {
     const OrderedJson& old = splits[split];
-    const std::pair<const char*, const OrderedJson*> fields[] = {
-        {"config", &identity.config}, {"preset", &identity.preset}, {"engine", &identity.engine}};
-    for (const auto& [key, want] : fields) {
-      if (old.value(key, OrderedJson()) != *want) {
-        throw InputError("'" + path.string() + "': split '" + split + "' was generated with a different " +
-                         key + "; write to a new --out or another --split");
-      }
-    }
+    CheckIdentity(old, path, split, identity);
     for (const auto& s : old.at("scenes")) scenes[s.at("index").get<int>()] = s;
   }
   for (const auto& e : entries) scenes[e.at("index").get<int>()] = e;

@@ -84,6 +84,12 @@ struct SplitIdentity {
   OrderedJson render;  // {"renderer"}: recorded, not compared (a newer Mesa may extend a split)
 };
 
+// Throws ft::InputError, as MergeIntoManifest would, when the manifest at `path` lists `split`
+// with another identity (nothing to check when it does not exist or lacks the split). Run
+// before generating, so a refused extension touches no scene.
+void CheckSplitIdentity(const std::filesystem::path& path, const std::string& split,
+                        const SplitIdentity& identity);
+
 // Merges scene entries (JSON objects with at least "index"; any order; an index already
 // present is replaced) into the manifest at `path` (created if missing) under `split` and
 // writes it atomically. Throws ft::InputError if the split exists with another identity,

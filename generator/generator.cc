@@ -55,7 +55,17 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
     if (i % config.shard_count == config.shard_index) indices.push_back(i);
   }
 
+  // a split is extended only with the identity it was made with: checked before any scene is
+  // written, so a refused run leaves the dataset as it was
   GenerateSummary summary;
+  summary.manifest = config.shard_count == 1
+                         ? dataset::ManifestPath(config.out)
+                         : dataset::ShardManifestPath(config.out, config.shard_index,
+                                                      config.shard_count);
+  dataset::SplitIdentity identity{OutputDefiningJson(config), scenes::ToJson(preset),
+                                  {{"name", config.engine}, {"version", engine_version}},
+                                  OrderedJson::object()};
+  dataset::CheckSplitIdentity(summary.manifest, config.split, identity);
   summary.split_dir = dataset::SplitDir(config.out, config.split);
   CreateOutputDirectory(summary.split_dir);
 
@@ -80,13 +90,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   if (indices.empty()) renderer_info = SceneWorker(config, preset, shapes).renderer_info();
 
   // the manifest (one per shard when sharded; `merge` joins them)
-  dataset::SplitIdentity identity{OutputDefiningJson(config), scenes::ToJson(preset),
-                         {{"name", config.engine}, {"version", engine_version}},
-                         {{"renderer", renderer_info}}};
-  summary.manifest = config.shard_count == 1
-                         ? dataset::ManifestPath(config.out)
-                         : dataset::ShardManifestPath(config.out, config.shard_index,
-                                                      config.shard_count);
+  identity.render = {{"renderer", renderer_info}};
   std::vector<OrderedJson> entries;
   for (const auto& r : records) entries.push_back(SceneEntry(r));
   dataset::MergeIntoManifest(summary.manifest, config.split, identity, entries);

@@ -10,6 +10,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/npy.h"
+#include "dataset/layout.h"
+#include "dataset/scene_files.h"
 
 namespace ft::generator {
 namespace fs = std::filesystem;
@@ -25,10 +27,12 @@ cv::Scalar TimeColour(double s) {
   return cv::Scalar(a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u);
 }
 
-cv::Mat ReadImage(const fs::path& path) {
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (m.empty()) throw InputError("generator::WritePreview(): cannot read image '" + path.string() + "'");
-  return m;
+// An image of the dataset as OpenCV's BGR matrix.
+cv::Mat ToBgr(const Image8& im) {
+  cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<std::uint8_t*>(im.pixels.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
 }
 
 struct TrackArrays {
@@ -44,21 +48,31 @@ struct TrackArrays {
   }
 };
 
-TrackArrays LoadTracks(const fs::path& scene_dir) {
+// The scene at ROOT/<split>/<id>, as its dataset's manifest lists it.
+dataset::SceneFiles OpenScene(const fs::path& scene_dir) {
+  fs::path dir = fs::absolute(scene_dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // a trailing '/'
+  const fs::path root = dir.parent_path().parent_path();
+  const std::string split = dir.parent_path().filename().string(), id = dir.filename().string();
+  if (!fs::is_regular_file(dataset::ManifestPath(root))) {
+    throw InputError("generator::WritePreview(): '" + scene_dir.string() +
+                     "' is not a scene folder of a dataset (expected ROOT/<split>/<scene> with "
+                     "ROOT/" + dataset::kManifestJson + ")");
+  }
+  const dataset::Manifest manifest = dataset::Manifest::Read(root);
+  const dataset::SplitEntry& entry = manifest.Split(split);
+  for (const dataset::SceneEntry& s : entry.scenes) {
+    if (s.id == id) return dataset::SceneFiles(root, entry, s);
+  }
+  throw InputError("generator::WritePreview(): " + manifest.path().string() + " lists no scene '" +
+                   id + "' in split '" + split + "'");
+}
+
+TrackArrays LoadTracks(const dataset::SceneFiles& scene) {
   TrackArrays a;
-  a.xy = ReadNpy(scene_dir / "tracks.npy");
-  a.visible = ReadNpy(scene_dir / "visible.npy");
+  a.xy = scene.ReadTracks();
+  a.visible = scene.ReadVisible();
   const auto& s = a.xy.shape;
-  if (a.xy.dtype != DType::kFloat32 || s.size() != 5 || s[4] != 2) {
-    throw InputError("generator::WritePreview(): '" + (scene_dir / "tracks.npy").string() +
-                     "': expected float32 [F, T, Gy, Gx, 2], got " + DTypeName(a.xy.dtype) + " " +
-                     ShapeToString(s));
-  }
-  const std::vector<std::int64_t> vis_shape(s.begin(), s.end() - 1);
-  if (a.visible.dtype != DType::kUInt8 || a.visible.shape != vis_shape) {
-    throw InputError("generator::WritePreview(): '" + (scene_dir / "visible.npy").string() +
-                     "': expected uint8 " + ShapeToString(vis_shape));
-  }
   a.futures = static_cast<int>(s[0]);
   a.frames = static_cast<int>(s[1]);
   a.gy = static_cast<int>(s[2]);
@@ -70,7 +84,9 @@ TrackArrays LoadTracks(const fs::path& scene_dir) {
 
 PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
                           const PreviewOptions& o) {
-  const TrackArrays tracks = LoadTracks(scene_dir);
+  const dataset::SceneFiles scene = OpenScene(scene_dir);
+  scene.CheckExists();
+  const TrackArrays tracks = LoadTracks(scene);
   if (o.future < 0 || o.future >= tracks.futures) {
     throw InputError("generator::WritePreview(): future " + std::to_string(o.future) +
                      " does not exist in '" + scene_dir.string() + "' (it has " +
@@ -81,7 +97,8 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   fs::create_directories(out_dir, ec);
   if (ec) throw IoError("generator::WritePreview(): cannot create '" + out_dir.string() + "'");
 
-  cv::Mat frame0 = ReadImage(scene_dir / "image.png");
+  const cv::Mat image = ToBgr(scene.ReadImage());
+  cv::Mat frame0 = image.clone();
   cv::resize(frame0, frame0, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
   char name[64];
   const int f = o.future, T = tracks.frames;
@@ -113,12 +130,8 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   if (!video.isOpened()) {
     throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" + files.video.string() + "'");
   }
-  std::snprintf(name, sizeof name, "f%03d", f);
-  const fs::path frames_dir = scene_dir / "frames" / name;
   for (int t = 0; t < T; ++t) {
-    char rgb[32];
-    std::snprintf(rgb, sizeof rgb, "rgb_%05d.png", t);
-    cv::Mat img = fs::exists(frames_dir / rgb) ? ReadImage(frames_dir / rgb) : ReadImage(scene_dir / "image.png");
+    cv::Mat img = scene.HasFrame(f, t) ? ToBgr(scene.ReadFrameRgb(f, t)) : image.clone();
     cv::resize(img, img, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
     for (int y = 0; y < tracks.gy; y += o.stride) {
       for (int x = 0; x < tracks.gx; x += o.stride) {

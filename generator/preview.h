@@ -18,10 +18,11 @@ struct PreviewFiles {
   std::filesystem::path trajectories;  // <out>/trajectories_f<future>.png
 };
 
-// Reads SCENE_DIR (image.png, tracks.npy, visible.npy and frames/f<future>/rgb_*.png when the
-// frames were kept; without them the video shows the tracks over frame 0) and writes the
-// previews into `out_dir` (created if missing). Throws ft::InputError naming the file when
-// SCENE_DIR is not a generated scene or the future does not exist.
+// Reads the scene folder ROOT/<split>/<scene> of a dataset through its manifest (image.png,
+// tracks.npy, visible.npy and the future's frames when they were kept; without them the video
+// shows the tracks over frame 0) and writes the previews into `out_dir` (created if missing).
+// Throws ft::InputError naming the file when SCENE_DIR is not a scene of a dataset or the
+// future does not exist.
 PreviewFiles WritePreview(const std::filesystem::path& scene_dir,
                           const std::filesystem::path& out_dir, const PreviewOptions& options);
 

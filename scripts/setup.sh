@@ -13,7 +13,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-numpy chromium
+  python3-numpy chromium clang-format
 )
 
 missing=()

@@ -1,4 +1,5 @@
-// generate-dataset: writes a futuretracks dataset (see SPEC.md section 4 and README.md).
+// generate-dataset: writes a futuretracks dataset (docs/format.md), previews, verifies and merges
+// one. Exit codes: core/tool_main.h.
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -6,8 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
-#include "generator/generator.h"
+#include "core/tool_main.h"
+#include "core/version.h"
+#include "dataset/layout.h"
 #include "dataset/manifest.h"
+#include "generator/generator.h"
 #include "generator/preview.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
@@ -27,7 +31,8 @@ void ParseShard(const std::string& text, ft::generator::GenerateConfig* c) {
 
 int Run(int argc, char** argv) {
   CLI::App app{"generate-dataset: simulate, render and export futuretracks scenes"};
-  app.set_version_flag("--version", std::string("futuretracks generate-dataset"));
+  app.set_version_flag("--version", std::string("futuretracks generate-dataset ") + ft::kVersion);
+  app.footer(ft::ExitCodeHelp());
   ft::generator::GenerateConfig c;
   std::optional<int> scenes, futures;
   std::optional<std::string> frames, preset;
@@ -73,23 +78,25 @@ int Run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::fprintf(stderr, "generate-dataset: error: %s (see --help)\n", e.what());
-    return 2;
+    return ft::ReportFailure("generate-dataset", ft::kExitBadInput,
+                             std::string(e.what()) + " (see --help)");
   }
   if (verify->parsed()) {
     long files = 0;
     const auto problems = ft::dataset::VerifyDataset(verify_dir, &files);
     for (const auto& p : problems) std::fprintf(stderr, "generate-dataset verify: %s\n", p.c_str());
     if (!problems.empty()) {
-      std::fprintf(stderr, "generate-dataset verify: %zu problem(s) in %s\n", problems.size(), verify_dir.c_str());
-      return 1;
+      std::fprintf(stderr, "generate-dataset verify: %zu problem(s) in %s\n", problems.size(),
+                   verify_dir.c_str());
+      return ft::kExitBadInput;
     }
     std::printf("verified %ld files of %s: all match the manifest\n", files, verify_dir.c_str());
     return 0;
   }
   if (merge->parsed()) {
     const int n = ft::dataset::MergeShardManifests(merge_dir);
-    std::printf("merged %d shard manifest(s) into %s/dataset.json\n", n, merge_dir.c_str());
+    std::printf("merged %d shard manifest(s) into %s\n", n,
+                ft::dataset::ManifestPath(merge_dir).c_str());
     return 0;
   }
   if (preview->parsed()) {
@@ -122,13 +129,5 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const ft::InputError& e) {
-    std::fprintf(stderr, "generate-dataset: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "generate-dataset: error: %s\n", e.what());
-    return 1;
-  }
+  return ft::RunToolBody("generate-dataset", [&] { return Run(argc, argv); });
 }

@@ -1,10 +1,12 @@
 #include "core/rng.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ft {
 namespace {
@@ -34,20 +36,38 @@ TEST(RngTest, SeedsAreCounterBasedAndDistinct) {
   }
 }
 
+// The range and the first two raw moments of n draws.
+struct Moments {
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  double mean = 0;    // of x
+  double second = 0;  // of x^2
+};
+template <typename Draw>
+Moments SampleMoments(int n, Draw draw) {
+  Moments m;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = draw();
+    m.min = std::min(m.min, x);
+    m.max = std::max(m.max, x);
+    sum += x;
+    sum2 += x * x;
+  }
+  m.mean = sum / n;
+  m.second = sum2 / n;
+  return m;
+}
+
 TEST(RngTest, UniformIsInRangeWithTheRightMoments) {
   Rng rng(42);
   const int n = 200000;
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double u = rng.Uniform();
-    ASSERT_GE(u, 0.0);
-    ASSERT_LT(u, 1.0);
-    sum += u;
-    sum2 += u * u;
-  }
+  const Moments m = SampleMoments(n, [&] { return rng.Uniform(); });
+  ASSERT_GE(m.min, 0.0);
+  ASSERT_LT(m.max, 1.0);
   // mean 1/2 and variance 1/12, within 5 standard errors
-  EXPECT_NEAR(sum / n, 0.5, 5 * std::sqrt(1.0 / 12 / n));
-  EXPECT_NEAR(sum2 / n - (sum / n) * (sum / n), 1.0 / 12, 5 * 0.0745 / std::sqrt(n));
+  EXPECT_NEAR(m.mean, 0.5, 5 * std::sqrt(1.0 / 12 / n));
+  EXPECT_NEAR(m.second - m.mean * m.mean, 1.0 / 12, 5 * 0.0745 / std::sqrt(n));
 }
 
 TEST(RngTest, UniformIntCoversTheClosedRangeEvenly) {
@@ -68,14 +88,9 @@ TEST(RngTest, UniformIntCoversTheClosedRangeEvenly) {
 TEST(RngTest, NormalHasUnitVariance) {
   Rng rng(5);
   const int n = 100000;
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double x = rng.Normal();
-    sum += x;
-    sum2 += x * x;
-  }
-  EXPECT_NEAR(sum / n, 0.0, 5 / std::sqrt(n));
-  EXPECT_NEAR(sum2 / n, 1.0, 5 * std::sqrt(2.0 / n));
+  const Moments m = SampleMoments(n, [&] { return rng.Normal(); });
+  EXPECT_NEAR(m.mean, 0.0, 5 / std::sqrt(n));
+  EXPECT_NEAR(m.second, 1.0, 5 * std::sqrt(2.0 / n));
 }
 
 }  // namespace

@@ -1,1 +1,3 @@
+ft_add_test(layout_test LIBS ft::dataset)
+ft_add_test(scene_files_test LIBS ft::dataset ft::generator ft::engines)
 ft_add_test(manifest_test LIBS ft::dataset ft::generator ft::engines)

@@ -71,7 +71,7 @@ TEST(ManifestTest, VerifyFindsChangedMissingAndExtraFiles) {
 TEST(ManifestTest, ANonManifestIsRejectedByName) {
   TempDir dir("manifest_bad");
   WriteFileAtomic(dir.path() / "dataset.json", "{\"hello\": 1}");
-  EXPECT_THAT([&] { ReadManifest(dir.path() / "dataset.json"); },
+  EXPECT_THAT([&] { Manifest::ReadFile(dir.path() / "dataset.json"); },
               ThrowsMessage<InputError>(HasSubstr("is not a futuretracks dataset manifest")));
 }
 

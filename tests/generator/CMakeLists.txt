@@ -1,3 +1,4 @@
 ft_add_test(generator_test LIBS ft::generator ft::engines)
 ft_add_test(velocity_law_test LIBS ft::generator ft::engines)
 ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes)
+ft_add_test(preview_test LIBS ft::generator ft::engines)

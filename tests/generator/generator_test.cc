@@ -189,10 +189,15 @@ TEST(GeneratorTest, ExtendingASplitWithAnotherConfigIsRefused) {
   GenerateConfig c = Small(dir.path(), sim::Engines().entries().front().name);
   c.scenes = 1;
   GenerateDataset(c);
-  c.futures = 4;
-  c.start = 1;
-  EXPECT_THAT([&] { GenerateDataset(c); },
-              ThrowsMessage<InputError>(HasSubstr("was generated with a different config")));
+  const auto before = ReadTree(dir.path());
+  // into a new index range and over the existing scene: refused before any scene is written
+  for (int start : {1, 0}) {
+    c.futures = 4;
+    c.start = start;
+    EXPECT_THAT([&] { GenerateDataset(c); },
+                ThrowsMessage<InputError>(HasSubstr("was generated with a different config")));
+    EXPECT_EQ(ReadTree(dir.path()), before) << "start " << start;
+  }
 }
 
 }  // namespace
