@@ -1,4 +1,5 @@
-// generate-dataset as a user runs it: exit codes, one-line errors, files on disk.
+// generate-dataset as a user runs it: exit codes (core/tool_main.h), one-line errors, files on
+// disk.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,6 +40,28 @@ TEST_F(CliTest, GeneratesAndReportsWhereTheDataIs) {
   EXPECT_THAT(r.output, HasSubstr("wrote 2 scene(s)"));
   EXPECT_TRUE(fs::exists(dir_ / "d" / "train" / "00001" / "poses.npy"));
   EXPECT_TRUE(fs::exists(dir_ / "d" / "dataset.json"));
+}
+
+TEST_F(CliTest, HelpListsTheExitCodes) {
+  const Result r = RunTool("--help");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Exit codes: 0 success; 2 bad input"));
+}
+
+// A folder of the user's that cannot be written, and a dataset that fails verification, are
+// bad input (2), not internal errors.
+TEST_F(CliTest, UnwritableOutputAndFailedVerifyExitTwo) {
+  ft::WriteFileAtomic(dir_ / "file", "x");
+  Result r = RunTool("--out " + (dir_ / "file" / "d").string() + " --split train --scenes 1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot create output directory"));
+  EXPECT_THAT(r.output, HasSubstr((dir_ / "file" / "d").string()));
+
+  ASSERT_EQ(RunTool("--out " + (dir_ / "d").string() + " --split train --scenes 1").code, 0);
+  ft::WriteFileAtomic(dir_ / "d" / "train" / "00000" / "poses.npy", "not an array");
+  r = RunTool("verify " + (dir_ / "d").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("poses.npy: sha256 differs from the manifest"));
 }
 
 struct BadArgs {
