@@ -14,6 +14,7 @@
 #include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
+#include "scenes/trajectory.h"
 #include "sim/engine_registry.h"
 #include "sim/future_rollout.h"
 
@@ -144,7 +145,7 @@ SceneRecord SceneWorker::Generate(int index) {
   OrderedJson scene_json = scenes::ToJson(scene);
   scene_json["futures"] = future_records;
   WriteJsonFile(dir / dataset::kSceneJson, scene_json);
-  WriteNpy(dir / dataset::kPosesNpy, {futures, frames, n, std::int64_t{sim::Trajectory::kPoseSize}}, poses);
+  WriteNpy(dir / dataset::kPosesNpy, {futures, frames, n, std::int64_t{scenes::Trajectory::kPoseSize}}, poses);
   WriteNpy(dir / dataset::kTracksNpy, DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
   WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {futures, frames, g, g}, visible.data());
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {

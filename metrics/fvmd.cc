@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "metrics/frechet_distance.h"
 #include "core/parallel_for.h"
+#include "metrics/frechet_distance.h"
 
 namespace ft::metrics {
 
@@ -137,22 +137,28 @@ FvmdResult ComputeFvmd(const std::vector<TrackSetView>& pred, const std::vector<
   return result;
 }
 
-double Fvmd(const std::vector<TrackSetView>& pred, const std::vector<TrackSetView>& gt,
-            FvmdAccel accel, int threads) {
+namespace {
+
+// The options that compute only fvmd (global) or only fvmd_s.
+FvmdOptions OneOf(bool global, FvmdAccel accel, int threads) {
   FvmdOptions options;
   options.accel = accel;
   options.threads = threads;
-  options.per_scene = false;
-  return ComputeFvmd(pred, gt, options).fvmd;
+  options.global = global;
+  options.per_scene = !global;
+  return options;
+}
+
+}  // namespace
+
+double Fvmd(const std::vector<TrackSetView>& pred, const std::vector<TrackSetView>& gt,
+            FvmdAccel accel, int threads) {
+  return ComputeFvmd(pred, gt, OneOf(true, accel, threads)).fvmd;
 }
 
 double FvmdS(const std::vector<TrackSetView>& pred, const std::vector<TrackSetView>& gt,
              FvmdAccel accel, int threads) {
-  FvmdOptions options;
-  options.accel = accel;
-  options.threads = threads;
-  options.global = false;
-  return ComputeFvmd(pred, gt, options).fvmd_s;
+  return ComputeFvmd(pred, gt, OneOf(false, accel, threads)).fvmd_s;
 }
 
 }  // namespace ft::metrics

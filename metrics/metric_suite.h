@@ -1,5 +1,5 @@
 #pragma once
-// The full metric suite for one method on one evaluation split: every metric of METRICS.md
+// The full metric suite for one method on one evaluation split: every metric of docs/metrics.md
 // from the same arrays, as `run-benchmark score` reports them.
 #include <cstdint>
 #include <limits>

@@ -3,7 +3,7 @@
 // fx = fy = 280 px and cx = cy = 128 at 256x256), and the OpenGL matrices that rasterise
 // exactly what Project() computes.
 //
-// Conventions (SPEC section 3, scenes/scene_spec.h):
+// Conventions (docs/format.md, scenes/scene_spec.h):
 // - camera frame: x right, y down, z forward (OpenCV); depth means camera z, in metres;
 // - image: x right, y down, the centre of pixel (i, j) is at (i + 0.5, j + 0.5).
 // The GL matrices keep image y pointing down in window coordinates, so row 0 of a

@@ -191,7 +191,8 @@ Mesh MakeTriangleMesh(const scenes::TriangleMesh& in, double crease_degrees) {
   std::vector<std::vector<std::uint32_t>> around(in.vertices.size());
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = in.triangles[t];
-    face[t] = (in.vertices[tri[1]] - in.vertices[tri[0]]).cross(in.vertices[tri[2]] - in.vertices[tri[0]]);
+    face[t] = (in.vertices[tri[1]] - in.vertices[tri[0]])
+                  .cross(in.vertices[tri[2]] - in.vertices[tri[0]]);
     for (int k = 0; k < 3; ++k) around[tri[k]].push_back(static_cast<std::uint32_t>(t));
   }
   const double cos_crease = std::cos(crease_degrees * M_PI / 180.0);
@@ -229,7 +230,8 @@ void MeshLibrary::SetSceneMeshes(const scenes::SceneSpec& scene) {
   scene_meshes_.clear();
   for (const auto& o : scene.objects) {
     if (o.shape != scenes::Shape::kMesh || SceneMeshIndex(o) >= 0) continue;
-    if (o.mesh == nullptr) throw InputError("render::MeshLibrary::SetSceneMeshes(): a mesh object has no mesh");
+    if (o.mesh == nullptr)
+      throw InputError("render::MeshLibrary::SetSceneMeshes(): a mesh object has no mesh");
     scene_shapes_.push_back(o.mesh.get());
     scene_meshes_.push_back(MakeTriangleMesh(o.mesh->mesh));
   }

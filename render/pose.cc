@@ -4,7 +4,7 @@
 
 namespace ft::render {
 
-std::vector<Pose> PosesAt(const sim::Trajectory& trajectory, int t) {
+std::vector<Pose> PosesAt(const scenes::Trajectory& trajectory, int t) {
   FT_CHECK_MSG(t >= 0 && t < trajectory.frames(),
                "frame " << t << " of a " << trajectory.frames() << "-frame trajectory");
   std::vector<Pose> poses(trajectory.objects());
@@ -15,9 +15,9 @@ std::vector<Pose> PosesAt(const sim::Trajectory& trajectory, int t) {
   return poses;
 }
 
-sim::Trajectory PlacementTrajectory(const scenes::SceneSpec& scene) {
+scenes::Trajectory PlacementTrajectory(const scenes::SceneSpec& scene) {
   const int n = static_cast<int>(scene.objects.size());
-  sim::Trajectory trajectory(1, n);
+  scenes::Trajectory trajectory(1, n);
   for (int i = 0; i < n; ++i) {
     trajectory.SetPose(0, i, scene.objects[i].position, scene.objects[i].rotation);
   }

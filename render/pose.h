@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "scenes/scene_spec.h"
-#include "sim/trajectory.h"
+#include "scenes/trajectory.h"
 
 namespace ft::render {
 
@@ -18,10 +18,10 @@ struct Pose {
 
 // The poses of every object at frame t of `trajectory` (quaternions renormalised, so a pose
 // stored in float32 and read back still gives a rigid transform). Requires 0 <= t < frames.
-std::vector<Pose> PosesAt(const sim::Trajectory& trajectory, int t);
+std::vector<Pose> PosesAt(const scenes::Trajectory& trajectory, int t);
 
 // The scene's initial placement (what frame 0 of every rollout holds), as a one-frame
 // trajectory: lets a caller render or track the scene without running physics.
-sim::Trajectory PlacementTrajectory(const scenes::SceneSpec& scene);
+scenes::Trajectory PlacementTrajectory(const scenes::SceneSpec& scene);
 
 }  // namespace ft::render

@@ -17,6 +17,10 @@
 //
 // Meshes (render/mesh.h) are uploaded once, when the Renderer is built; BeginScene() sets up
 // the camera, lights and materials; per frame only the object transforms change.
+//
+// Implementation: renderer.cc (GL set-up, render targets, scenes), renderer_geometry.cc (mesh
+// and floor-grid buffers), renderer_shadow.cc (shadow map), renderer_rgb.cc (shaded pass,
+// resolve, readback), renderer_labels.cc (label pass); the GL objects are in renderer_gl.h.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -81,6 +85,11 @@ class Renderer {
   // Uploads the current camera's floor grid (floor points under an image-space grid) for the
   // per-vertex lit floor, or leaves it empty when the view is not all floor.
   void UploadFloorGrid(double half_extent);
+  // Fits the sun's orthographic box to the objects at `poses`, sets light_view_projection_
+  // and draws their depth into the shadow map.
+  void RenderShadowMap(const std::vector<Pose>& poses);
+  // Resolves the shaded pass's multisampled target into `rgb` (RGB bytes, top row first).
+  void ReadBackRgb(std::vector<std::uint8_t>* rgb);
 
   OsmesaContext& context_;
   const MeshLibrary& meshes_;

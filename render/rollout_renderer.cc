@@ -30,7 +30,7 @@ void RolloutRenderer::BeginScene(const scenes::SceneSpec& scene) {
   scene_ = &scene;
 }
 
-void RolloutRenderer::CheckTrajectory(const sim::Trajectory& trajectory, const char* fn) const {
+void RolloutRenderer::CheckTrajectory(const scenes::Trajectory& trajectory, const char* fn) const {
   if (scene_ == nullptr) {
     throw InputError(std::string("render::RolloutRenderer::") + fn +
                      ": no scene (call BeginScene() first)");
@@ -45,18 +45,20 @@ void RolloutRenderer::CheckTrajectory(const sim::Trajectory& trajectory, const c
   }
 }
 
-void RolloutRenderer::KeyFrameZeroCache(const sim::Trajectory& trajectory) {
-  const std::size_t n = static_cast<std::size_t>(trajectory.objects()) * sim::Trajectory::kPoseSize;
-  const bool same =
-      frame0_key_.size() == n &&
-      (n == 0 || std::memcmp(frame0_key_.data(), trajectory.data().data(), n * sizeof(double)) == 0);
+void RolloutRenderer::KeyFrameZeroCache(const scenes::Trajectory& trajectory) {
+  const std::size_t n =
+      static_cast<std::size_t>(trajectory.objects()) * scenes::Trajectory::kPoseSize;
+  const bool same = frame0_key_.size() == n &&
+                    (n == 0 || std::memcmp(frame0_key_.data(), trajectory.data().data(),
+                                           n * sizeof(double)) == 0);
   if (same) return;
   frame0_key_.assign(trajectory.data().begin(), trajectory.data().begin() + n);
   frame0_points_.reset();
   frame0_frame_.reset();
 }
 
-void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool rgb, Frame* out) {
+void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb,
+                                  Frame* out) {
   CheckTrajectory(trajectory, "RenderFrame()");
   if (t < 0 || t >= trajectory.frames()) {
     throw InputError("render::RolloutRenderer::RenderFrame(): frame " + std::to_string(t) +
@@ -87,7 +89,7 @@ void RolloutRenderer::RenderFrame(const sim::Trajectory& trajectory, int t, bool
   if (t == 0) frame0_frame_ = *out;
 }
 
-const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const sim::Trajectory& trajectory) {
+const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const scenes::Trajectory& trajectory) {
   CheckTrajectory(trajectory, "FrameZeroQueryPoints()");
   KeyFrameZeroCache(trajectory);
   if (!frame0_points_) {
@@ -97,7 +99,7 @@ const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const sim::Trajectory& 
   return *frame0_points_;
 }
 
-Tracks RolloutRenderer::ComputeTracks(const sim::Trajectory& trajectory,
+Tracks RolloutRenderer::ComputeTracks(const scenes::Trajectory& trajectory,
                                       const std::vector<Frame>& frames) {
   CheckTrajectory(trajectory, "ComputeTracks()");
   const std::size_t pixels = static_cast<std::size_t>(camera().width()) * camera().height();
@@ -114,7 +116,7 @@ Tracks RolloutRenderer::ComputeTracks(const sim::Trajectory& trajectory,
                                options_.tracks);
 }
 
-void RolloutRenderer::RenderRollout(const sim::Trajectory& trajectory, RgbFrames rgb,
+void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, RgbFrames rgb,
                                     RenderedRollout* out) {
   CheckTrajectory(trajectory, "RenderRollout()");
   FT_CHECK(out != nullptr);

@@ -30,7 +30,7 @@
 #include "render/renderer.h"
 #include "render/tracks.h"
 #include "scenes/scene_spec.h"
-#include "sim/trajectory.h"
+#include "scenes/trajectory.h"
 
 namespace ft::render {
 
@@ -83,15 +83,15 @@ class RolloutRenderer {
   // Renders future `trajectory` of the current scene: label buffers for all T frames, RGB for
   // the frames `rgb` selects, and the tracks. `out` is overwritten (its buffers are reused).
   // Throws ft::InputError if T < 2 or the trajectory's object count differs from the scene's.
-  void RenderRollout(const sim::Trajectory& trajectory, RgbFrames rgb, RenderedRollout* out);
+  void RenderRollout(const scenes::Trajectory& trajectory, RgbFrames rgb, RenderedRollout* out);
 
   // Building blocks, for callers that stream frames themselves.
   // Frame t with RGB (rgb = true) or labels only.
-  void RenderFrame(const sim::Trajectory& trajectory, int t, bool rgb, Frame* out);
+  void RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb, Frame* out);
   // The frame-0 query points of `trajectory` (cached per scene, see the file comment).
-  const QueryPoints& FrameZeroQueryPoints(const sim::Trajectory& trajectory);
+  const QueryPoints& FrameZeroQueryPoints(const scenes::Trajectory& trajectory);
   // Tracks from the rendered label buffers of every frame (frames.size() == T).
-  Tracks ComputeTracks(const sim::Trajectory& trajectory, const std::vector<Frame>& frames);
+  Tracks ComputeTracks(const scenes::Trajectory& trajectory, const std::vector<Frame>& frames);
 
   const Camera& camera() const { return renderer_->camera(); }
   const RolloutRendererOptions& options() const { return options_; }
@@ -99,10 +99,10 @@ class RolloutRenderer {
   std::string renderer_info() const;
 
  private:
-  void CheckTrajectory(const sim::Trajectory& trajectory, const char* fn) const;
+  void CheckTrajectory(const scenes::Trajectory& trajectory, const char* fn) const;
   // Keeps the frame-0 caches (query points, frame) if `trajectory` starts at the poses they
   // were made for, bit for bit; else drops them and keys them to its frame 0.
-  void KeyFrameZeroCache(const sim::Trajectory& trajectory);
+  void KeyFrameZeroCache(const scenes::Trajectory& trajectory);
 
   RolloutRendererOptions options_;
   std::unique_ptr<OsmesaContext> context_;

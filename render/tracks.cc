@@ -75,7 +75,7 @@ QueryPoints CastQueryPoints(const Camera& camera, const scenes::SceneSpec& scene
 }
 
 Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
-                     const sim::Trajectory& trajectory, const std::vector<LabelView>& labels,
+                     const scenes::Trajectory& trajectory, const std::vector<LabelView>& labels,
                      const TrackOptions& options) {
   const std::string fn = "render::ComputeTracks(): ";
   const int w = camera.width(), h = camera.height(), frames = trajectory.frames();

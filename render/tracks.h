@@ -1,5 +1,5 @@
 #pragma once
-// Exact point tracks and their visibility (SPEC section 3).
+// Exact point tracks and their visibility (docs/format.md: query grid, pixel centres, frame 0).
 //
 // 1. The query grid: Gy x Gx points, point (gx, gy) at the centre of its s x s cell,
 //    ((gx + 0.5) s_x, (gy + 0.5) s_y) with s_x = width / Gx, s_y = height / Gy (px; 4, 12, ...,
@@ -27,7 +27,7 @@
 #include "render/mesh.h"
 #include "render/pose.h"
 #include "scenes/scene_spec.h"
-#include "sim/trajectory.h"
+#include "scenes/trajectory.h"
 
 namespace ft::render {
 
@@ -86,7 +86,7 @@ struct Tracks {
 // Throws ft::InputError on inconsistent sizes, T < 2, or a grid that does not divide the
 // resolution.
 Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
-                     const sim::Trajectory& trajectory, const std::vector<LabelView>& labels,
+                     const scenes::Trajectory& trajectory, const std::vector<LabelView>& labels,
                      const TrackOptions& options);
 
 }  // namespace ft::render

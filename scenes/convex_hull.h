@@ -1,7 +1,6 @@
 #pragma once
 // Convex hulls (Qhull) of meshes: the collision shape of every non-primitive object in both
-// physics engines (SPEC section 2: "convex hulls for meshes"). Rendering and tracks keep the
-// mesh itself.
+// physics engines. Rendering and tracks keep the mesh itself.
 #include "scenes/triangle_mesh.h"
 
 namespace ft::scenes {

@@ -3,25 +3,23 @@
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "scenes/procedural_meshes.h"
-#include "scenes/shape_pool.h"
 #include "scenes/scene_json.h"
+#include "scenes/shape_pool.h"
 
 namespace ft::scenes {
 namespace {
 
 OrderedJson Vec(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
 
-// Reads an array-of-objects field with `read_one(reader, element*)`, replacing the list.
-template <typename T, typename ReadOne>
-void ReadList(JsonObjectReader& r, const char* key, std::vector<T>* out, ReadOne read_one) {
-  if (!r.Has(key)) return;
-  const Json& array = r.Array(key);
-  std::vector<T> values(array.size());
-  for (std::size_t i = 0; i < array.size(); ++i) {
-    JsonObjectReader e = r.Element(array, key, i);
-    read_one(e, &values[i]);
-  }
-  *out = std::move(values);
+// A config override reads only the fields it has (ReadArray / ReadChild when present).
+template <typename T, typename... ReadOne>
+void ReadListIfPresent(JsonObjectReader& r, const char* key, std::vector<T>* out,
+                       ReadOne... read_one) {
+  if (r.Has(key)) ReadArray(r, key, out, read_one...);
+}
+template <typename T>
+void ReadChildIfPresent(JsonObjectReader& r, const char* key, T* out) {
+  if (r.Has(key)) ReadChild(r, key, out);
 }
 
 }  // namespace
@@ -55,42 +53,29 @@ void ApplyOverrides(const Json& j, const std::string& where, PresetConfig* confi
   r.Read("max_objects", &c->max_objects);
   r.Read("shapes", &c->shapes);
   r.Read("mesh_dir", &c->mesh_dir);
-  ReadList(r, "sizes", &c->sizes, [](JsonObjectReader& e, SizeOption* s) {
+  ReadListIfPresent(r, "sizes", &c->sizes, [](JsonObjectReader& e, SizeOption* s) {
     e.Read("name", &s->name);
     e.Read("scale", &s->scale);
     e.Finish();
   });
-  ReadList(r, "colors", &c->colors, [](JsonObjectReader& e, ColorOption* col) {
+  ReadListIfPresent(r, "colors", &c->colors, [](JsonObjectReader& e, ColorOption* col) {
     e.Read("name", &col->name);
     e.Read("rgb255", &col->rgb255);
     e.Finish();
   });
-  ReadList(r, "materials", &c->materials,
-           [](JsonObjectReader& e, MaterialSpec* m) { Read(e, m); });
+  ReadListIfPresent(r, "materials", &c->materials);
   r.Read("spawn_min", &c->spawn_min);
   r.Read("spawn_max", &c->spawn_max);
   r.Read("max_placement_tries", &c->max_placement_tries);
   r.Read("max_scene_attempts", &c->max_scene_attempts);
   r.Read("gravity", &c->gravity);
-  if (r.Has("floor")) {
-    JsonObjectReader f = r.Child("floor");
-    Read(f, &c->floor);
-  }
-  if (r.Has("camera")) {
-    JsonObjectReader cam = r.Child("camera");
-    Read(cam, &c->camera);
-  }
+  ReadChildIfPresent(r, "floor", &c->floor);
+  ReadChildIfPresent(r, "camera", &c->camera);
   r.Read("camera_jitter", &c->camera_jitter);
-  ReadList(r, "lights", &c->lights, [](JsonObjectReader& e, LightSpec* l) { Read(e, l); });
+  ReadListIfPresent(r, "lights", &c->lights);
   r.Read("light_jitter", &c->light_jitter);
-  if (r.Has("velocity")) {
-    JsonObjectReader v = r.Child("velocity");
-    Read(v, &c->velocity);
-  }
-  if (r.Has("timing")) {
-    JsonObjectReader t = r.Child("timing");
-    Read(t, &c->timing);
-  }
+  ReadChildIfPresent(r, "velocity", &c->velocity);
+  ReadChildIfPresent(r, "timing", &c->timing);
   r.Finish();
   Validate(*c, where);
   *config = std::move(copy);
@@ -124,7 +109,8 @@ OrderedJson ToJson(const PresetConfig& c) {
   OrderedJson sizes = OrderedJson::array(), colors = OrderedJson::array(),
               materials = OrderedJson::array(), lights = OrderedJson::array();
   for (const auto& s : c.sizes) sizes.push_back({{"name", s.name}, {"scale", s.scale}});
-  for (const auto& col : c.colors) colors.push_back({{"name", col.name}, {"rgb255", Vec(col.rgb255)}});
+  for (const auto& col : c.colors)
+    colors.push_back({{"name", col.name}, {"rgb255", Vec(col.rgb255)}});
   for (const auto& m : c.materials) materials.push_back(ToJson(m));
   for (const auto& l : c.lights) lights.push_back(ToJson(l));
   OrderedJson camera = ToJson(c.camera);

@@ -24,12 +24,16 @@ OrderedJson Quat(const Eigen::Quaterniond& q) {
 }  // namespace
 
 OrderedJson ToJson(const MaterialSpec& m) {
-  return {{"name", m.name}, {"friction", m.friction}, {"restitution", m.restitution},
-          {"density", m.density}, {"metallic", m.metallic}};
+  return {{"name", m.name},
+          {"friction", m.friction},
+          {"restitution", m.restitution},
+          {"density", m.density},
+          {"metallic", m.metallic}};
 }
 
 OrderedJson ToJson(const FloorSpec& f) {
-  return {{"friction", f.friction}, {"restitution", f.restitution}, {"color_rgb", Vec(f.color_rgb)}};
+  return {
+      {"friction", f.friction}, {"restitution", f.restitution}, {"color_rgb", Vec(f.color_rgb)}};
 }
 
 OrderedJson ToJson(const CameraSpec& c) {
@@ -45,11 +49,14 @@ OrderedJson ToJson(const CameraSpec& c) {
           {"far_clip", c.far_clip},
           {"K", Mat(c.Intrinsics())},
           {"R_world_from_camera", Mat(r)},
-          {"convention", "camera x right, y down, z forward; pixel (i, j) centre at (i + 0.5, j + 0.5)"}};
+          {"convention",
+           "camera x right, y down, z forward; pixel (i, j) centre at (i + 0.5, j + 0.5)"}};
 }
 
 OrderedJson ToJson(const LightSpec& l) {
-  return {{"name", l.name}, {"position", Vec(l.position)}, {"color_rgb", Vec(l.color_rgb)},
+  return {{"name", l.name},
+          {"position", Vec(l.position)},
+          {"color_rgb", Vec(l.color_rgb)},
           {"intensity", l.intensity}};
 }
 
@@ -66,15 +73,10 @@ OrderedJson ToJson(const ObjectSpec& o, int instance_id) {
   if (o.shape == Shape::kMesh) {
     j["mesh"] = {{"name", o.mesh->name}, {"source", o.mesh->source}, {"sha256", o.mesh->sha256}};
   }
-  OrderedJson rest = {
-          {"size_label", o.size_label},
-          {"scale", o.scale},
-          {"color_name", o.color_name},
-          {"color_rgb", Vec(o.color_rgb)},
-          {"material", ToJson(o.material)},
-          {"mass", o.mass},
-          {"position", Vec(o.position)},
-          {"rotation_wxyz", Quat(o.rotation)}};
+  OrderedJson rest = {{"size_label", o.size_label},     {"scale", o.scale},
+                      {"color_name", o.color_name},     {"color_rgb", Vec(o.color_rgb)},
+                      {"material", ToJson(o.material)}, {"mass", o.mass},
+                      {"position", Vec(o.position)},    {"rotation_wxyz", Quat(o.rotation)}};
   for (auto& [k, v] : rest.items()) j[k] = v;
   return j;
 }
@@ -162,10 +164,12 @@ void Read(JsonObjectReader& r, TimingSpec* t) {
 }
 
 void Validate(const TimingSpec& t, const std::string& where) {
-  if (t.frames < 2) throw InputError(where + ": frames must be >= 2, got " + std::to_string(t.frames));
+  if (t.frames < 2)
+    throw InputError(where + ": frames must be >= 2, got " + std::to_string(t.frames));
   if (t.frames > 10000) throw InputError(where + ": frames must be <= 10000");
   if (!(t.fps > 0)) throw InputError(where + ": fps must be > 0");
-  if (t.substeps < 1 || t.substeps > 10000) throw InputError(where + ": substeps must be in 1..10000");
+  if (t.substeps < 1 || t.substeps > 10000)
+    throw InputError(where + ": substeps must be in 1..10000");
 }
 
 void Validate(const CameraSpec& c, const std::string& where) {
@@ -202,8 +206,7 @@ void Read(JsonObjectReader& r, ObjectSpec* o) {
   r.Read("scale", &o->scale);
   r.Read("color_name", &o->color_name);
   r.Read("color_rgb", &o->color_rgb);
-  JsonObjectReader material = r.Child("material");
-  Read(material, &o->material);
+  ReadChild(r, "material", &o->material);
   r.Read("mass", &o->mass);
   r.Read("position", &o->position);
   r.Read("rotation_wxyz", &o->rotation);
@@ -218,26 +221,12 @@ void Read(JsonObjectReader& r, SceneSpec* s) {
   r.Read("seed", &s->seed);
   r.Read("placement_attempt", &s->placement_attempt);
   r.Read("gravity", &s->gravity);
-  JsonObjectReader floor = r.Child("floor");
-  Read(floor, &s->floor);
-  const Json& objects = r.Array("objects");
-  s->objects.assign(objects.size(), ObjectSpec{});
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    JsonObjectReader o = r.Element(objects, "objects", i);
-    Read(o, &s->objects[i]);
-  }
-  JsonObjectReader camera = r.Child("camera");
-  Read(camera, &s->camera);
-  const Json& lights = r.Array("lights");
-  s->lights.assign(lights.size(), LightSpec{});
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    JsonObjectReader l = r.Element(lights, "lights", i);
-    Read(l, &s->lights[i]);
-  }
-  JsonObjectReader velocity = r.Child("velocity");
-  Read(velocity, &s->velocity);
-  JsonObjectReader timing = r.Child("timing");
-  Read(timing, &s->timing);
+  ReadChild(r, "floor", &s->floor);
+  ReadArray(r, "objects", &s->objects);
+  ReadChild(r, "camera", &s->camera);
+  ReadArray(r, "lights", &s->lights);
+  ReadChild(r, "velocity", &s->velocity);
+  ReadChild(r, "timing", &s->timing);
   r.Has("futures");  // the generator's record of each future's seed and velocities
   r.Finish();
 }

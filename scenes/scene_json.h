@@ -3,7 +3,10 @@
 // order, so files are byte-identical run to run); readers are strict (unknown keys, wrong
 // types are ft::InputError naming the field) and only overwrite fields that are present, so
 // the same readers apply config-file overrides on top of preset defaults.
+#include <cstddef>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "core/json_io.h"
 #include "core/json_reader.h"
@@ -28,6 +31,32 @@ void Read(JsonObjectReader& r, VelocityLaw* v);
 void Read(JsonObjectReader& r, TimingSpec* t);
 void Read(JsonObjectReader& r, ObjectSpec* o);
 void Read(JsonObjectReader& r, SceneSpec* s);
+
+// Reads the object at `key` into *out with the Read() above (ft::InputError if it is missing
+// or not an object).
+template <class T>
+void ReadChild(JsonObjectReader& r, const char* key, T* out) {
+  JsonObjectReader child = r.Child(key);
+  Read(child, out);
+}
+
+// Reads the array of objects at `key` (ft::InputError if it is missing or not one), each
+// element with `read_one(element_reader, element*)`, and replaces *out with it.
+template <class T, class ReadOne>
+void ReadArray(JsonObjectReader& r, const char* key, std::vector<T>* out, ReadOne read_one) {
+  const Json& array = r.Array(key);
+  std::vector<T> values(array.size());
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    JsonObjectReader e = r.Element(array, key, i);
+    read_one(e, &values[i]);
+  }
+  *out = std::move(values);
+}
+// The same with the Read() above for each element.
+template <class T>
+void ReadArray(JsonObjectReader& r, const char* key, std::vector<T>* out) {
+  ReadArray(r, key, out, [](JsonObjectReader& e, T* value) { Read(e, value); });
+}
 
 // Checks a TimingSpec / CameraSpec for values the pipeline cannot work with; throws
 // ft::InputError naming `where` and the field.

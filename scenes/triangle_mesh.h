@@ -2,25 +2,25 @@
 // Closed triangle meshes for non-primitive shapes (the movi-a-ood preset and user meshes):
 // validation, exact mass properties (divergence theorem over signed tetrahedra) and the
 // normalisation every mesh shape gets: principal axes as the local frame, the centre of mass
-// at the origin, and a bounding box whose largest side is 1 (the unit size of SPEC section 1).
-#include <string>
-#include <vector>
-
+// at the origin, and a bounding box whose largest side is 1 (the unit size of every shape,
+// docs/format.md).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 namespace ft::scenes {
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;  // m
+  std::vector<Eigen::Vector3d> vertices;   // m
   std::vector<Eigen::Vector3i> triangles;  // vertex indices, counter-clockwise seen from outside
 };
 
 // Volume, centre of mass and inertia of the solid a closed mesh bounds, at unit density.
 struct MassProperties {
-  double volume = 0.0;                                      // m^3
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();       // m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();        // kg m^2 per (kg/m^3), about centroid
+  double volume = 0.0;                                 // m^3
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();   // kg m^2 per (kg/m^3), about centroid
 };
 
 // Limits applied to meshes from files.

@@ -5,9 +5,9 @@
 
 namespace ft::sim {
 
-Trajectory Engine::Simulate(const scenes::SceneSpec& scene,
-                            const scenes::InitialVelocities& velocities,
-                            RolloutDiagnostics* diagnostics) {
+scenes::Trajectory Engine::Simulate(const scenes::SceneSpec& scene,
+                                    const scenes::InitialVelocities& velocities,
+                                    RolloutDiagnostics* diagnostics) {
   if (velocities.size() != scene.objects.size()) {
     throw InputError("sim::Engine::Simulate(): " + std::to_string(velocities.size()) +
                      " initial velocities for " + std::to_string(scene.objects.size()) +
@@ -17,7 +17,7 @@ Trajectory Engine::Simulate(const scenes::SceneSpec& scene,
   RolloutDiagnostics local;
   RolloutDiagnostics* diag = diagnostics != nullptr ? diagnostics : &local;
   *diag = RolloutDiagnostics{};
-  Trajectory out(scene.timing.frames, static_cast<int>(scene.objects.size()));
+  scenes::Trajectory out(scene.timing.frames, static_cast<int>(scene.objects.size()));
   DoSimulate(scene, velocities, &out, diag);
   return out;
 }

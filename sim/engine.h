@@ -1,6 +1,6 @@
 #pragma once
 // The engine-independent physics interface. A backend (sim/bullet, sim/ode) turns a scene's
-// initial state plus one future's initial velocities into a Trajectory.
+// initial state plus one future's initial velocities into a scenes::Trajectory.
 //
 // Contract every backend honours (checked by tests/sim/conformance_test.cc):
 // - World z up, gravity scene.gravity; the floor is the static plane z = 0.
@@ -17,9 +17,10 @@
 #include <string>
 
 #include "scenes/scene_spec.h"
-#include "sim/trajectory.h"
+#include "scenes/trajectory.h"
 
 namespace ft::sim {
+
 
 // What a backend observed during a rollout, for rejection checks.
 struct RolloutDiagnostics {
@@ -35,8 +36,9 @@ class Engine {
   // Rolls out `scene` from its initial placement with initial linear velocities `velocities`
   // (one per object, m/s). Returns scene.timing.frames poses per object.
   // Throws ft::InputError if velocities.size() != scene.objects.size() or timing is invalid.
-  Trajectory Simulate(const scenes::SceneSpec& scene, const scenes::InitialVelocities& velocities,
-                      RolloutDiagnostics* diagnostics = nullptr);
+  scenes::Trajectory Simulate(const scenes::SceneSpec& scene,
+                              const scenes::InitialVelocities& velocities,
+                              RolloutDiagnostics* diagnostics = nullptr);
 
   // Registry name ("bullet", "ode") and the linked library's version string.
   virtual std::string name() const = 0;
@@ -48,7 +50,7 @@ class Engine {
  private:
   // Backend hook: `out` is already sized (frames x objects); fill every frame.
   virtual void DoSimulate(const scenes::SceneSpec& scene,
-                          const scenes::InitialVelocities& velocities, Trajectory* out,
+                          const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
                           RolloutDiagnostics* diagnostics) = 0;
 };
 

@@ -16,7 +16,7 @@ FutureRollout RollOutFuture(Engine& engine, const scenes::SceneSpec& scene, int 
                    static_cast<std::uint64_t>(attempt));
     scenes::InitialVelocities v = scenes::SampleVelocities(scene, seed);
     RolloutDiagnostics diag;
-    Trajectory traj = engine.Simulate(scene, v, &diag);
+    scenes::Trajectory traj = engine.Simulate(scene, v, &diag);
     const RolloutFault fault = CheckRollout(traj, diag, limits, scene.timing.fps);
     if (fault == RolloutFault::kNone) {
       result.trajectory = std::move(traj);

@@ -11,10 +11,10 @@
 namespace ft::sim {
 
 struct FutureRollout {
-  Trajectory trajectory;
+  scenes::Trajectory trajectory;
   scenes::InitialVelocities velocities;
-  std::uint64_t seed = 0;  // the accepted attempt's seed
-  int attempt = 0;         // number of rejected attempts before it
+  std::uint64_t seed = 0;                            // the accepted attempt's seed
+  int attempt = 0;                                   // number of rejected attempts before it
   std::array<int, kRolloutFaultCount> rejections{};  // per RolloutFault
 };
 

@@ -8,17 +8,23 @@ namespace ft::sim {
 
 const char* RolloutFaultName(RolloutFault fault) {
   switch (fault) {
-    case RolloutFault::kNone: return "none";
-    case RolloutFault::kNonFinite: return "non_finite";
-    case RolloutFault::kBelowFloor: return "below_floor";
-    case RolloutFault::kTooFast: return "too_fast";
-    case RolloutFault::kDeepPenetration: return "deep_penetration";
+    case RolloutFault::kNone:
+      return "none";
+    case RolloutFault::kNonFinite:
+      return "non_finite";
+    case RolloutFault::kBelowFloor:
+      return "below_floor";
+    case RolloutFault::kTooFast:
+      return "too_fast";
+    case RolloutFault::kDeepPenetration:
+      return "deep_penetration";
   }
   FT_CHECK(false);
 }
 
-RolloutFault CheckRollout(const Trajectory& trajectory, const RolloutDiagnostics& diagnostics,
-                          const RolloutLimits& limits, double fps) {
+RolloutFault CheckRollout(const scenes::Trajectory& trajectory,
+                          const RolloutDiagnostics& diagnostics, const RolloutLimits& limits,
+                          double fps) {
   for (double v : trajectory.data()) {
     if (!std::isfinite(v)) return RolloutFault::kNonFinite;
   }

@@ -171,7 +171,11 @@ BENCHMARK(BM_Fvmd)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Breakdown of the paper split on `threads` workers.
+// Breakdown of the paper split on `threads` workers: one timed run on 2 threads each.
+void OnePaperRunOnTwoThreads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+}
+
 void BM_PaperFvmd(benchmark::State& state) {
   const Split& split = PaperSplit();
   std::vector<TrackSetView> pred, gt;
@@ -183,46 +187,31 @@ void BM_PaperFvmd(benchmark::State& state) {
   options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(ft::metrics::ComputeFvmd(pred, gt, options).fvmd);
 }
-BENCHMARK(BM_PaperFvmd)
-    ->ArgName("threads")
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+BENCHMARK(BM_PaperFvmd)->Apply(OnePaperRunOnTwoThreads);
+
+// Times `per_scene(scene, threads)` over every scene of the paper split.
+template <typename PerScene>
+void TimePaperScenes(benchmark::State& state, PerScene per_scene) {
+  const auto scenes = PaperSplit().Scenes();
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    for (const auto& s : scenes) per_scene(s, threads);
+  }
+}
 
 void BM_PaperPairwiseMse(benchmark::State& state) {
-  const Split& split = PaperSplit();
-  const auto scenes = split.Scenes();
-  for (auto _ : state) {
-    for (const auto& s : scenes) {
-      benchmark::DoNotOptimize(
-          ft::metrics::ComputePairwiseMse(s.pred, s.gt, static_cast<int>(state.range(0))).values);
-    }
-  }
+  TimePaperScenes(state, [](const auto& s, int threads) {
+    benchmark::DoNotOptimize(ft::metrics::ComputePairwiseMse(s.pred, s.gt, threads).values);
+  });
 }
-BENCHMARK(BM_PaperPairwiseMse)
-    ->ArgName("threads")
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+BENCHMARK(BM_PaperPairwiseMse)->Apply(OnePaperRunOnTwoThreads);
 
 void BM_PaperLrtl(benchmark::State& state) {
-  const Split& split = PaperSplit();
-  const auto scenes = split.Scenes();
-  for (auto _ : state) {
-    for (const auto& s : scenes) {
-      benchmark::DoNotOptimize(
-          ft::metrics::LrtlValues(s.pred, s.objects, static_cast<int>(state.range(0))).size());
-    }
-  }
+  TimePaperScenes(state, [](const auto& s, int threads) {
+    benchmark::DoNotOptimize(ft::metrics::LrtlValues(s.pred, s.objects, threads).size());
+  });
 }
-BENCHMARK(BM_PaperLrtl)
-    ->ArgName("threads")
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+BENCHMARK(BM_PaperLrtl)->Apply(OnePaperRunOnTwoThreads);
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // Per-stage cost of rendering movi-a rollouts at 256x256, T = 24, and the whole pipeline in
-// rollouts/s (issue 3 targets on a 2-core machine: >= 10 full rollouts/s, >= 30 tracks-only).
+// rollouts/s (targets on a 2-core machine: >= 10 full rollouts/s, >= 30 tracks-only).
 //
 // Stages: physics (every compiled-in engine), shaded frame (shadow + 4x MSAA shaded pass +
 // resolve + readback), label frame (ids + depth), frame-0 ray casts, tracks of a 24-frame
@@ -35,7 +35,7 @@ constexpr int kT = 24;
 
 struct Case {
   scenes::SceneSpec scene;
-  sim::Trajectory trajectory;
+  scenes::Trajectory trajectory;
 };
 
 std::string EngineName() {
@@ -46,8 +46,8 @@ std::string EngineName() {
 }
 
 // A fallback rollout without physics: objects slide and fall to rest.
-sim::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene) {
-  sim::Trajectory trajectory(kT, static_cast<int>(scene.objects.size()));
+scenes::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene) {
+  scenes::Trajectory trajectory(kT, static_cast<int>(scene.objects.size()));
   for (int i = 0; i < trajectory.objects(); ++i) {
     const auto& o = scene.objects[i];
     for (int t = 0; t < kT; ++t) {
@@ -189,7 +189,7 @@ void Pipeline(benchmark::State& state, RgbFrames rgb, bool physics) {
   for (auto _ : state) {
     const Case& c = Cases()[i++ % kScenes];
     r.BeginScene(c.scene);
-    const sim::Trajectory trajectory =
+    const scenes::Trajectory trajectory =
         engine ? sim::RollOutFuture(*engine, c.scene, future++).trajectory : c.trajectory;
     r.RenderRollout(trajectory, rgb, &out);
     for (int t = 0; t < kT; ++t) {

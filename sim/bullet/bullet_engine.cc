@@ -100,7 +100,7 @@ std::string BulletEngine::version() const {
 }
 
 void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
-                              const scenes::InitialVelocities& velocities, Trajectory* out,
+                              const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
                               RolloutDiagnostics* diagnostics) {
   World w;
   w.world.setGravity(ToBt(scene.gravity));

@@ -15,7 +15,7 @@ class BulletEngine final : public Engine {
 
  private:
   void DoSimulate(const scenes::SceneSpec& scene, const scenes::InitialVelocities& velocities,
-                  Trajectory* out, RolloutDiagnostics* diagnostics) override;
+                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics) override;
 };
 
 }  // namespace ft::sim::bullet

@@ -1,5 +1,7 @@
 #include "sim/ode/ode_engine.h"
 
+#include <ode/ode.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <mutex>
 #include <string>
 #include <vector>
-
-#include <ode/ode.h>
 
 #include "core/error.h"
 #include "scenes/object_geometry.h"
@@ -174,7 +174,8 @@ struct ConvexData {
   std::vector<unsigned int> polygons;
 
   ConvexData(const scenes::TriangleMesh& hull, double scale) {
-    for (const auto& v : hull.vertices) points.insert(points.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+    for (const auto& v : hull.vertices)
+      points.insert(points.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
     for (const auto& t : hull.triangles) {
       const Eigen::Vector3d a = scale * hull.vertices[t[0]], b = scale * hull.vertices[t[1]],
                             c = scale * hull.vertices[t[2]];
@@ -192,15 +193,19 @@ dGeomID CreateGeom(const scenes::ObjectSpec& object, dSpaceID space,
                    std::vector<std::unique_ptr<ConvexData>>* convex_data) {
   const double s = object.scale;
   switch (object.shape) {
-    case scenes::Shape::kCube: return dCreateBox(space, s, s, s);
-    case scenes::Shape::kCylinder: return dCreateCylinder(space, 0.5 * s, s);  // axis local z
-    case scenes::Shape::kSphere: return dCreateSphere(space, 0.5 * s);
+    case scenes::Shape::kCube:
+      return dCreateBox(space, s, s, s);
+    case scenes::Shape::kCylinder:
+      return dCreateCylinder(space, 0.5 * s, s);  // axis local z
+    case scenes::Shape::kSphere:
+      return dCreateSphere(space, 0.5 * s);
     case scenes::Shape::kMesh: {
       FT_CHECK(object.mesh != nullptr);
       convex_data->push_back(std::make_unique<ConvexData>(object.mesh->hull, s));
       const ConvexData& d = *convex_data->back();
       return dCreateConvex(space, d.planes.data(), static_cast<unsigned>(d.planes.size() / 4),
-                           d.points.data(), static_cast<unsigned>(d.points.size() / 3), d.polygons.data());
+                           d.points.data(), static_cast<unsigned>(d.points.size() / 3),
+                           d.polygons.data());
     }
   }
   FT_CHECK(false);
@@ -306,15 +311,14 @@ std::string OdeEngine::name() const { return "ode"; }
 std::string OdeEngine::version() const { return std::string("ODE ") + FT_ODE_VERSION; }
 
 void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
-                           const scenes::InitialVelocities& velocities, Trajectory* out,
+                           const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
                            RolloutDiagnostics* diagnostics) {
   PrepareOdeForThisThread();
   const int n = static_cast<int>(scene.objects.size());
   bool any_cube = false;
   for (int i = 0; i < n; ++i) {
     const scenes::ObjectSpec& o = scene.objects[i];
-    if (!(o.scale > 0.0) || !(o.mass > 0.0) || !std::isfinite(o.scale) ||
-        !std::isfinite(o.mass)) {
+    if (!(o.scale > 0.0) || !(o.mass > 0.0) || !std::isfinite(o.scale) || !std::isfinite(o.mass)) {
       throw InputError("sim::ode::OdeEngine::Simulate(): object " + std::to_string(i) +
                        " needs a positive finite scale and mass");
     }

@@ -30,7 +30,7 @@ class OdeEngine : public Engine {
 
  private:
   void DoSimulate(const scenes::SceneSpec& scene, const scenes::InitialVelocities& velocities,
-                  Trajectory* out, RolloutDiagnostics* diagnostics) override;
+                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics) override;
 };
 
 }  // namespace ft::sim::ode

@@ -1,11 +1,12 @@
 #include "core/atomic_file.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/error.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft {
 namespace {
@@ -14,14 +15,11 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
+// Each test gets a fresh temporary directory dir_.
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ft_atomic_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test_support::TempDir tmp_{"atomic"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(AtomicFileTest, WritesAndReplacesLeavingNoTemporaries) {

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Independent NumPy re-implementation of every metric in METRICS.md, compared with the
+"""Independent NumPy re-implementation of every metric in docs/metrics.md, compared with the
 output of `run-benchmark score` on generated inputs.
 
-The FVMD steps are re-derived from METRICS.md and the public reference code's description
+The FVMD steps are re-derived from docs/metrics.md and the public reference code's description
 (clips, velocity/acceleration, 4x4x4 cubes, 8-bin histograms), computed clip by clip in the
 full 1024-dimensional feature space, and the Frechet distance uses the general (non-symmetric)
 eigenvalues of (S1 + eps I)(S2 + eps I), i.e. tr sqrtm as the reference's scipy.linalg.sqrtm

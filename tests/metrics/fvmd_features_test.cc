@@ -61,7 +61,7 @@ TEST(FvmdVoteTest, WeightIsCeilLog2OfClampedMagnitude) {
   EXPECT_EQ(FvmdVoteEighths(0.0, -1e6), 8);   // clamped at 255 -> log2(256) = 8
 }
 
-// The formulas of METRICS.md evaluated literally (NumPy semantics for the floored quotient).
+// The formulas of docs/metrics.md evaluated literally (NumPy semantics for the floored quotient).
 int LiteralBin(double fx, double fy) {
   const double a = std::atan2(fx, fy) + M_PI, w = 2.0 * M_PI / 8.0;
   // numpy's floor_divide: quotient of the exact remainder, snapped to the nearest integer

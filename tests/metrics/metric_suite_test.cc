@@ -43,6 +43,18 @@ struct Split {
   }
 };
 
+// Every score but the two FVMDs bit-identical.
+void ExpectSameExceptFvmd(const MetricSuiteResult& a, const MetricSuiteResult& b) {
+  EXPECT_EQ(a.best_of_k, b.best_of_k);
+  EXPECT_EQ(a.mse_min, b.mse_min);
+  EXPECT_EQ(a.mse_mean, b.mse_mean);
+  EXPECT_EQ(a.mse_meant, b.mse_meant);
+  EXPECT_EQ(a.lrtl, b.lrtl);
+  EXPECT_EQ(a.lrtl_count, b.lrtl_count);
+  EXPECT_EQ(a.kappa, b.kappa);
+  EXPECT_EQ(a.kappa_gt, b.kappa_gt);
+}
+
 TEST(MetricSuiteTest, MatchesTheIndividualMetrics) {
   const Split split;
   const MetricSuiteResult r = ComputeMetricSuite(split.Scenes(true));
@@ -89,14 +101,7 @@ TEST(MetricSuiteTest, PerSceneResultsAreEachScenesOwnSuite) {
     EXPECT_NEAR(r.fvmd, alone.fvmd, 1e-9 * std::abs(alone.fvmd));
     EXPECT_EQ(r.fvmd_s, r.fvmd);
     fvmd_s += r.fvmd_s / 3;
-    EXPECT_EQ(r.best_of_k, alone.best_of_k);
-    EXPECT_EQ(r.mse_min, alone.mse_min);
-    EXPECT_EQ(r.mse_mean, alone.mse_mean);
-    EXPECT_EQ(r.mse_meant, alone.mse_meant);
-    EXPECT_EQ(r.lrtl, alone.lrtl);
-    EXPECT_EQ(r.lrtl_count, alone.lrtl_count);
-    EXPECT_EQ(r.kappa, alone.kappa);
-    EXPECT_EQ(r.kappa_gt, alone.kappa_gt);
+    ExpectSameExceptFvmd(r, alone);
   }
   EXPECT_DOUBLE_EQ(all.fvmd_s, fvmd_s);
 }
@@ -111,13 +116,7 @@ TEST(MetricSuiteTest, BitIdenticalForAnyThreadCount) {
     const MetricSuiteResult many = ComputeMetricSuite(split.Scenes(true), options);
     EXPECT_EQ(many.fvmd, one.fvmd);
     EXPECT_EQ(many.fvmd_s, one.fvmd_s);
-    EXPECT_EQ(many.best_of_k, one.best_of_k);
-    EXPECT_EQ(many.mse_min, one.mse_min);
-    EXPECT_EQ(many.mse_mean, one.mse_mean);
-    EXPECT_EQ(many.mse_meant, one.mse_meant);
-    EXPECT_EQ(many.lrtl, one.lrtl);
-    EXPECT_EQ(many.kappa, one.kappa);
-    EXPECT_EQ(many.kappa_gt, one.kappa_gt);
+    ExpectSameExceptFvmd(many, one);
   }
 }
 

@@ -1,8 +1,5 @@
-# Tests of render/ (one file per source file) and of core/png.cc, which is registered here
-# rather than in tests/core; its file still mirrors the source tree (tests/core/png_test.cc).
-# Targets are prefixed with their folder: test target names are global to the build.
-find_package(PNG REQUIRED)
-ft_add_test(core_png_test SOURCES ../core/png_test.cc LIBS ft::core PNG::PNG)
+# Tests of render/, one file per source file. Targets are prefixed with their folder: test
+# target names are global to the build.
 ft_add_test(render_camera_test SOURCES camera_test.cc LIBS ft::render)
 ft_add_test(render_mesh_test SOURCES mesh_test.cc LIBS ft::render)
 ft_add_test(render_ray_cast_test SOURCES ray_cast_test.cc LIBS ft::render)
@@ -12,6 +9,6 @@ ft_add_test(render_renderer_test SOURCES renderer_test.cc LIBS ft::render)
 ft_add_test(render_tracks_test SOURCES tracks_test.cc LIBS ft::render)
 ft_add_test(render_rollout_renderer_test SOURCES rollout_renderer_test.cc
             LIBS ft::render Threads::Threads)
-# the issue's consistency criteria on real Bullet/ODE rollouts
+# the consistency criteria of render_test_util.h on real Bullet/ODE rollouts
 ft_add_test(render_consistency_test SOURCES consistency_test.cc
             LIBS ft::render ft::engines ft::sim LABELS slow)

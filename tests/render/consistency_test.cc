@@ -1,6 +1,6 @@
-// The consistency criteria on real rollouts of every compiled-in physics engine:
-// tracks vs masks, floor points, frame-0 grid, and frame 0 identical across futures.
-// Labelled slow (it simulates); an engine not compiled into this build is skipped.
+// The consistency criteria of rendered rollouts (render_test_util.h) on real rollouts of every
+// compiled-in physics engine: tracks vs masks, floor points, frame-0 grid, and frame 0 identical
+// across futures. Labelled slow (it simulates); an engine not compiled into this build is skipped.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -16,13 +16,8 @@ namespace {
 
 using testing::ExpectConsistent;
 
-class EngineConsistencyTest : public ::testing::TestWithParam<std::string> {
- protected:
-  static void SetUpTestSuite() { renderer_ = new RolloutRenderer(); }
-  static void TearDownTestSuite() { delete renderer_; }
-  static RolloutRenderer* renderer_;
-};
-RolloutRenderer* EngineConsistencyTest::renderer_ = nullptr;
+class EngineConsistencyTest
+    : public testing::SharedRolloutRendererTest<::testing::TestWithParam<std::string>> {};
 
 TEST_P(EngineConsistencyTest, TracksMasksAndFrameZero) {
   if (!sim::Engines().Contains(GetParam())) GTEST_SKIP() << GetParam() << " not compiled in";

@@ -1,6 +1,7 @@
 #pragma once
-// Shared helpers of the render tests: sampled movi-a scenes and synthetic trajectories (poses
-// made analytically, so the render tests do not depend on a physics backend).
+// Shared helpers of the render tests: a suite-wide RolloutRenderer, sampled movi-a scenes and
+// synthetic trajectories (poses made analytically, so the render tests do not depend on a
+// physics backend).
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -16,9 +17,23 @@
 #include "scenes/preset.h"
 #include "scenes/scene_sampler.h"
 #include "scenes/scene_spec.h"
-#include "sim/trajectory.h"
+#include "scenes/trajectory.h"
 
 namespace ft::render::testing {
+
+// A fixture whose test suite shares one RolloutRenderer (an OSMesa context current on the main
+// thread), made before the suite's first test. Base: ::testing::Test or
+// ::testing::TestWithParam<...>.
+template <class Base>
+class SharedRolloutRendererTest : public Base {
+ protected:
+  static void SetUpTestSuite() { renderer_ = new RolloutRenderer(); }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+  }
+  static inline RolloutRenderer* renderer_ = nullptr;
+};
 
 inline scenes::SceneSpec MoviScene(std::uint64_t seed) {
   return scenes::SampleScene(scenes::PresetByName("movi-a"), seed);
@@ -27,10 +42,10 @@ inline scenes::SceneSpec MoviScene(std::uint64_t seed) {
 // A rollout without physics: every object slides by `velocity` (m/s, in x/y, plus a fall to
 // rest height), spins about a tilted axis, and is sampled at the scene's fps. Frame 0 is the
 // scene's placement exactly. `phase` varies the motion between "futures".
-inline sim::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene, int frames,
-                                           double phase = 0.0) {
+inline scenes::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene, int frames,
+                                              double phase = 0.0) {
   const int n = static_cast<int>(scene.objects.size());
-  sim::Trajectory trajectory(frames, n);
+  scenes::Trajectory trajectory(frames, n);
   for (int i = 0; i < n; ++i) {
     const auto& o = scene.objects[i];
     const double angle = 0.7 * i + phase;
@@ -53,10 +68,11 @@ inline sim::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene, int f
   return trajectory;
 }
 
-// The consistency criteria for one rendered future. Returns the fraction of visible
-// points whose rendered mask id at their pixel is their object.
+// The consistency criteria for one rendered future: frame-0 tracks are the query grid, floor
+// points stay put, and visible points carry their object's id in the mask and are the first
+// surface hit along the camera ray through them.
 inline void ExpectConsistent(const RolloutRenderer& renderer, const scenes::SceneSpec& scene,
-                             const sim::Trajectory& trajectory, const RenderedRollout& out) {
+                             const scenes::Trajectory& trajectory, const RenderedRollout& out) {
   const Tracks& tr = out.tracks;
   const int gx = tr.grid_x, gy = tr.grid_y, n = gx * gy, w = out.width;
   const TrackOptions& options = renderer.options().tracks;

@@ -22,13 +22,7 @@ using ::testing::ThrowsMessage;
 
 constexpr int kT = 24;
 
-class RolloutRendererTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { renderer_ = new RolloutRenderer(); }
-  static void TearDownTestSuite() { delete renderer_; }
-  static RolloutRenderer* renderer_;
-};
-RolloutRenderer* RolloutRendererTest::renderer_ = nullptr;
+class RolloutRendererTest : public testing::SharedRolloutRendererTest<::testing::Test> {};
 
 TEST_F(RolloutRendererTest, RgbFramesSelectsWhichFramesAreShaded) {
   const auto scene = testing::MoviScene(5);
@@ -116,12 +110,13 @@ TEST_F(RolloutRendererTest, BadInputs) {
   renderer_->BeginScene(scene);
   EXPECT_THAT(
       [&] {
-        renderer_->RenderRollout(sim::Trajectory(1, scene.objects.size()), RgbFrames::kAll, &out);
+        renderer_->RenderRollout(scenes::Trajectory(1, scene.objects.size()), RgbFrames::kAll,
+                                 &out);
       },
       ThrowsMessage<InputError>(HasSubstr("T >= 2")));
   EXPECT_THAT(
       [&] {
-        renderer_->RenderRollout(sim::Trajectory(4, 1 + scene.objects.size()), RgbFrames::kAll,
+        renderer_->RenderRollout(scenes::Trajectory(4, 1 + scene.objects.size()), RgbFrames::kAll,
                                  &out);
       },
       ThrowsMessage<InputError>(HasSubstr("trajectory has")));

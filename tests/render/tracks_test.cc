@@ -74,7 +74,7 @@ struct RayCastLabels {
 };
 
 RayCastLabels CastLabels(const Camera& camera, const scenes::SceneSpec& scene,
-                         const MeshLibrary& meshes, const sim::Trajectory& trajectory) {
+                         const MeshLibrary& meshes, const scenes::Trajectory& trajectory) {
   RayCastLabels out;
   const int w = camera.width(), h = camera.height();
   for (int t = 0; t < trajectory.frames(); ++t) {
@@ -115,7 +115,7 @@ class TracksGeometryTest : public ::testing::Test {
   scenes::SceneSpec scene_;
   TrackOptions options_;
   MeshLibrary meshes_;
-  sim::Trajectory trajectory_;
+  scenes::Trajectory trajectory_;
   std::unique_ptr<Camera> camera_;
   QueryPoints points_;
   RayCastLabels labels_;
@@ -199,7 +199,7 @@ TEST_F(TracksGeometryTest, RejectsInconsistentInputs) {
   other.grid_x = 8;
   EXPECT_THAT([&] { ComputeTracks(*camera_, points_, trajectory_, labels_.views, other); },
               ThrowsMessage<InputError>(HasSubstr("different grid")));
-  const sim::Trajectory one(1, trajectory_.objects());
+  const scenes::Trajectory one(1, trajectory_.objects());
   EXPECT_THAT([&] { ComputeTracks(*camera_, points_, one, {labels_.views[0]}, options_); },
               ThrowsMessage<InputError>(HasSubstr("T >= 2")));
 }

@@ -1,14 +1,13 @@
 #include "scenes/mesh_loader.h"
 
-#include <unistd.h>
-
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::scenes {
 namespace {
@@ -24,8 +23,10 @@ const char* kPyramidObj =
 
 std::string TetraStl() {
   // ASCII STL of a right tetrahedron, outward facets
-  const char* facets[4][3] = {{"0 0 0", "0 1 0", "1 0 0"}, {"0 0 0", "1 0 0", "0 0 1"},
-                              {"0 0 0", "0 0 1", "0 1 0"}, {"1 0 0", "0 1 0", "0 0 1"}};
+  const char* facets[4][3] = {{"0 0 0", "0 1 0", "1 0 0"},
+                              {"0 0 0", "1 0 0", "0 0 1"},
+                              {"0 0 0", "0 0 1", "0 1 0"},
+                              {"1 0 0", "0 1 0", "0 0 1"}};
   std::string s = "solid t\n";
   for (const auto& f : facets) {
     s += " facet normal 0 0 0\n  outer loop\n";
@@ -35,15 +36,11 @@ std::string TetraStl() {
   return s + "endsolid t\n";
 }
 
+// Each test gets a fresh temporary directory dir_.
 class MeshLoaderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ft_mesh_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test_support::TempDir tmp_{"mesh"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(MeshLoaderTest, LoadsObjAndStlNormalised) {
@@ -73,34 +70,44 @@ struct BadFile {
   const char* message;
 };
 
-class MeshLoaderBadFileTest : public MeshLoaderTest, public ::testing::WithParamInterface<BadFile> {};
+class MeshLoaderBadFileTest : public MeshLoaderTest,
+                              public ::testing::WithParamInterface<BadFile> {};
 
 TEST_P(MeshLoaderBadFileTest, ClearErrorNamingTheFile) {
   const fs::path path = dir_ / GetParam().name;
   WriteFileAtomic(path, GetParam().contents);
-  EXPECT_THAT([&] { LoadMeshFile(path); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr(GetParam().message))));
+  EXPECT_THAT(
+      [&] { LoadMeshFile(path); },
+      ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr(GetParam().message))));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, MeshLoaderBadFileTest,
     ::testing::Values(
         BadFile{"empty_obj", "empty.obj", "", "cannot be read"},
-        BadFile{"garbage_stl", "junk.stl", "this is not an stl file at all \x01\x02\x03", "cannot be read"},
-        BadFile{"nan_vertex", "nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n", ""},
+        BadFile{"garbage_stl", "junk.stl", "this is not an stl file at all \x01\x02\x03",
+                "cannot be read"},
+        BadFile{"nan_vertex", "nan.obj",
+                "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n", ""},
         BadFile{"open_surface", "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "not closed"},
-        BadFile{"huge_ply_header", "huge.ply",
-                "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
-                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
-                "declares 100000000 vertex elements"},
-        BadFile{"truncated_binary_stl", "cut.stl", std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
+        BadFile{
+            "huge_ply_header", "huge.ply",
+            "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int "
+            "vertex_indices\nend_header\n0 0 0\n",
+            "declares 100000000 vertex elements"},
+        BadFile{"truncated_binary_stl", "cut.stl",
+                std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
                 "truncated file"}),
     [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.id); });
 
 TEST_F(MeshLoaderTest, MissingFileAndEmptyFolder) {
-  EXPECT_THAT([&] { LoadMeshFile(dir_ / "nope.obj"); }, ThrowsMessage<InputError>(HasSubstr("nope.obj': no such file")));
-  EXPECT_THAT([&] { LoadMeshDirectory(dir_); }, ThrowsMessage<InputError>(HasSubstr("holds no .obj")));
-  EXPECT_THAT([&] { LoadMeshDirectory(dir_ / "missing"); }, ThrowsMessage<InputError>(HasSubstr("is not a directory")));
+  EXPECT_THAT([&] { LoadMeshFile(dir_ / "nope.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("nope.obj': no such file")));
+  EXPECT_THAT([&] { LoadMeshDirectory(dir_); },
+              ThrowsMessage<InputError>(HasSubstr("holds no .obj")));
+  EXPECT_THAT([&] { LoadMeshDirectory(dir_ / "missing"); },
+              ThrowsMessage<InputError>(HasSubstr("is not a directory")));
 }
 
 }  // namespace

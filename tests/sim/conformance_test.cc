@@ -4,15 +4,15 @@
 //
 // Unless a case says otherwise it uses the production step dt = 1/240 s and samples frames at
 // a higher rate than 12 fps (fps * substeps = 240) so that events between frames are seen.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -22,6 +22,7 @@
 #include "sim/engine_registry.h"
 #include "sim/future_rollout.h"
 #include "sim/rollout_check.h"
+#include "tests/sim/sim_test_util.h"
 
 namespace ft::sim {
 namespace {
@@ -87,8 +88,8 @@ class ConformanceTest : public ::testing::TestWithParam<std::string> {
     engine_ = MakeEngine(GetParam());
   }
 
-  Trajectory Run(const scenes::SceneSpec& s, const scenes::InitialVelocities& v,
-                 RolloutDiagnostics* diag = nullptr) {
+  scenes::Trajectory Run(const scenes::SceneSpec& s, const scenes::InitialVelocities& v,
+                         RolloutDiagnostics* diag = nullptr) {
     return engine_->Simulate(s, v, diag);
   }
 
@@ -116,7 +117,7 @@ TEST_P(ConformanceTest, FreeFallMatchesIntegrator) {
   // 1.2 s of fall: z0 - 7.2 m, so the lowest point of any body stays above z = 2
   scenes::SceneSpec s = MakeScene(objects, 1.2);
   scenes::InitialVelocities v = {{0.5, -0.25, 0}, {0, 0.75, 0}, {-0.5, 0, 0}};
-  const Trajectory traj = Run(s, v);
+  const scenes::Trajectory traj = Run(s, v);
 
   const double g = -s.gravity.z();
   const double dt = s.timing.StepSeconds();
@@ -147,7 +148,7 @@ TEST_P(ConformanceTest, BoxComesToRestWithoutDrift) {
       MakeObject(Shape::kCube, 1.4, "rubber", {3, 0, 0.7 + 0.3}, yaw),
       MakeObject(Shape::kCube, 1.0, "rubber", {0, 3, 0.5})};  // placed exactly at rest
   scenes::SceneSpec s = MakeScene(objects, 5.0, 12.0, 20);
-  const Trajectory traj = Run(s, AtRest(s));
+  const scenes::Trajectory traj = Run(s, AtRest(s));
   const int settled = 2 * 12, last = traj.frames() - 1;
   for (int i = 0; i < traj.objects(); ++i) {
     SCOPED_TRACE("object " + std::to_string(i));
@@ -157,8 +158,9 @@ TEST_P(ConformanceTest, BoxComesToRestWithoutDrift) {
     }
     RecordProperty("rest_z_error_mm_" + std::to_string(i),
                    std::to_string(1e3 * (traj.Position(last, i).z() - 0.5 * h)));
-    RecordProperty("drift_mm_" + std::to_string(i),
-                   std::to_string(1e3 * (traj.Position(last, i) - traj.Position(settled, i)).norm()));
+    RecordProperty(
+        "drift_mm_" + std::to_string(i),
+        std::to_string(1e3 * (traj.Position(last, i) - traj.Position(settled, i)).norm()));
     EXPECT_LT((traj.Position(last, i) - traj.Position(settled, i)).norm(), 1e-3);
     EXPECT_LT(AngleBetween(traj.Rotation(last, i), traj.Rotation(settled, i)), 1e-3);
     // it landed on a face: the rotation is still a pure yaw of the placement
@@ -178,7 +180,7 @@ TEST_P(ConformanceTest, SphereBounceMatchesRestitution) {
   std::vector<scenes::ObjectSpec> objects = {
       MakeObject(Shape::kSphere, 2 * r, "rubber", {0, 0, r + h})};
   scenes::SceneSpec s = MakeScene(objects, 1.2, 240.0, 1);
-  const Trajectory traj = Run(s, AtRest(s));
+  const scenes::Trajectory traj = Run(s, AtRest(s));
 
   const double e = s.floor.restitution * s.objects[0].material.restitution;
   const double g = -s.gravity.z();
@@ -225,7 +227,7 @@ TEST_P(ConformanceTest, RestingStackStaysPut) {
       MakeObject(Shape::kCube, 1.0, "metal", {2.5, 0, 1.9}),
       MakeObject(Shape::kCube, 0.7, "metal", {2.5, 0, 2.75})};
   scenes::SceneSpec s = MakeScene(objects, 4.0, 12.0, 20);
-  const Trajectory traj = Run(s, AtRest(s));
+  const scenes::Trajectory traj = Run(s, AtRest(s));
   for (int i = 0; i < traj.objects(); ++i) {
     SCOPED_TRACE("cube " + std::to_string(i));
     double worst = 0, worst_angle = 0;
@@ -269,18 +271,11 @@ TEST_P(ConformanceTest, SampledScenesStayFinite) {
 // (f) Determinism: the same inputs give bit-identical trajectories, on a reused engine, on a
 // fresh engine, and on two threads simulating concurrently with their own engines.
 TEST_P(ConformanceTest, DeterministicAcrossRunsAndThreads) {
-  scenes::PresetConfig config = scenes::PresetByName("movi-a");
-  config.min_objects = 6;
-  std::vector<scenes::SceneSpec> scenes_;
-  std::vector<scenes::InitialVelocities> velocities;
-  for (int k = 0; k < 4; ++k) {
-    scenes_.push_back(scenes::SampleScene(config, SceneSeed(99, "determinism", k)));
-    velocities.push_back(scenes::SampleVelocities(scenes_.back(), FutureSeed(scenes_.back().seed, 0)));
-  }
+  const testing::SampledScenes cases = testing::SampleMoviA(6, 99, "determinism", 4);
   auto run_all = [&](Engine& engine) {
     std::vector<std::vector<double>> out;
-    for (std::size_t k = 0; k < scenes_.size(); ++k) {
-      out.push_back(engine.Simulate(scenes_[k], velocities[k]).data());
+    for (std::size_t k = 0; k < cases.scenes.size(); ++k) {
+      out.push_back(engine.Simulate(cases.scenes[k], cases.velocities[k]).data());
     }
     return out;
   };
@@ -304,14 +299,13 @@ TEST_P(ConformanceTest, DeterministicAcrossRunsAndThreads) {
 // contact settles (soft constraints, iterative solvers), which scales the friction force.
 // The sideways deviation from the launch direction must stay below 1 cm.
 TEST_P(ConformanceTest, SlidingFrictionCombinesByProduct) {
-  std::vector<scenes::ObjectSpec> objects = {
-      MakeObject(Shape::kCube, 1.0, "rubber", {-3, -3, 0.5}),
-      MakeObject(Shape::kCube, 1.0, "metal", {3, -3, 0.5})};
+  std::vector<scenes::ObjectSpec> objects = {MakeObject(Shape::kCube, 1.0, "rubber", {-3, -3, 0.5}),
+                                             MakeObject(Shape::kCube, 1.0, "metal", {3, -3, 0.5})};
   scenes::SceneSpec s = MakeScene(objects, 0.7, 240.0, 1);
   const double speed = 3.0;
   const Eigen::Vector3d dir0(1, 0, 0), dir1 = Eigen::Vector3d(-1, 2, 0).normalized();
   const scenes::InitialVelocities v = {speed * dir0, speed * dir1};
-  const Trajectory traj = Run(s, v);
+  const scenes::Trajectory traj = Run(s, v);
   const double g = -s.gravity.z();
   auto mean_speed = [&](int i, double t0, double t1) {
     const int f0 = static_cast<int>(std::lround(t0 * s.timing.fps));
@@ -350,7 +344,7 @@ TEST_P(ConformanceTest, EveryShapePairCollides) {
           MakeObject(b, 1.0, "metal", {0.15, -0.1, 1.0 + b_half + 0.2}, tilt)};
       scenes::SceneSpec s = MakeScene(objects, 2.5);
       RolloutDiagnostics diag;
-      const Trajectory traj = Run(s, AtRest(s), &diag);
+      const scenes::Trajectory traj = Run(s, AtRest(s), &diag);
       double closest = 1e9;
       for (int f = 0; f < traj.frames(); ++f) {
         closest = std::min(closest, (traj.Position(f, 1) - traj.Position(f, 0)).norm());
@@ -376,8 +370,8 @@ TEST_P(ConformanceTest, RejectsWrongVelocityCount) {
   for (std::size_t count : {0, 1, 3}) {
     const scenes::InitialVelocities v(count, Eigen::Vector3d::Zero());
     EXPECT_THAT([&] { Run(s, v); },
-                ThrowsMessage<InputError>(HasSubstr(std::to_string(count) +
-                                                    " initial velocities for 2 objects")));
+                ThrowsMessage<InputError>(
+                    HasSubstr(std::to_string(count) + " initial velocities for 2 objects")));
   }
   s.timing.frames = 1;
   EXPECT_THAT([&] { Run(s, AtRest(s)); }, ThrowsMessage<InputError>(HasSubstr("frames")));

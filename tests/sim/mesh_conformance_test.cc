@@ -1,14 +1,15 @@
 // Conformance of mesh shapes (the movi-a-ood preset): every procedural shape, on every
 // engine, is dropped onto the floor and must come to rest on it (not through it, not
 // floating), and sampled movi-a-ood scenes must roll out without NaN or mass rejection.
-// Ids: "Shapes/MeshConformanceTest.<Case>/<engine>_<shape>", "Engines/OodSceneTest.<Case>/<engine>".
+// Ids: "Shapes/MeshConformanceTest.<Case>/<engine>_<shape>",
+// "Engines/OodSceneTest.<Case>/<engine>".
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/rng.h"
 #include "scenes/object_geometry.h"
@@ -32,10 +33,11 @@ class MeshConformanceTest : public ::testing::TestWithParam<Param> {
 };
 
 // The lowest point of the object's rendered mesh at frame t (m).
-double LowestPoint(const scenes::ObjectSpec& o, const Trajectory& traj, int t) {
+double LowestPoint(const scenes::ObjectSpec& o, const scenes::Trajectory& traj, int t) {
   const Eigen::Matrix3d r = traj.Rotation(t, 0).normalized().toRotationMatrix();
   double z = 1e9;
-  for (const auto& v : o.mesh->mesh.vertices) z = std::min(z, (traj.Position(t, 0) + r * (o.scale * v)).z());
+  for (const auto& v : o.mesh->mesh.vertices)
+    z = std::min(z, (traj.Position(t, 0) + r * (o.scale * v)).z());
   return z;
 }
 
@@ -68,11 +70,12 @@ scenes::SceneSpec OneShape(const std::string& shape_name, const Eigen::Quaternio
 // z = 0 (contact slop plus Bullet's 1 mm hull margin) and it moves < 2 mm in the last 0.5 s.
 TEST_P(MeshConformanceTest, RestsOnTheFloorWithoutDrift) {
   const auto& [engine_name, shape_name] = GetParam();
-  const Eigen::Quaterniond pose = shape_name == "capsule"
-                                      ? Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
-                                      : Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond pose =
+      shape_name == "capsule"
+          ? Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+          : Eigen::Quaterniond::Identity();
   const scenes::SceneSpec s = OneShape(shape_name, pose, 0.01, 3.0);
-  const Trajectory traj = MakeEngine(engine_name)->Simulate(s, {Eigen::Vector3d::Zero()});
+  const scenes::Trajectory traj = MakeEngine(engine_name)->Simulate(s, {Eigen::Vector3d::Zero()});
   const int last = traj.frames() - 1;
   EXPECT_NEAR(LowestPoint(s.objects[0], traj, last), 0.0, 5e-3);
   EXPECT_LT((traj.Position(last, 0) - traj.Position(last - 30, 0)).norm(), 2e-3);
@@ -86,9 +89,11 @@ TEST_P(MeshConformanceTest, DroppedShapeLandsWithoutTunnelling) {
   const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
   const scenes::SceneSpec s = OneShape(shape_name, tilt, 1.5, 4.0);
   RolloutDiagnostics diag;
-  const Trajectory traj = MakeEngine(engine_name)->Simulate(s, {Eigen::Vector3d::Zero()}, &diag);
+  const scenes::Trajectory traj =
+      MakeEngine(engine_name)->Simulate(s, {Eigen::Vector3d::Zero()}, &diag);
   for (double v : traj.data()) ASSERT_TRUE(std::isfinite(v));
-  for (int t = 0; t < traj.frames(); ++t) ASSERT_GT(LowestPoint(s.objects[0], traj, t), -0.02) << "frame " << t;
+  for (int t = 0; t < traj.frames(); ++t)
+    ASSERT_GT(LowestPoint(s.objects[0], traj, t), -0.02) << "frame " << t;
   EXPECT_NEAR(LowestPoint(s.objects[0], traj, traj.frames() - 1), 0.0, 5e-3);
   EXPECT_LT(diag.max_penetration, 0.05);
 }
@@ -114,13 +119,12 @@ TEST_P(OodSceneTest, SampledOodScenesStayFinite) {
   EXPECT_LE(rejected, 1);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, MeshConformanceTest,
-    ::testing::Combine(::testing::Values("bullet", "ode"),
-                       ::testing::ValuesIn(scenes::ProceduralShapeNames())),
-    [](const ::testing::TestParamInfo<Param>& info) {
-      return std::get<0>(info.param) + "_" + std::get<1>(info.param);
-    });
+INSTANTIATE_TEST_SUITE_P(Shapes, MeshConformanceTest,
+                         ::testing::Combine(::testing::Values("bullet", "ode"),
+                                            ::testing::ValuesIn(scenes::ProceduralShapeNames())),
+                         [](const ::testing::TestParamInfo<Param>& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                         });
 INSTANTIATE_TEST_SUITE_P(Engines, OodSceneTest, ::testing::Values("bullet", "ode"));
 
 }  // namespace

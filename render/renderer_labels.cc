@@ -1,0 +1,52 @@
+// The Renderer's label pass: instance ids and linear depth, single-sample, unshaded.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/renderer_gl.h"
+
+namespace ft::render {
+
+void Renderer::RenderLabels(const std::vector<Pose>& poses, std::vector<std::uint8_t>* ids,
+                            std::vector<float>* depth) {
+  CheckPoses(poses, "RenderLabels()");
+  UpdateModels(poses);
+  const GlApi& gl = context_.gl();
+  const Gl& g = *gl_;
+  gl.BindVertexArray(g.vao);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, g.label_fbo);
+  gl.Viewport(0, 0, g.width, g.height);
+  const GLuint zero_id[4] = {0, 0, 0, 0};
+  const float zero_depth[4] = {0, 0, 0, 0};
+  const float one = 1.0f;
+  gl.ClearBufferuiv(GL_COLOR, 0, zero_id);
+  gl.ClearBufferfv(GL_COLOR, 1, zero_depth);
+  gl.ClearBufferfv(GL_DEPTH, 0, &one);
+  gl.Enable(GL_CULL_FACE);
+  gl.UseProgram(g.label_program);
+  auto draw = [&](const ObjectDraw& d, unsigned id) {
+    const Eigen::Matrix4f mvp = view_projection_ * d.model;
+    gl.UniformMatrix4fv(g.u_mvp, 1, GL_FALSE, mvp.data());
+    gl.Uniform1ui(g.u_id, id);
+    g.Draw(d.mesh);
+  };
+  for (std::size_t i = 0; i < objects_.size(); ++i) draw(objects_[i], static_cast<unsigned>(i + 1));
+  draw(floor_, 0);
+
+  const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+  if (ids != nullptr) {
+    ids->resize(n);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.ReadPixels(0, 0, g.width, g.height, GL_RED_INTEGER, GL_UNSIGNED_BYTE, ids->data());
+  }
+  if (depth != nullptr) {
+    depth->resize(n);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl.ReadPixels(0, 0, g.width, g.height, GL_RED, GL_FLOAT, depth->data());
+  }
+  CheckGlError(gl, "Renderer::RenderLabels()");
+}
+
+}  // namespace ft::render
