@@ -2,12 +2,15 @@
 
 #include <algorithm>
 
+#include "benchmarks/benchmark_runner.h"
+#include "benchmarks/forecaster_registry.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
+#include "dataset/layout.h"
+#include "dataset/manifest.h"
 #include "generator/generate_config.h"
 #include "generator/generator.h"
-#include "dataset/manifest.h"
-#include "core/parallel_for.h"
 #include "sim/engine_registry.h"
 
 namespace ft::benchmarks {
@@ -24,7 +27,7 @@ std::string DefaultEngine(const DefaultBenchmarkConfig& config) {
 }
 
 std::vector<generator::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig& config,
-                                                  const fs::path& out) {
+                                                    const fs::path& out) {
   generator::GenerateConfig eval;
   eval.out = out;
   eval.split = "eval-id";
@@ -47,17 +50,18 @@ std::vector<generator::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig
   return {eval, ood, train};
 }
 
-// Whether `dir` holds both splits, complete, made with exactly these settings.
+// Whether `dir` holds every split, complete, made with exactly these settings.
 bool Complete(const fs::path& dir, const std::vector<generator::GenerateConfig>& configs) {
-  if (!fs::is_regular_file(dir / "dataset.json")) return false;
+  if (!fs::is_regular_file(dataset::ManifestPath(dir))) return false;
   try {
-    const OrderedJson m = dataset::ReadManifest(dir / "dataset.json");
+    const dataset::Manifest m = dataset::Manifest::Read(dir);
     for (const auto& c : configs) {
-      const OrderedJson& s = m.at("splits").at(c.split);
-      if (s.at("config") != generator::OutputDefiningJson(c)) return false;
-      if (static_cast<int>(s.at("scenes").size()) != c.scenes) return false;
-      for (const auto& scene : s.at("scenes")) {
-        if (!fs::is_directory(dir / c.split / scene.at("id").get<std::string>())) return false;
+      if (!m.HasSplit(c.split)) return false;
+      const dataset::SplitEntry& s = m.Split(c.split);
+      if (s.config != generator::OutputDefiningJson(c)) return false;
+      if (static_cast<int>(s.scenes.size()) != c.scenes) return false;
+      for (const dataset::SceneEntry& scene : s.scenes) {
+        if (!fs::is_directory(dataset::SceneDir(dir, c.split, scene.id))) return false;
       }
     }
   } catch (const std::exception&) {
@@ -99,7 +103,6 @@ RunConfig DefaultRunConfig(const DefaultBenchmarkConfig& config) {
   run.threads = config.threads;
   run.train_split = "train";
   run.skip_unavailable = true;
-  run.title = "futuretracks leaderboard (embedded default)";
   return run;
 }
 

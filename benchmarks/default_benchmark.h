@@ -1,19 +1,20 @@
 #pragma once
 // The embedded default: `run-benchmark` with no arguments. It generates (once) two small
 // evaluation splits (eval-id on movi-a, eval-ood on movi-a-ood) and a small training split
-// into a cache folder, then runs every built-in
-// method that needs nothing the default data lacks, and writes the leaderboard.
+// into a cache folder, then runs every built-in method that needs nothing the default data
+// lacks. The result goes back to the caller (run-benchmark writes its leaderboard).
 #include <filesystem>
 #include <string>
 
-#include "benchmarks/benchmark_runner.h"
+#include "benchmarks/benchmark_result.h"
+#include "benchmarks/run_config.h"
 
 namespace ft::benchmarks {
 
 struct DefaultBenchmarkConfig {
   std::filesystem::path cache = ".cache/futuretracks/default-eval";  // generated data
-  std::filesystem::path out = "leaderboard";                         // report folder
-  int threads = 0;                                                   // 0: all cores
+  std::filesystem::path out = "leaderboard";  // report folder (holds the prediction cache)
+  int threads = 0;                            // 0: all cores
   // sizes: the whole default run stays around two minutes on 2 cores (docs/benchmark.md)
   int eval_scenes = 8;     // eval-id scenes
   int ood_scenes = 8;      // eval-ood scenes (movi-a-ood shapes)

@@ -1,15 +1,15 @@
 #pragma once
-// A dataset split as the benchmark reads it (SPEC section 4): per scene the conditioning frame,
-// the camera, the true futures' tracks and the frame-0 object of every query point.
+// A dataset split as the benchmark reads it (docs/format.md, through ft::dataset): per scene
+// the conditioning frame, the camera, the true futures' tracks and the frame-0 object of
+// every query point.
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/json_io.h"
 #include "core/npy.h"
 #include "core/png.h"
+#include "dataset/manifest.h"
 #include "scenes/scene_spec.h"
 
 namespace ft::benchmarks {
@@ -18,10 +18,9 @@ namespace ft::benchmarks {
 struct EvalScene {
   std::string id;                     // "00003"
   int index = 0;                      // scene index in the split
-  std::filesystem::path dir;          // <data>/<split>/<id>
   scenes::SceneSpec spec;             // scene.json
   Image8 image;                       // image.png, RGB frame 0
-  std::optional<Image8> frame1;       // frames/f000/rgb_00001.png when the frames were kept
+  std::optional<Image8> frame1;       // frame 1 of future 0, when asked for and kept
   NpyArray tracks;                    // tracks.npy, float32 [F, T, Gy, Gx, 2]
   std::vector<std::int32_t> objects;  // query_objects.npy as int32 [Gy * Gx]
   std::string fingerprint;            // sha256 of scene.json, image.png and tracks.npy from the
@@ -42,13 +41,13 @@ struct EvalSplit {
   std::vector<EvalScene> scenes;  // in index order
 };
 
-// Reads split `split` of the dataset at `root` (root/dataset.json must list it). Every scene
-// must hold scene.json, image.png, tracks.npy (float32 [F, T, Gy, Gx, 2], T >= 16, F >= 1,
-// finite) and query_objects.npy (uint8 [Gy, Gx]), with the same T and grid in every scene.
-// Throws ft::InputError naming the file and what was expected.
-EvalSplit LoadEvalSplit(const std::filesystem::path& root, const std::string& split);
-
-// The split names a manifest lists, in its order.
-std::vector<std::string> ManifestSplits(const std::filesystem::path& root);
+// Reads split `split` of the dataset `manifest` describes. The files' dtypes and shapes are
+// checked by ft::dataset against the manifest (one T and grid per split); the benchmark adds
+// T >= 16, a grid of at least 4 x 4, at least two FVMD clips per scene (F * (T - 15) >= 2),
+// a scene.json whose timing and camera agree with the arrays, and at least one scene.
+// `with_frame1`: also load frame 1 of future 0 where it was kept. Throws ft::InputError naming
+// the file and what was expected.
+EvalSplit LoadEvalSplit(const dataset::Manifest& manifest, const std::string& split,
+                        bool with_frame1);
 
 }  // namespace ft::benchmarks

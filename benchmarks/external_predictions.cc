@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "benchmarks/prediction_cache.h"
 #include "core/error.h"
 #include "core/npy.h"
 
@@ -113,6 +114,37 @@ ExternalForecaster::ExternalForecaster(std::string name, const fs::path& dir)
 
 std::vector<float> ExternalForecaster::DoPredict(const ForecastInput& input) {
   return ReadExternalPrediction(dir_, input);
+}
+
+MethodFactory ExternalMethod() {
+  MethodFactory f;
+  f.takes_argument = true;
+  f.resolve = [](const std::string& argument, const MethodContext&) {
+    // <name>=<dir>
+    const std::size_t eq = argument.find('=');
+    const std::string name = eq == std::string::npos ? "" : argument.substr(0, eq);
+    const fs::path dir = eq == std::string::npos ? "" : argument.substr(eq + 1);
+    const bool name_ok = !name.empty() && name.size() <= 64 &&
+                         name.find_first_not_of(
+                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
+                             std::string::npos;
+    if (!name_ok || dir.empty()) {
+      throw InputError("method 'external:" + argument +
+                       "': expected external:<name>=<dir>, <name> of letters, digits, '.', '-' "
+                       "or '_' (e.g. external:mine=preds/)");
+    }
+    ResolvedMethod m = NamedMethod(kExternalPrefix + name);
+    m.spec = kExternalPrefix + argument;
+    ExternalForecaster probe(name, dir);  // the folder must exist
+    m.make = [name, dir] { return std::make_unique<ExternalForecaster>(name, dir); };
+    m.cache_key_fields = [dir](const ForecastInput& input) {
+      return OrderedJson{
+          {"file", FileStamp(ExternalPredictionPath(dir, input.split, input.scene_id))}};
+    };
+    m.check_input = [dir](const ForecastInput& input) { ReadExternalPrediction(dir, input); };
+    return m;
+  };
+  return f;
 }
 
 }  // namespace ft::benchmarks

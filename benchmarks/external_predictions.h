@@ -1,6 +1,7 @@
 #pragma once
-// `external:<name>=<dir>`: predictions made elsewhere, read from files (SPEC section 6):
+// `external:<name>=<dir>`: predictions made elsewhere, read from files (docs/benchmark.md):
 //   <dir>/<split>/<scene>/tracks.npy   float32 [K, T, Gy, Gx, 2], (x, y) pixels
+// (a predictions folder of the user's, laid out like a dataset's splits but not a dataset)
 // with K the benchmark's --samples and T, Gy, Gx the split's. Validated strictly: a missing
 // file, another dtype or shape, a NaN or infinity, or a path that resolves outside <dir>
 // (through `..` or a symlink) is an ft::InputError naming the file and the expected shape.
@@ -8,8 +9,12 @@
 #include <string>
 
 #include "benchmarks/forecaster.h"
+#include "benchmarks/forecaster_registry.h"
 
 namespace ft::benchmarks {
+
+// How an external method's spec starts.
+inline constexpr char kExternalPrefix[] = "external:";
 
 // The file holding the predictions for one scene.
 std::filesystem::path ExternalPredictionPath(const std::filesystem::path& dir,
@@ -32,5 +37,10 @@ class ExternalForecaster final : public Forecaster {
   std::string name_;
   std::filesystem::path dir_;  // as given
 };
+
+// The registry entry `external:<name>=<dir>` (resolve gets "<name>=<dir>"): every file is
+// checked before any work starts, and a scene's cache key holds its file's size and
+// modification time.
+MethodFactory ExternalMethod();
 
 }  // namespace ft::benchmarks

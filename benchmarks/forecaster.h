@@ -1,13 +1,13 @@
 #pragma once
-// The forecaster interface of the benchmark (SPEC section 6): from what a camera saw at frame 0
+// The forecaster interface of the benchmark (docs/benchmark.md): from what a camera saw at frame 0
 // (and optionally frame 1) a forecaster draws K futures of a dense grid of point tracks.
 //
 // Contract (checked by Forecaster::Predict, the public non-virtual entry point):
 // - input: frame 0 RGB (W x H), optionally frame 1, the camera, the query grid (Gy x Gx
 //   points, pixel positions), T frames to forecast, K samples and a seed;
 // - output: float32 [K, T, Gy, Gx, 2], (x, y) pixel coordinates in the image convention of
-//   SPEC section 3 (x right, y down, pixel centres at +0.5), finite everywhere; frame 0 is the
-//   query grid as the method reproduces it (metrics skip it where METRICS.md says so);
+//   docs/format.md (x right, y down, pixel centres at +0.5), finite everywhere; frame 0 is the
+//   query grid as the method reproduces it (metrics skip it where docs/metrics.md says so);
 // - the same input and seed give the same output.
 // A *privileged* forecaster (an oracle) additionally reads the true scene description
 // (scene.json); leaderboards mark its rows. A forecaster object is used from one thread at a
@@ -42,7 +42,7 @@ struct ForecastInput {
   std::string OutputShapeString() const;
 };
 
-// The patch-centre query grid of SPEC section 3: point (gx, gy) at ((gx + 0.5) W / Gx,
+// The patch-centre query grid of docs/format.md: point (gx, gy) at ((gx + 0.5) W / Gx,
 // (gy + 0.5) H / Gy), as [Gy, Gx, 2] floats.
 std::vector<float> QueryGrid(int width, int height, int grid_y, int grid_x);
 

@@ -6,8 +6,8 @@
 #include "benchmarks/nearest_neighbour.h"
 #include "benchmarks/oracle_resim.h"
 #include "benchmarks/static_forecaster.h"
+#include "core/config.h"
 #include "core/error.h"
-#include "sim/engine_registry.h"
 #if FT_WITH_TORCH
 #include "benchmarks/model_forecaster.h"
 #endif
@@ -17,81 +17,6 @@ namespace ft::benchmarks {
 namespace {
 
 constexpr const char* kExternalName = "external:<name>=<dir>";
-constexpr const char* kExternalPrefix = "external:";
-
-ResolvedMethod Basic(const std::string& name, const Registry<MethodFactory>::Entry* entry) {
-  ResolvedMethod m;
-  m.spec = name;
-  m.name = name;
-  m.slug = MethodSlug(name);
-  if (entry != nullptr) m.description = entry->description;
-  return m;
-}
-
-MethodFactory StaticMethod() {
-  MethodFactory f;
-  f.in_default = true;
-  f.resolve = [](const std::string&, const MethodContext&) {
-    ResolvedMethod m = Basic("static", nullptr);
-    m.make = [] { return std::make_unique<StaticForecaster>(); };
-    return m;
-  };
-  return f;
-}
-
-MethodFactory NearestNeighbourMethod() {
-  MethodFactory f;
-  f.in_default = true;
-  f.resolve = [](const std::string&, const MethodContext& context) {
-    ResolvedMethod m = Basic("nearest-neighbour", nullptr);
-    std::shared_ptr<const TrainIndex> index = LoadTrainIndex(context.data, context.train_split);
-    m.make = [index] { return std::make_unique<NearestNeighbourForecaster>(index); };
-    return m;
-  };
-  return f;
-}
-
-MethodFactory OracleMethod(const std::string& engine) {
-  MethodFactory f;
-  f.in_default = true;
-  f.resolve = [engine](const std::string&, const MethodContext&) {
-    ResolvedMethod m = Basic("oracle-resim:" + engine, nullptr);
-    m.privileged = true;
-    m.engine = engine;
-    sim::MakeEngine(engine);  // fails here, not on a worker, if it is not compiled in
-    m.make = [engine] { return std::make_unique<OracleResimForecaster>(engine); };
-    return m;
-  };
-  return f;
-}
-
-MethodFactory ExternalMethod() {
-  MethodFactory f;
-  f.takes_argument = true;
-  f.resolve = [](const std::string& argument, const MethodContext&) {
-    // <name>=<dir>
-    const std::size_t eq = argument.find('=');
-    const std::string name = eq == std::string::npos ? "" : argument.substr(0, eq);
-    const std::string dir = eq == std::string::npos ? "" : argument.substr(eq + 1);
-    const bool name_ok = !name.empty() && name.size() <= 64 &&
-                         name.find_first_not_of(
-                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
-                             std::string::npos;
-    if (!name_ok || dir.empty()) {
-      throw InputError("method 'external:" + argument +
-                       "': expected external:<name>=<dir>, <name> of letters, digits, '.', '-' "
-                       "or '_' (e.g. external:mine=preds/)");
-    }
-    ResolvedMethod m = Basic("external:" + name, nullptr);
-    m.spec = std::string(kExternalPrefix) + argument;
-    m.reads_files = true;
-    m.dir = dir;
-    ExternalForecaster probe(name, dir);  // the folder must exist
-    m.make = [name, dir] { return std::make_unique<ExternalForecaster>(name, dir); };
-    return m;
-  };
-  return f;
-}
 
 }  // namespace
 
@@ -102,6 +27,14 @@ std::string MethodSlug(const std::string& name) {
     if (!std::isalnum(u) && c != '.' && c != '-' && c != '_') c = '_';
   }
   return slug;
+}
+
+ResolvedMethod NamedMethod(const std::string& name) {
+  ResolvedMethod m;
+  m.spec = name;
+  m.name = name;
+  m.slug = MethodSlug(name);
+  return m;
 }
 
 const Registry<MethodFactory>& Methods() {

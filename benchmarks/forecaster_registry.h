@@ -1,11 +1,13 @@
 #pragma once
-// The closed list of forecasters the benchmark can run (SPEC section 6), in one place
+// The closed list of forecasters the benchmark can run (docs/benchmark.md), in one place
 // (forecaster_registry.cc). A method is named on the command line by a spec:
 //   static | nearest-neighbour | oracle-resim:bullet | oracle-resim:ode
 //   | external:<name>=<dir>
 //   | forecaster | regression | raw-flow                  (builds with LibTorch)
 // Resolving a spec does the one-time work (load a training index, check a folder or a
-// checkpoint) and returns a ResolvedMethod that makes one Forecaster per worker thread.
+// checkpoint) and returns a ResolvedMethod: what the leaderboard reports of the method and the
+// hooks the runner calls, each filled in by the method's own file. The runner treats every
+// method alike through them.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "benchmarks/forecaster.h"
+#include "core/json_io.h"
 #include "core/registry.h"
 
 namespace ft::benchmarks {
@@ -22,7 +25,13 @@ struct MethodContext {
   std::filesystem::path data;         // dataset root (holds dataset.json)
   std::string train_split = "train";  // for methods that learn or retrieve from data
   std::filesystem::path checkpoints;  // LibTorch methods: <checkpoints>/<variant>; empty:
-                                      // the checkpoints shipped in the source tree
+                                      // the shipped checkpoints (model::ShippedCheckpoint)
+};
+
+// What a method reads of a scene besides frame 0, the camera and the query grid.
+struct MethodInputs {
+  bool frame1 = false;  // frame 1 of the first true future (data kept with --frames first|all)
+  bool scene = false;   // the true scene description: a privileged method (an oracle)
 };
 
 // A method ready to run.
@@ -31,14 +40,27 @@ struct ResolvedMethod {
   std::string name;  // as reported: "external:mine"
   std::string slug;  // file-name safe: "external_mine"
   std::string description;
-  bool privileged = false;
-  std::string engine;  // oracle-resim's engine, else empty
-  // Extra cache-key material (e.g. external file stamps are added per scene by the runner).
-  bool reads_files = false;   // external predictions: the cache key includes the file's stamp
-  std::filesystem::path dir;  // external: the predictions folder
-  std::filesystem::path checkpoint;  // LibTorch methods: the checkpoint folder (cache key)
+  MethodInputs inputs;
+
   // Makes a fresh forecaster; called once per worker thread.
   std::function<std::unique_ptr<Forecaster>()> make;
+  // What the method's output for one scene depends on beyond the data and the run's settings
+  // (a predictions file's stamp, a checkpoint's identity, a retrieval split): fields added to
+  // that scene's cache key (prediction_cache.h). Default: none.
+  std::function<OrderedJson(const ForecastInput&)> cache_key_fields = [](const ForecastInput&) {
+    return OrderedJson::object();
+  };
+  // Checks what the method will read for one scene, before any work starts (external
+  // predictions: every file in full); throws ft::InputError. Default: nothing to check.
+  std::function<void(const ForecastInput&)> check_input = [](const ForecastInput&) {};
+  // Whether the method samples the true distribution of futures of data simulated with
+  // `engine`: the ground-truth floor (oracle-resim on the data's own engine). Default: no.
+  std::function<bool(const std::string& engine)> is_floor = [](const std::string&) {
+    return false;
+  };
+
+  // Whether the method reads the true scene (an oracle, not a real forecaster).
+  bool privileged() const { return inputs.scene; }
 };
 
 // One registry entry: how to resolve a spec of this kind.
@@ -63,5 +85,8 @@ std::vector<std::string> DefaultMethodNames();
 
 // "oracle-resim:bullet" -> "oracle-resim_bullet": letters, digits, '.', '-', '_' kept.
 std::string MethodSlug(const std::string& name);
+
+// A method called `name` (spec = name, slug from it), for the resolvers to fill in.
+ResolvedMethod NamedMethod(const std::string& name);
 
 }  // namespace ft::benchmarks

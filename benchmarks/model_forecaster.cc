@@ -1,6 +1,8 @@
 #include "benchmarks/model_forecaster.h"
 
+#include "benchmarks/prediction_cache.h"
 #include "core/error.h"
+#include "dataset/layout.h"
 #include "model/track_model.h"
 
 namespace ft::benchmarks {
@@ -20,9 +22,8 @@ class ModelForecaster final : public Forecaster {
       if (input.frame1 == nullptr) {
         throw InputError("checkpoint '" + checkpoint_.string() +
                          "' conditions on frames 0 and 1; scene " + input.split + "/" +
-                         input.scene_id +
-                         " has no frames/f000/rgb_00001.png (generate with "
-                         "--frames all)");
+                         input.scene_id + " has no " + dataset::FrameRgbPath(0, 1).string() +
+                         " (generate with --frames all)");
       }
       return model_.Sample(std::vector<Image8>{*input.frame0, *input.frame1}, input.samples,
                            input.seed);
@@ -43,12 +44,16 @@ MethodFactory ModelMethod(const std::string& variant) {
     const fs::path checkpoint = context.checkpoints.empty()
                                     ? model::ShippedCheckpoint(model::VariantFromName(variant))
                                     : context.checkpoints / variant;
-    ResolvedMethod m;
-    m.spec = m.name = variant;
-    m.slug = MethodSlug(variant);
-    m.checkpoint = checkpoint;
-    model::TrackModel::Load(checkpoint);  // a missing or broken checkpoint fails here
+    ResolvedMethod m = NamedMethod(variant);
+    // a missing or broken checkpoint fails here
+    m.inputs.frame1 = model::TrackModel::Load(checkpoint).cond_frames() >= 2;
     m.make = [checkpoint] { return std::make_unique<ModelForecaster>(checkpoint); };
+    m.cache_key_fields = [checkpoint](const ForecastInput&) {
+      return OrderedJson{{"checkpoint",
+                          {{"dir", checkpoint.string()},
+                           {"config", FileStamp(checkpoint / "config.json")},
+                           {"weights", FileStamp(checkpoint / "weights.pt")}}}};
+    };
     return m;
   };
   return f;

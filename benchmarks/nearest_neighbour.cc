@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <numeric>
 
-#include "benchmarks/eval_data.h"
 #include "core/error.h"
 #include "core/npy.h"
-#include "dataset/manifest.h"
+#include "dataset/scene_files.h"
 
 namespace ft::benchmarks {
-namespace fs = std::filesystem;
 
 std::vector<float> Thumbnail(const Image8& image) {
   FT_CHECK(image.channels == 3 && image.width > 0 && image.height > 0);
@@ -53,56 +51,40 @@ std::vector<int> TrainIndex::Nearest(const std::vector<float>& thumb, int k) con
   return out;
 }
 
-std::shared_ptr<const TrainIndex> LoadTrainIndex(const fs::path& root, const std::string& split) {
-  const fs::path manifest_path = root / "dataset.json";
-  const OrderedJson m = dataset::ReadManifest(manifest_path);
-  if (!m.at("splits").contains(split)) {
-    throw InputError("nearest-neighbour: " + ("'" + manifest_path.string() + "'") +
-                     " has no training split '" + split +
+std::shared_ptr<const TrainIndex> LoadTrainIndex(const dataset::Manifest& manifest,
+                                                 const std::string& split) {
+  if (!manifest.HasSplit(split)) {
+    throw InputError("nearest-neighbour: '" + manifest.path().string() +
+                     "' has no training split '" + split +
                      "' (generate one, e.g. generate-dataset --split " + split +
                      " --scenes 64, or pass --train-split)");
   }
+  const dataset::SplitEntry& entry = manifest.Split(split);
   auto index = std::make_shared<TrainIndex>();
   index->split = split;
-  for (const auto& scene : m["splits"][split].at("scenes")) {
-    const std::string id = scene.at("id").get<std::string>();
-    const fs::path dir = root / split / id;
-    const Image8 image = ReadPng(dir / "image.png");
-    if (image.channels != 3) {
-      throw InputError("'" + (dir / "image.png").string() + "': expected an RGB image");
-    }
-    const fs::path tracks_path = dir / "tracks.npy";
-    const NpyArray tracks = ReadNpy(tracks_path);
-    const auto& sh = tracks.shape;
-    if (tracks.dtype != DType::kFloat32 || sh.size() != 5 || sh[0] < 1 || sh[1] < 2 || sh[4] != 2) {
-      throw InputError("'" + tracks_path.string() + "': expected float32 [F, T, Gy, Gx, 2], got " +
-                       DTypeName(tracks.dtype) + " " + ShapeToString(sh));
-    }
-    if (index->ids.empty()) {
-      index->frames = static_cast<int>(sh[1]);
-      index->grid_y = static_cast<int>(sh[2]);
-      index->grid_x = static_cast<int>(sh[3]);
-    } else if (sh[1] != index->frames || sh[2] != index->grid_y || sh[3] != index->grid_x) {
-      throw InputError("'" + tracks_path.string() + "': shape " + ShapeToString(sh) +
-                       " differs in T or grid from the split's first scene");
-    }
+  index->frames = entry.frames;
+  index->grid_y = entry.grid;
+  index->grid_x = entry.grid;
+  for (const dataset::SceneFiles& scene : dataset::SplitScenes(manifest, split)) {
+    const Image8 image = scene.ReadImage();
+    const NpyArray tracks = scene.ReadTracks();  // [F, T, Gy, Gx, 2], the split's sizes
 
     // future 0's displacements from frame 0
-    const std::int64_t per_frame = sh[2] * sh[3] * 2;
+    const std::int64_t per_frame = std::int64_t{entry.grid} * entry.grid * 2;
     const float* x = tracks.Data<float>();
-    std::vector<float> disp(static_cast<std::size_t>(sh[1] * per_frame));
-    for (std::int64_t t = 0; t < sh[1]; ++t) {
+    std::vector<float> disp(static_cast<std::size_t>(entry.frames * per_frame));
+    for (std::int64_t t = 0; t < entry.frames; ++t) {
       for (std::int64_t i = 0; i < per_frame; ++i) {
         disp[t * per_frame + i] = x[t * per_frame + i] - x[i];
       }
     }
-    index->ids.push_back(id);
+    index->ids.push_back(scene.id());
     index->thumbs.push_back(Thumbnail(image));
     index->displacements.push_back(std::move(disp));
   }
   if (index->ids.empty()) {
-    throw InputError("nearest-neighbour: training split '" + split + "' of '" + root.string() +
-                     "' has no scenes");
+    throw InputError("nearest-neighbour: training split '" + split + "' of '" +
+                     manifest.root().string() + "' has no scenes");
   }
   return index;
 }
@@ -130,6 +112,22 @@ std::vector<float> NearestNeighbourForecaster::DoPredict(const ForecastInput& in
     }
   }
   return out;
+}
+
+MethodFactory NearestNeighbourMethod() {
+  MethodFactory f;
+  f.in_default = true;
+  f.resolve = [](const std::string&, const MethodContext& context) {
+    ResolvedMethod m = NamedMethod("nearest-neighbour");
+    std::shared_ptr<const TrainIndex> index =
+        LoadTrainIndex(dataset::Manifest::Read(context.data), context.train_split);
+    m.make = [index] { return std::make_unique<NearestNeighbourForecaster>(index); };
+    m.cache_key_fields = [split = context.train_split](const ForecastInput&) {
+      return OrderedJson{{"train_split", split}};
+    };
+    return m;
+  };
+  return f;
 }
 
 }  // namespace ft::benchmarks

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "benchmarks/forecaster.h"
+#include "benchmarks/forecaster_registry.h"
+#include "dataset/manifest.h"
 
 namespace ft::benchmarks {
 
@@ -36,9 +38,10 @@ struct TrainIndex {
   std::vector<int> Nearest(const std::vector<float>& thumb, int k) const;
 };
 
-// Loads split `split` of the dataset at `root`: image.png and future 0 of tracks.npy of every
-// scene. Throws ft::InputError naming the file if the split is missing or malformed.
-std::shared_ptr<const TrainIndex> LoadTrainIndex(const std::filesystem::path& root,
+// Loads split `split` of the dataset `manifest` describes: image.png and future 0 of
+// tracks.npy of every scene. Throws ft::InputError naming the file if the split is missing or
+// malformed.
+std::shared_ptr<const TrainIndex> LoadTrainIndex(const dataset::Manifest& manifest,
                                                  const std::string& split);
 
 class NearestNeighbourForecaster final : public Forecaster {
@@ -51,5 +54,9 @@ class NearestNeighbourForecaster final : public Forecaster {
 
   std::shared_ptr<const TrainIndex> index_;
 };
+
+// The registry entry: retrieves from split context.train_split of context.data, loaded once
+// when the method resolves; a scene's cache key names that split.
+MethodFactory NearestNeighbourMethod();
 
 }  // namespace ft::benchmarks

@@ -58,4 +58,18 @@ std::vector<float> OracleResimForecaster::DoPredict(const ForecastInput& input) 
   return out;
 }
 
+MethodFactory OracleMethod(const std::string& engine) {
+  MethodFactory f;
+  f.in_default = true;
+  f.resolve = [engine](const std::string&, const MethodContext&) {
+    ResolvedMethod m = NamedMethod("oracle-resim:" + engine);
+    m.inputs.scene = true;
+    sim::MakeEngine(engine);  // fails here, not on a worker, if it is not compiled in
+    m.make = [engine] { return std::make_unique<OracleResimForecaster>(engine); };
+    m.is_floor = [engine](const std::string& data_engine) { return data_engine == engine; };
+    return m;
+  };
+  return f;
+}
+
 }  // namespace ft::benchmarks

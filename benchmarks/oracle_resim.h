@@ -10,6 +10,7 @@
 #include <string>
 
 #include "benchmarks/forecaster.h"
+#include "benchmarks/forecaster_registry.h"
 
 namespace ft::sim {
 class Engine;
@@ -34,5 +35,9 @@ class OracleResimForecaster final : public Forecaster {
 
   std::unique_ptr<sim::Engine> engine_;
 };
+
+// The registry entry `oracle-resim:<engine>`: privileged (reads the true scene), the
+// ground-truth floor on data simulated with `engine`.
+MethodFactory OracleMethod(const std::string& engine);
 
 }  // namespace ft::benchmarks

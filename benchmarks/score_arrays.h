@@ -1,6 +1,6 @@
 #pragma once
 // `run-benchmark score`: scores arrays of track forecasts given as .npy files, without the
-// rest of the suite (METRICS.md, "Array scoring command").
+// rest of the suite (docs/metrics.md, "Scoring your own arrays").
 //   --gt GT.npy       float32 [S, K_gt, T, Gy, Gx, 2]   true futures, pixels
 //   --pred PRED.npy   float32 [S, K_pred, T, Gy, Gx, 2] the method's samples (K may differ)
 //   --objects OBJ.npy integer [S, Gy, Gx] (uint8, int32 or int64) frame-0 object ids, optional
@@ -54,7 +54,7 @@ metrics::MetricSuiteResult Score(const ScoreInputs& inputs, int threads);
 // LoadScoreInputs() then Score().
 metrics::MetricSuiteResult ScoreArrays(const ScoreConfig& config);
 
-// The report: the metric keys of METRICS.md in its order (fvmd, fvmd_s, best_of_k, mse_min,
+// The report: the metric keys of docs/metrics.md in its order (fvmd, fvmd_s, best_of_k, mse_min,
 // mse_mean, mse_meant, lrtl only with objects, kappa, kappa_gt; a NaN lrtl is null), then
 // "config": the resolved inputs and flags, array shapes, version and git commit.
 OrderedJson ScoreReport(const metrics::MetricSuiteResult& result, const ScoreInputs& inputs,

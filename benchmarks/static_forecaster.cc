@@ -12,4 +12,15 @@ std::vector<float> StaticForecaster::DoPredict(const ForecastInput& input) {
   return out;
 }
 
+MethodFactory StaticMethod() {
+  MethodFactory f;
+  f.in_default = true;
+  f.resolve = [](const std::string&, const MethodContext&) {
+    ResolvedMethod m = NamedMethod("static");
+    m.make = [] { return std::make_unique<StaticForecaster>(); };
+    return m;
+  };
+  return f;
+}
+
 }  // namespace ft::benchmarks

@@ -8,7 +8,7 @@ function(ft_add_library name)
                                               $<INSTALL_INTERFACE:include/futuretracks>)
   set_target_properties(ft_${name} PROPERTIES EXPORT_NAME ${name})
   target_link_libraries(ft_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
-  target_compile_options(ft_${name} PRIVATE -Wall -Wextra)
+  target_compile_options(ft_${name} PRIVATE -Wall -Wextra -Wundef)
 endfunction()
 
 # ft_add_test(name SOURCES ... LIBS ... [LABELS ...])

@@ -1,21 +1,24 @@
-#include "benchmarks/leaderboard.h"
+#include "reports/leaderboard.h"
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
 
-namespace ft::benchmarks {
+namespace ft::reports {
 namespace fs = std::filesystem;
 
-namespace {
+using benchmarks::BenchmarkResult;
+using benchmarks::MethodScore;
+using benchmarks::RunConfig;
+using benchmarks::SceneScore;
+using benchmarks::SplitScore;
 
-double Lrtl(const metrics::MetricSuiteResult& m) {
-  return m.lrtl.has_value() ? *m.lrtl : std::numeric_limits<double>::quiet_NaN();
-}
+namespace {
 
 // %.9g, empty for NaN (CSV).
 std::string Exact(double v) {
@@ -42,6 +45,10 @@ std::string MethodLabel(const MethodScore& m) {
 }
 
 }  // namespace
+
+double Lrtl(const metrics::MetricSuiteResult& m) {
+  return m.lrtl.has_value() ? *m.lrtl : std::numeric_limits<double>::quiet_NaN();
+}
 
 std::vector<fs::path> LeaderboardFiles(const fs::path& out) {
   return {out / "leaderboard.md", out / "leaderboard.csv", out / "leaderboard.json",
@@ -89,10 +96,11 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-std::string LeaderboardMarkdown(const BenchmarkResult& r) {
+std::string LeaderboardMarkdown(const Report& report) {
   std::ostringstream md;
+  const BenchmarkResult& r = report.result;
   const RunConfig& c = r.config;
-  md << "# " << c.title << "\n\n";
+  md << "# " << report.options.title << "\n\n";
   md << "Data `" << c.data.string() << "`, K = " << c.samples << " samples per scene, seed "
      << c.seed << ", FVMD features `" << c.fvmd_accel << "`. futuretracks "
      << r.versions.value("futuretracks", "?") << " (commit "
@@ -124,7 +132,7 @@ std::string LeaderboardMarkdown(const BenchmarkResult& r) {
         "against.\n\n"
         "MSE metrics in squared pixels at the data's resolution, LRTL in pixels, kappa (sample "
         "variance, squared pixels) is compared with the ground truth's (GT). Definitions: "
-        "METRICS.md.\n";
+        "docs/metrics.md.\n";
   if (!r.skipped.empty()) {
     md << "\nNot run:\n";
     for (const std::string& s : r.skipped) md << "- " << s << "\n";
@@ -132,7 +140,8 @@ std::string LeaderboardMarkdown(const BenchmarkResult& r) {
   return md.str();
 }
 
-std::string LeaderboardCsv(const BenchmarkResult& r) {
+std::string LeaderboardCsv(const Report& report) {
+  const BenchmarkResult& r = report.result;
   std::ostringstream csv;
   csv << kLeaderboardCsvHeader << "\n";
   for (const SplitScore& s : r.splits) {
@@ -147,12 +156,13 @@ std::string LeaderboardCsv(const BenchmarkResult& r) {
   return csv.str();
 }
 
-OrderedJson LeaderboardJson(const BenchmarkResult& r) {
+OrderedJson LeaderboardJson(const Report& report) {
+  const BenchmarkResult& r = report.result;
   OrderedJson j;
   j["format"] = "futuretracks-leaderboard";
   j["format_version"] = 1;
-  j["title"] = r.config.title;
-  j["config"] = ToJson(r.config);
+  j["title"] = report.options.title;
+  j["config"] = ConfigJson(report);
   j["versions"] = r.versions;
   j["timings"] = {{"total_seconds", r.seconds},
                   {"predictions_computed", r.computed},
@@ -195,10 +205,19 @@ OrderedJson LeaderboardJson(const BenchmarkResult& r) {
   return j;
 }
 
-void WriteLeaderboard(const BenchmarkResult& result, const fs::path& out) {
+void RemoveLeaderboard(const fs::path& out) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;
+  for (const fs::path& f : LeaderboardFiles(out)) {
+    fs::remove(f, ec);
+    if (ec) throw IoError("cannot remove the stale '" + f.string() + "': " + ec.message());
+  }
+}
+
+void WriteLeaderboard(const Report& report, const fs::path& out) {
   const std::vector<fs::path> files = LeaderboardFiles(out);
-  const std::string contents[] = {LeaderboardMarkdown(result), LeaderboardCsv(result),
-                                  LeaderboardJson(result).dump(2) + "\n", LeaderboardHtml(result)};
+  const std::string contents[] = {LeaderboardMarkdown(report), LeaderboardCsv(report),
+                                  LeaderboardJson(report).dump(2) + "\n", LeaderboardHtml(report)};
 
   // every file complete under a temporary name first, then the renames
   std::vector<fs::path> temps;
@@ -211,8 +230,8 @@ void WriteLeaderboard(const BenchmarkResult& result, const fs::path& out) {
       std::error_code ec;
       fs::rename(temps[i], files[i], ec);
       if (ec) {
-        throw IoError("run-benchmark: cannot rename '" + temps[i].string() + "' to '" +
-                      files[i].string() + "': " + ec.message());
+        throw IoError("cannot rename '" + temps[i].string() + "' to '" + files[i].string() +
+                      "': " + ec.message());
       }
     }
   } catch (...) {
@@ -223,4 +242,4 @@ void WriteLeaderboard(const BenchmarkResult& result, const fs::path& out) {
   }
 }
 
-}  // namespace ft::benchmarks
+}  // namespace ft::reports

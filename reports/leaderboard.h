@@ -1,5 +1,5 @@
 #pragma once
-// The leaderboard files of a benchmark run (SPEC section 8):
+// The leaderboard files of a benchmark run (docs/benchmark.md):
 //   leaderboard.md    a table per split like the paper's Table 3 (FVMD, FVMD(S), Best-of-K,
 //                     LRTL), plus mse_min / mse_mean / mse_meant and kappa
 //   leaderboard.csv   one row per (split, method): split, method, fvmd, fvmd_s, best_of_k,
@@ -9,14 +9,18 @@
 //                     trajectories over frame 0 per method and scene (inline PNG + SVG,
 //                     blue -> purple -> pink with time)
 // Privileged rows (oracles) are marked; the oracle on the data's own engine is the floor.
+//
+// A leaderboard claims a successful run: RemoveLeaderboard clears the folder's files when a
+// run starts, WriteLeaderboard writes all four (atomically) only once it succeeded.
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "benchmarks/benchmark_runner.h"
 #include "core/json_io.h"
+#include "metrics/metric_suite.h"
+#include "reports/report.h"
 
-namespace ft::benchmarks {
+namespace ft::reports {
 
 // The four files' paths in `out`, in the order above.
 std::vector<std::filesystem::path> LeaderboardFiles(const std::filesystem::path& out);
@@ -25,20 +29,27 @@ std::vector<std::filesystem::path> LeaderboardFiles(const std::filesystem::path&
 inline constexpr const char* kLeaderboardCsvHeader =
     "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt";
 
-std::string LeaderboardMarkdown(const BenchmarkResult& result);
-std::string LeaderboardCsv(const BenchmarkResult& result);
-OrderedJson LeaderboardJson(const BenchmarkResult& result);
-std::string LeaderboardHtml(const BenchmarkResult& result);
+std::string LeaderboardMarkdown(const Report& report);
+std::string LeaderboardCsv(const Report& report);
+OrderedJson LeaderboardJson(const Report& report);
+std::string LeaderboardHtml(const Report& report);
 
 // A metric value as the tables print it: 3-4 significant digits, "n/a" for NaN.
 std::string FormatMetric(double value);
 
+// LRTL, NaN when no object had enough grid points.
+double Lrtl(const metrics::MetricSuiteResult& m);
+
 // Standard base64 (RFC 4648, with padding), for inline images.
 std::string Base64(const std::string& bytes);
+
+// Removes the four files from `out` if they are there (a stale leaderboard of an earlier run
+// must not outlive a failing one). Throws ft::IoError.
+void RemoveLeaderboard(const std::filesystem::path& out);
 
 // Writes the four files into `out`: each is first written completely under a temporary
 // name, then all are renamed into place, so no file is ever half-written and a failure
 // before the renames leaves none. Throws ft::IoError.
-void WriteLeaderboard(const BenchmarkResult& result, const std::filesystem::path& out);
+void WriteLeaderboard(const Report& report, const std::filesystem::path& out);
 
-}  // namespace ft::benchmarks
+}  // namespace ft::reports

@@ -6,12 +6,17 @@
 #include <cstdio>
 #include <sstream>
 
-#include "benchmarks/leaderboard.h"
 #include "core/progress.h"
+#include "reports/leaderboard.h"
 
-namespace ft::benchmarks {
+namespace ft::reports {
 
 namespace {
+
+using benchmarks::BenchmarkResult;
+using benchmarks::MethodScore;
+using benchmarks::RunConfig;
+using benchmarks::SplitScore;
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -47,10 +52,6 @@ std::string TimeColour(double s) {
                 static_cast<int>(a[1] + (b[1] - a[1]) * u),
                 static_cast<int>(a[2] + (b[2] - a[2]) * u));
   return buf;
-}
-
-double Lrtl(const metrics::MetricSuiteResult& m) {
-  return m.lrtl.has_value() ? *m.lrtl : std::numeric_limits<double>::quiet_NaN();
 }
 
 struct MetricColumn {
@@ -168,11 +169,12 @@ void Trajectories(const ScenePicture& p, const TrackPicture& tracks, const std::
 
 }  // namespace
 
-std::string LeaderboardHtml(const BenchmarkResult& r) {
+std::string LeaderboardHtml(const Report& report) {
   std::ostringstream h;
+  const BenchmarkResult& r = report.result;
   const RunConfig& c = r.config;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
-    << Escape(c.title)
+  const std::string& title = report.options.title;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << Escape(title)
     << "</title>\n<style>\n"
        "body{font-family:system-ui,-apple-system,Segoe "
        "UI,Roboto,sans-serif;margin:24px;color:#222;max-width:1400px}\n"
@@ -200,14 +202,14 @@ std::string LeaderboardHtml(const BenchmarkResult& r) {
   int css_index = 0;
   std::vector<std::vector<std::string>> css(r.splits.size());
   for (std::size_t s = 0; s < r.splits.size(); ++s) {
-    for (const ScenePicture& p : r.splits[s].pictures) {
+    for (const ScenePicture& p : report.pictures[s]) {
       const std::string name = "f" + std::to_string(css_index++);
       h << "." << name << "{background-image:url(data:image/png;base64," << Base64(p.image_png)
         << ")}\n";
       css[s].push_back(name);
     }
   }
-  h << "</style></head><body>\n<h1>" << Escape(c.title) << "</h1>\n";
+  h << "</style></head><body>\n<h1>" << Escape(title) << "</h1>\n";
   h << "<p class=\"note\">Data <code>" << Escape(c.data.string()) << "</code>, K = " << c.samples
     << " samples per scene, seed " << c.seed << ", FVMD features <code>" << Escape(c.fvmd_accel)
     << "</code>; futuretracks " << Escape(r.versions.value("futuretracks", "?"))
@@ -229,13 +231,14 @@ std::string LeaderboardHtml(const BenchmarkResult& r) {
     for (const auto& col : kColumns) Chart(split, col, h);
     h << "</div>\n";
 
-    if (!split.pictures.empty()) {
+    const std::vector<ScenePicture>& pictures = report.pictures[s];
+    if (!pictures.empty()) {
       h << "<h3>Sampled trajectories (sample 0) over frame 0</h3>\n<p class=\"note\">Time: "
         << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ".</p>\n";
       h << "<div class=\"pictures\" style=\"grid-template-columns:repeat("
         << split.methods.size() + 1 << ",max-content)\">\n";
-      for (std::size_t i = 0; i < split.pictures.size(); ++i) {
-        const ScenePicture& p = split.pictures[i];
+      for (std::size_t i = 0; i < pictures.size(); ++i) {
+        const ScenePicture& p = pictures[i];
         Trajectories(p, p.truth, css[s][i], "scene " + p.id + ": ground truth", h);
         for (std::size_t m = 0; m < p.methods.size() && m < split.methods.size(); ++m) {
           Trajectories(p, p.methods[m], css[s][i], "scene " + p.id + ": " + split.methods[m].name,
@@ -255,4 +258,4 @@ std::string LeaderboardHtml(const BenchmarkResult& r) {
   return h.str();
 }
 
-}  // namespace ft::benchmarks
+}  // namespace ft::reports

@@ -8,5 +8,5 @@ endfunction()
 
 ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::generator)
 if(TARGET ft_benchmarks)
-  ft_add_tool(run-benchmark SOURCES run_benchmark.cc LIBS ft::benchmarks)
+  ft_add_tool(run-benchmark SOURCES run_benchmark.cc LIBS ft::benchmarks ft::reports)
 endif()

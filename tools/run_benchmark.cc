@@ -8,8 +8,10 @@
 //   run-benchmark --list               the methods compiled into this build
 //   run-benchmark score --gt GT.npy --pred PRED.npy [--objects OBJ.npy]
 //                       [--fvmd-accel reference|second-difference] --json OUT.json [--threads N]
-//                                      scores arrays of forecasts (METRICS.md)
-// Exit codes: 0 success, 2 bad input or usage (message on stderr), 1 internal error.
+//                                      scores arrays of forecasts (docs/metrics.md)
+// The leaderboard files are written here, once a run succeeded; the stale ones of an earlier
+// run are removed before it starts, so a failed run never leaves a leaderboard behind.
+// Exit codes (core/tool_main.h): 0 success, 2 bad input, 1 internal error.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -18,19 +20,17 @@
 #include "benchmarks/benchmark_runner.h"
 #include "benchmarks/default_benchmark.h"
 #include "benchmarks/forecaster_registry.h"
-#include "benchmarks/leaderboard.h"
 #include "benchmarks/score_arrays.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/tool_main.h"
+#include "reports/leaderboard.h"
 
 namespace {
 
+namespace fs = std::filesystem;
 constexpr const char* kName = "run-benchmark";
-
-int Fail(int code, const std::string& message) {
-  std::cerr << kName << ": error: " << message << "\n";
-  return code;
-}
+constexpr const char* kDefaultTitle = "futuretracks leaderboard (embedded default)";
 
 void PrintMethods() {
   for (const auto& e : ft::benchmarks::Methods().entries()) {
@@ -38,12 +38,20 @@ void PrintMethods() {
   }
 }
 
-void Report(const ft::benchmarks::BenchmarkResult& r) {
-  std::cout << ft::benchmarks::LeaderboardMarkdown(r) << "\n";
-  const std::filesystem::path out = std::filesystem::absolute(r.config.out).lexically_normal();
-  std::cout << "leaderboard written to " << out.string() << "/leaderboard.{md,csv,json,html} in "
-            << ft::FormatDuration(r.seconds) << " (" << r.computed << " predictions computed, "
-            << r.reused << " reused)\n";
+// Runs `run` (the benchmark, or the embedded default) and writes its leaderboard into `out`,
+// only once it succeeded; a stale leaderboard there is removed first.
+template <typename Run>
+void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options, Run run) {
+  ft::reports::CheckReportOptions(options);
+  ft::reports::RemoveLeaderboard(out);
+  const ft::reports::Report report = ft::reports::MakeReport(run(), options);
+  ft::reports::WriteLeaderboard(report, out);
+
+  const ft::benchmarks::BenchmarkResult& r = report.result;
+  std::cout << ft::reports::LeaderboardMarkdown(report) << "\n";
+  std::cout << "leaderboard written to " << fs::absolute(out).lexically_normal().string()
+            << "/leaderboard.{md,csv,json,html} in " << ft::FormatDuration(r.seconds) << " ("
+            << r.computed << " predictions computed, " << r.reused << " reused)\n";
 }
 
 }  // namespace
@@ -54,10 +62,12 @@ int main(int argc, char** argv) {
       "with no arguments, the embedded default",
       kName};
   app.require_subcommand(0, 1);
+  app.footer(ft::ExitCodeHelp());
 
   // the runner: flags straight into the config structs
   ft::benchmarks::RunConfig run;
   ft::benchmarks::DefaultBenchmarkConfig def;
+  ft::reports::ReportOptions report;
   std::string data, out, cache;
   bool list = false;
   app.add_option("--data", data,
@@ -76,7 +86,7 @@ int main(int argc, char** argv) {
   app.add_option("--fvmd-accel", run.fvmd_accel, "FVMD acceleration: reference | second-difference")
       ->capture_default_str();
   app.add_option("--seed", run.seed, "benchmark seed")->capture_default_str();
-  app.add_option("--pictures", run.pictures, "scenes per split drawn in the HTML report")
+  app.add_option("--pictures", report.pictures, "scenes per split drawn in the HTML report")
       ->capture_default_str();
   app.add_option("--cache", cache,
                  "embedded default only: where its data is generated (default: "
@@ -90,6 +100,7 @@ int main(int argc, char** argv) {
       "score",
       "Score predicted track grids against ground-truth futures (.npy arrays) and "
       "write the metrics as JSON");
+  score->footer(ft::ExitCodeHelp());
   score->add_option("--gt", gt, "ground-truth futures, float32 [S, K, T, Gy, Gx, 2]")->required();
   score->add_option("--pred", pred, "predicted samples, float32 [S, K, T, Gy, Gx, 2]")->required();
   score->add_option("--objects", objects, "frame-0 object ids, integer [S, Gy, Gx]; enables lrtl");
@@ -109,52 +120,49 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return Fail(2, std::string(e.what()) + " (see --help)");
+    return ft::ReportFailure(kName, ft::kExitBadInput, std::string(e.what()) + " (see --help)");
   }
 
-  try {
+  return ft::RunToolBody(kName, [&] {
     if (*score) {
       config.gt = gt;
       config.pred = pred;
       config.objects = objects;
       config.json = json;
       ft::benchmarks::RunScore(config);
-      return 0;
+      return ft::kExitSuccess;
     }
     if (list) {
       PrintMethods();
-      return 0;
+      return ft::kExitSuccess;
     }
     if (data.empty()) {
       // the embedded default: only the output, cache and thread flags apply
       for (const char* flag : {"--methods", "--samples", "--splits", "--train-split",
                                "--checkpoints", "--fvmd-accel", "--seed", "--pictures"}) {
         if (app.count(flag) > 0) {
-          return Fail(2, std::string(flag) +
-                             " needs --data (without --data run-benchmark runs "
-                             "the embedded default)");
+          throw ft::InputError(std::string(flag) +
+                               " needs --data (without --data run-benchmark runs "
+                               "the embedded default)");
         }
       }
       if (!out.empty()) def.out = out;
       if (!cache.empty()) def.cache = cache;
       def.threads = run.threads;
+      report.title = kDefaultTitle;
       std::cout << "run-benchmark: embedded default; data cached in "
-                << std::filesystem::absolute(def.cache).lexically_normal().string()
+                << fs::absolute(def.cache).lexically_normal().string()
                 << " (generated on the first run, reused after)\n"
                 << std::flush;
-      Report(ft::benchmarks::RunDefaultBenchmark(def));
-      return 0;
+      RunAndReport(def.out, report, [&] { return ft::benchmarks::RunDefaultBenchmark(def); });
+      return ft::kExitSuccess;
     }
-    if (!cache.empty()) return Fail(2, "--cache applies only to the embedded default (no --data)");
+    if (!cache.empty()) {
+      throw ft::InputError("--cache applies only to the embedded default (no --data)");
+    }
     run.data = data;
     if (!out.empty()) run.out = out;
-    Report(ft::benchmarks::RunBenchmark(run));
-  } catch (const ft::InputError& e) {
-    return Fail(2, e.what());
-  } catch (const ft::IoError& e) {
-    return Fail(2, e.what());
-  } catch (const std::exception& e) {
-    return Fail(1, std::string("internal: ") + e.what());
-  }
-  return 0;
+    RunAndReport(run.out, report, [&] { return ft::benchmarks::RunBenchmark(run); });
+    return ft::kExitSuccess;
+  });
 }

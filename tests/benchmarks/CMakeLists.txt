@@ -1,7 +1,9 @@
 # Tests of ft::benchmarks: the array scorer behind `run-benchmark score`.
 ft_add_test(benchmarks_score_arrays_test SOURCES score_arrays_test.cc LIBS ft::benchmarks)
-# the forecaster registry, the methods that need no rendering, leaderboard helpers
+# the forecaster registry, the methods that need no rendering and the hooks of each method
 ft_add_test(benchmarks_forecaster_registry_test SOURCES forecaster_registry_test.cc LIBS ft::benchmarks)
+# the prediction cache: key bytes, hits, files
+ft_add_test(benchmarks_prediction_cache_test SOURCES prediction_cache_test.cc LIBS ft::benchmarks)
 # the embedded default: eval-id + eval-ood + train data, both eval splits on the leaderboard
 ft_add_test(benchmarks_default_benchmark_test SOURCES default_benchmark_test.cc
-            LIBS ft::benchmarks ft::dataset ft::generator)
+            LIBS ft::benchmarks ft::reports ft::dataset ft::generator)

@@ -1,6 +1,7 @@
 // The embedded default (`run-benchmark` with no arguments): its data holds eval-id on movi-a,
 // eval-ood on movi-a-ood and the train split; its run scores both eval splits and the
-// leaderboard lists both. Sizes are shrunk so the whole default path runs in seconds.
+// leaderboard made from its result lists both. Sizes are shrunk so the whole default path runs in
+// seconds.
 #include "benchmarks/default_benchmark.h"
 
 #include <gtest/gtest.h>
@@ -10,8 +11,10 @@
 #include <set>
 
 #include "benchmark_test_data.h"
+#include "benchmarks/benchmark_runner.h"
 #include "core/json_io.h"
 #include "dataset/manifest.h"
+#include "reports/leaderboard.h"
 
 namespace ft::benchmarks {
 namespace {
@@ -44,7 +47,7 @@ TEST(DefaultBenchmark, DataHoldsEvalOodOnTheOodPreset) {
   ASSERT_TRUE(EnsureDefaultData(c));
   EXPECT_FALSE(EnsureDefaultData(c)) << "a complete cache must be reused";
 
-  const OrderedJson m = dataset::ReadManifest(c.cache / "dataset.json");
+  const OrderedJson m = dataset::Manifest::Read(c.cache).json();
   const OrderedJson& splits = m.at("splits");
   ASSERT_TRUE(splits.contains("eval-id"));
   ASSERT_TRUE(splits.contains("eval-ood"));
@@ -80,6 +83,8 @@ TEST(DefaultBenchmark, LeaderboardListsBothEvalSplits) {
   EXPECT_EQ(r.splits[1].name, "eval-ood");
   EXPECT_EQ(r.splits[1].preset, "movi-a-ood");
 
+  // the leaderboard written from it, as run-benchmark writes it
+  reports::WriteLeaderboard(reports::MakeReport(r, {}), c.out);
   const Json board = ReadJsonFile(c.out / "leaderboard.json");
   std::vector<std::string> names;
   for (const auto& s : board.at("splits")) names.push_back(s.at("name").get<std::string>());

@@ -1,5 +1,6 @@
-// The forecaster registry and the methods that need no rendering: names, specs, errors,
-// the static and nearest-neighbour forecasters, and the leaderboard formatting helpers.
+// The forecaster registry and the methods that need no rendering: names, specs, errors, the
+// hooks each method supplies (inputs, cache-key fields, checks), the static and
+// nearest-neighbour forecasters.
 #include "benchmarks/forecaster_registry.h"
 
 #include <gmock/gmock.h>
@@ -7,7 +8,6 @@
 
 #include <cmath>
 
-#include "benchmarks/leaderboard.h"
 #include "benchmarks/nearest_neighbour.h"
 #include "benchmarks/static_forecaster.h"
 #include "core/error.h"
@@ -74,14 +74,35 @@ TEST(ForecasterRegistry, ExternalSpecMustHaveANameAndAFolder) {
 }
 
 TEST(ForecasterRegistry, ResolvesExternalAndStatic) {
+  const Image8 im = Flat(100);
+  const ForecastInput in = SmallInput(im);
   const ResolvedMethod ext = ResolveMethod("external:mine=/tmp", {});
+  EXPECT_EQ(ext.spec, "external:mine=/tmp");
   EXPECT_EQ(ext.name, "external:mine");
   EXPECT_EQ(ext.slug, "external_mine");
-  EXPECT_TRUE(ext.reads_files);
-  EXPECT_FALSE(ext.privileged);
+  // the cache key holds the predictions file's stamp (null: /tmp/eval-id/00000/tracks.npy is
+  // not there)
+  EXPECT_EQ(ext.cache_key_fields(in).dump(), R"({"file":null})");
+  EXPECT_FALSE(ext.privileged());
+  EXPECT_FALSE(ext.is_floor("bullet"));
+  EXPECT_THAT([&] { ext.check_input(in); }, ThrowsMessage<InputError>(HasSubstr("missing")));
   const ResolvedMethod st = ResolveMethod("static", {});
   EXPECT_EQ(st.name, "static");
   EXPECT_FALSE(st.make()->privileged());
+  EXPECT_FALSE(st.privileged());
+  EXPECT_FALSE(st.inputs.frame1);
+  EXPECT_EQ(st.cache_key_fields(in).dump(), "{}");
+  EXPECT_NO_THROW(st.check_input(in));
+}
+
+TEST(ForecasterRegistry, TheOracleIsPrivilegedAndTheFloorOnItsOwnEngine) {
+  const ResolvedMethod m = ResolveMethod("oracle-resim:bullet", {});
+  EXPECT_EQ(m.slug, "oracle-resim_bullet");
+  EXPECT_TRUE(m.privileged());
+  EXPECT_TRUE(m.inputs.scene);
+  EXPECT_TRUE(m.make()->privileged());
+  EXPECT_TRUE(m.is_floor("bullet"));
+  EXPECT_FALSE(m.is_floor("ode"));
 }
 
 TEST(ForecasterRegistry, DefaultMethodsNeedNoArgument) {
@@ -163,21 +184,6 @@ TEST(NearestNeighbour, RejectsAnotherGrid) {
   NearestNeighbourForecaster f(index);
   EXPECT_THAT([&] { f.Predict(SmallInput(im)); },
               ThrowsMessage<InputError>(HasSubstr("8 x 8 grid")));
-}
-
-TEST(Leaderboard, FormatsMetricsAndBase64) {
-  EXPECT_EQ(FormatMetric(12345.6), "12346");
-  EXPECT_EQ(FormatMetric(123.25), "123.2");  // 123.25 is exact in binary: round half to even
-  EXPECT_EQ(FormatMetric(1.5), "1.50");
-  EXPECT_EQ(FormatMetric(0.0), "0.00");
-  EXPECT_EQ(FormatMetric(std::nan("")), "n/a");
-  EXPECT_EQ(Base64(""), "");
-  EXPECT_EQ(Base64("f"), "Zg==");
-  EXPECT_EQ(Base64("fo"), "Zm8=");
-  EXPECT_EQ(Base64("foo"), "Zm9v");
-  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
-  EXPECT_STREQ(kLeaderboardCsvHeader,
-               "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt");
 }
 
 }  // namespace

@@ -256,6 +256,23 @@ TEST(RunBenchmarkCli, RunnerFlagsWithoutDataAreAnError) {
   EXPECT_THAT(r.output, HasSubstr("--methods needs --data"));
 }
 
+TEST(RunBenchmarkCli, AReportFolderThatCannotBeMadeIsBadInput) {
+  const fs::path dir = FreshTempDir("ft_bench_cli_out");
+  ft::WriteFileAtomic(dir / "file", std::string("a file, not a folder\n"));
+  const ToolResult r =
+      RunTool("run-benchmark", "--data " + Q(Data()) + " --methods static --samples 4 --out " +
+                                   Q(dir / "file" / "report"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("run-benchmark: --out: cannot create"));
+  fs::remove_all(dir);
+}
+
+TEST(RunBenchmarkCli, HelpDocumentsTheExitCodes) {
+  const ToolResult r = RunTool("run-benchmark", "--help");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Exit codes: 0 success; 2 bad input"));
+}
+
 TEST(RunBenchmarkCli, ListPrintsTheRegistry) {
   const ToolResult r = RunTool("run-benchmark", "--list");
   EXPECT_EQ(r.code, 0) << r.output;

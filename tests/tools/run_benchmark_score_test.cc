@@ -1,5 +1,5 @@
 // run-benchmark score as a user runs it: exit codes, one-line errors naming the file, and the
-// JSON report (METRICS.md, "Array scoring command").
+// JSON report (docs/metrics.md, "Scoring your own arrays").
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "core/atomic_file.h"
-#include "tests/support/subprocess.h"
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "tests/metrics/test_tracks.h"
+#include "tests/support/subprocess.h"
 
 namespace {
 
@@ -138,7 +138,7 @@ TEST_F(ScoreCliTest, FailedRunLeavesAnExistingReportUntouched) {
 TEST(ScoreCliUsageTest, WithoutTheSubcommandItIsTheRunner) {
   const Result r = RunTool("--samples 4");
   EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.output, HasSubstr("run-benchmark: error: --samples needs --data"));
+  EXPECT_THAT(r.output, HasSubstr("run-benchmark: --samples needs --data"));
   const Result help = RunTool("score --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_THAT(help.output, HasSubstr("--fvmd-accel"));
@@ -167,7 +167,7 @@ TEST_P(ScoreBadInputTest, FailsWithExitCodeTwoAndAClearMessage) {
   }
   const Result r = RunTool(Args(extra));
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("run-benchmark: error: "));
+  EXPECT_EQ(r.output.rfind("run-benchmark: ", 0), 0u) << r.output;
   EXPECT_THAT(r.output, HasSubstr(c.message));
   if (*c.file != '\0') {
     EXPECT_THAT(r.output, HasSubstr((dir_ / c.file).string()));

@@ -1,0 +1,61 @@
+#pragma once
+// What a benchmark run returns (benchmark_runner.h): per split and method the metric suite
+// (docs/metrics.md) over all scenes and per scene, with timings and provenance. The report
+// writers (reports/) turn it into the leaderboard files.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "benchmarks/run_config.h"
+#include "core/json_io.h"
+#include "metrics/metric_suite.h"
+
+namespace ft::benchmarks {
+
+// Scores of one method on one scene.
+struct SceneScore {
+  std::string id;
+  metrics::MetricSuiteResult metrics;
+  double predict_seconds = 0.0;   // when it was computed (also for cached results)
+  bool cached = false;            // reused from an earlier run
+  std::filesystem::path samples;  // the cache file holding its K samples (prediction_cache.h)
+};
+
+// One method on one split.
+struct MethodScore {
+  std::string name;
+  std::string spec;
+  std::string description;
+  bool privileged = false;
+  bool floor = false;  // oracle-resim on the data's own engine: the ground-truth floor
+  metrics::MetricSuiteResult metrics;
+  std::vector<SceneScore> scenes;
+  double predict_seconds = 0.0;  // summed over scenes
+  double score_seconds = 0.0;
+  int cached_scenes = 0;
+};
+
+struct SplitScore {
+  std::string name;
+  std::string engine;  // the data's engine
+  std::string preset;
+  int scenes = 0;
+  std::int64_t futures = 0;  // true futures per scene
+  int frames = 0;
+  int grid_y = 0;
+  int grid_x = 0;
+  std::vector<MethodScore> methods;
+};
+
+struct BenchmarkResult {
+  RunConfig config;  // as run: splits and methods resolved
+  std::vector<SplitScore> splits;
+  std::vector<std::string> skipped;  // "forecaster: <reason>" (skip_unavailable only)
+  OrderedJson versions;              // futuretracks, git commit, engines, Eigen, renderer
+  double seconds = 0.0;              // wall time of the run
+  int computed = 0;                  // (method, scene) predictions computed
+  int reused = 0;                    // ... and reused from the cache
+};
+
+}  // namespace ft::benchmarks

@@ -1,0 +1,27 @@
+#pragma once
+// What a benchmark run is asked to do (`run-benchmark --data DIR --methods a,b --samples K
+// --splits s,... --out REPORT_DIR --threads N`, docs/benchmark.md).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ft::benchmarks {
+
+struct RunConfig {
+  std::filesystem::path data;                 // dataset root (dataset.json)
+  std::vector<std::string> methods;           // method specs (forecaster_registry.h)
+  int samples = 64;                           // K, samples per scene
+  std::vector<std::string> splits;            // empty: every split of the dataset but train_split
+  std::filesystem::path out = "leaderboard";  // report folder (holds the prediction cache)
+  int threads = 0;                            // worker threads, 0: all cores
+  std::string train_split = "train";          // nearest-neighbour's retrieval set
+  std::filesystem::path checkpoints;          // LibTorch methods' checkpoints (empty: shipped)
+  std::string fvmd_accel = "reference";       // reference | second-difference
+  std::uint64_t seed = 0;  // benchmark seed (every method's sampling derives from it)
+  // The embedded default: methods that cannot be resolved (e.g. no checkpoint) are skipped
+  // with a note instead of failing the run.
+  bool skip_unavailable = false;
+};
+
+}  // namespace ft::benchmarks

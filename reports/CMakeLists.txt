@@ -1,0 +1,10 @@
+# ft::reports: the leaderboard files of a benchmark result (markdown, CSV, JSON, HTML) and
+# what they present beyond the result: the title and the pictures of sampled trajectories.
+# Depends on the result types of ft::benchmarks; the benchmarks never depend on it.
+ft_add_library(reports
+  SOURCES
+    pictures.cc
+    report.cc
+    leaderboard.cc
+    leaderboard_html.cc
+  PUBLIC_LIBS ft::core ft::metrics ft::benchmarks ft::dataset)

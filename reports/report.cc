@@ -1,0 +1,41 @@
+#include "reports/report.h"
+
+#include "core/error.h"
+#include "dataset/manifest.h"
+
+namespace ft::reports {
+
+void CheckReportOptions(const ReportOptions& options) {
+  if (options.pictures < 0) throw InputError("pictures: expected a count >= 0");
+}
+
+Report MakeReport(benchmarks::BenchmarkResult result, const ReportOptions& options) {
+  CheckReportOptions(options);
+  Report report;
+  report.options = options;
+  const dataset::Manifest data = dataset::Manifest::Read(result.config.data);
+  for (const benchmarks::SplitScore& split : result.splits) {
+    report.pictures.push_back(SplitPictures(data, split, result.config.samples, options.pictures));
+  }
+  report.result = std::move(result);
+  return report;
+}
+
+OrderedJson ConfigJson(const Report& report) {
+  const benchmarks::RunConfig& c = report.result.config;
+  return {{"data", c.data.string()},
+          {"methods", c.methods},
+          {"samples", c.samples},
+          {"splits", c.splits},
+          {"out", c.out.string()},
+          {"threads", c.threads},
+          {"train_split", c.train_split},
+          {"checkpoints", c.checkpoints.string()},
+          {"fvmd_accel", c.fvmd_accel},
+          {"seed", c.seed},
+          {"pictures", report.options.pictures},
+          {"skip_unavailable", c.skip_unavailable},
+          {"title", report.options.title}};
+}
+
+}  // namespace ft::reports

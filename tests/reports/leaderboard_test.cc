@@ -1,0 +1,117 @@
+// The leaderboard writers: formatting helpers, what the files say of a result (title, the
+// definitions' pointer, config order, marked rows), and the write/remove rule (four files,
+// all or none).
+#include "reports/leaderboard.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "tests/benchmarks/benchmark_test_data.h"
+
+namespace ft::reports {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// A result of two methods on one split, no pictures.
+Report SmallReport() {
+  Report r;
+  r.options.title = "a title";
+  r.options.pictures = 0;
+  benchmarks::RunConfig& c = r.result.config;
+  c.data = "data";
+  c.methods = {"static", "oracle-resim:bullet"};
+  c.samples = 4;
+  c.splits = {"eval-id"};
+  benchmarks::SplitScore s;
+  s.name = "eval-id";
+  s.engine = "bullet";
+  s.preset = "movi-a";
+  s.scenes = 1;
+  s.futures = 4;
+  s.frames = 24;
+  s.grid_y = s.grid_x = 16;
+  benchmarks::MethodScore st;
+  st.name = st.spec = "static";
+  st.metrics.fvmd = 12.5;
+  benchmarks::MethodScore oracle;
+  oracle.name = oracle.spec = "oracle-resim:bullet";
+  oracle.privileged = oracle.floor = true;
+  oracle.metrics.fvmd = 1.25;
+  s.methods = {st, oracle};
+  r.result.splits = {s};
+  r.result.versions = {{"futuretracks", "1.0"}, {"git_commit", "0123456789abcdef"}};
+  r.pictures.resize(1);
+  return r;
+}
+
+TEST(Leaderboard, FormatsMetricsAndBase64) {
+  EXPECT_EQ(FormatMetric(12345.6), "12346");
+  EXPECT_EQ(FormatMetric(123.25), "123.2");  // 123.25 is exact in binary: round half to even
+  EXPECT_EQ(FormatMetric(1.5), "1.50");
+  EXPECT_EQ(FormatMetric(0.0), "0.00");
+  EXPECT_EQ(FormatMetric(std::nan("")), "n/a");
+  EXPECT_EQ(Base64(""), "");
+  EXPECT_EQ(Base64("f"), "Zg==");
+  EXPECT_EQ(Base64("fo"), "Zm8=");
+  EXPECT_EQ(Base64("foo"), "Zm9v");
+  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
+  EXPECT_STREQ(kLeaderboardCsvHeader,
+               "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt");
+}
+
+TEST(Leaderboard, MarkdownHasTheTitleTheMarkedRowsAndPointsAtTheDefinitions) {
+  const std::string md = LeaderboardMarkdown(SmallReport());
+  EXPECT_EQ(md.rfind("# a title\n\n", 0), 0u) << md;
+  EXPECT_THAT(md, HasSubstr("| static | 12.50 |"));
+  EXPECT_THAT(md, HasSubstr("| oracle-resim:bullet † (floor) | 1.25 |"));
+  EXPECT_THAT(md, HasSubstr("Definitions: docs/metrics.md.\n"));
+  EXPECT_THAT(md, Not(HasSubstr("METRICS.md")));
+}
+
+TEST(Leaderboard, JsonRecordsTheConfigWithTheReportsOptionsInPlace) {
+  const OrderedJson j = LeaderboardJson(SmallReport());
+  EXPECT_EQ(j.at("title"), "a title");
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.at("config").items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"data", "methods", "samples", "splits", "out",
+                                            "threads", "train_split", "checkpoints", "fvmd_accel",
+                                            "seed", "pictures", "skip_unavailable", "title"}));
+  EXPECT_EQ(j.at("config").at("pictures"), 0);
+}
+
+TEST(Leaderboard, HtmlIsSelfContained) {
+  const std::string html = LeaderboardHtml(SmallReport());
+  EXPECT_THAT(html, HasSubstr("<title>a title</title>"));
+  EXPECT_THAT(html, HasSubstr("<table class=\"leaderboard\" data-split=\"eval-id\">"));
+  EXPECT_THAT(html, Not(HasSubstr("<script")));
+  EXPECT_THAT(html, Not(HasSubstr("METRICS.md")));
+}
+
+TEST(Leaderboard, WritesAllFourFilesAndRemovesThem) {
+  const fs::path out = benchmarks::testing::FreshTempDir("ft_reports_write");
+  WriteLeaderboard(SmallReport(), out);
+  for (const fs::path& f : LeaderboardFiles(out)) EXPECT_TRUE(fs::is_regular_file(f)) << f;
+  EXPECT_EQ(ReadFile(out / "leaderboard.csv").substr(0, std::string(kLeaderboardCsvHeader).size()),
+            kLeaderboardCsvHeader);
+  RemoveLeaderboard(out);
+  for (const fs::path& f : LeaderboardFiles(out)) EXPECT_FALSE(fs::exists(f)) << f;
+  RemoveLeaderboard(out / "not-there");  // nothing to remove is fine
+  fs::remove_all(out);
+}
+
+TEST(ReportOptions, RejectANegativePictureCount) {
+  ReportOptions o;
+  o.pictures = -1;
+  EXPECT_THROW(CheckReportOptions(o), InputError);
+  EXPECT_NO_THROW(CheckReportOptions(ReportOptions{}));
+}
+
+}  // namespace
+}  // namespace ft::reports
