@@ -17,8 +17,7 @@ fs::path ExecutableDir() {
 fs::path SharedDataDir() {
   if (const char* env = std::getenv("FT_DATA_DIR"); env != nullptr && *env != '\0') {
     if (!fs::is_directory(env)) {
-      throw IoError(std::string("ft::SharedDataDir(): FT_DATA_DIR='") + env +
-                    "' is not a folder");
+      throw IoError(std::string("ft::SharedDataDir(): FT_DATA_DIR='") + env + "' is not a folder");
     }
     return env;
   }

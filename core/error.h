@@ -41,16 +41,16 @@ namespace internal {
 // Always-on invariant checks (also in Release builds); they throw ft::InternalError.
 //   FT_CHECK(n > 0);
 //   FT_CHECK_MSG(n > 0, "n = " << n);
-#define FT_CHECK(cond)                                                          \
-  do {                                                                          \
+#define FT_CHECK(cond)                                                             \
+  do {                                                                             \
     if (!(cond)) ::ft::internal::ThrowCheckFailure(#cond, __FILE__, __LINE__, ""); \
   } while (0)
 
-#define FT_CHECK_MSG(cond, stream_expr)                                          \
-  do {                                                                           \
-    if (!(cond)) {                                                               \
-      std::ostringstream ft_check_os_;                                           \
-      ft_check_os_ << stream_expr;                                               \
+#define FT_CHECK_MSG(cond, stream_expr)                                                 \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
+      std::ostringstream ft_check_os_;                                                  \
+      ft_check_os_ << stream_expr;                                                      \
       ::ft::internal::ThrowCheckFailure(#cond, __FILE__, __LINE__, ft_check_os_.str()); \
-    }                                                                            \
+    }                                                                                   \
   } while (0)

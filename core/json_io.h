@@ -1,7 +1,6 @@
 #pragma once
 // JSON files through nlohmann::json, with errors that name the file.
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 namespace ft {

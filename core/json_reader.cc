@@ -130,7 +130,8 @@ const Json& JsonObjectReader::Array(const char* key) {
 JsonObjectReader JsonObjectReader::Element(const Json& array, const char* key,
                                            std::size_t i) const {
   const std::string name = FieldName(key) + "[" + std::to_string(i) + "]";
-  if (!array[i].is_object()) throw InputError(name + ": expected an object, got " + array[i].dump());
+  if (!array[i].is_object())
+    throw InputError(name + ": expected an object, got " + array[i].dump());
   return JsonObjectReader(array[i], name);
 }
 

@@ -3,13 +3,11 @@
 // consume is an error (Mitsuba's unused-property check), and every type error names the
 // file, the field path and the expected type:
 //   config.json: camera.focal_length_mm: expected a number, got "35"
-#include <string>
-#include <vector>
-
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include "core/json_io.h"
 

@@ -26,7 +26,8 @@ bool HostIsLittleEndian() {
   throw InputError("ft::ReadNpy(): '" + name + "': " + what);
 }
 
-// A tiny parser for the header dict, e.g. {'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }
+// A tiny parser for the header dict, e.g. {'descr': '<f4', 'fortran_order': False, 'shape': (2, 3),
+// }
 class HeaderParser {
  public:
   HeaderParser(const std::string& text, const std::string& name) : s_(text), name_(name) {}
@@ -134,33 +135,48 @@ class HeaderParser {
 
 std::size_t DTypeSize(DType dtype) {
   switch (dtype) {
-    case DType::kFloat32: return 4;
-    case DType::kFloat64: return 8;
-    case DType::kUInt8: return 1;
-    case DType::kInt32: return 4;
-    case DType::kInt64: return 8;
+    case DType::kFloat32:
+      return 4;
+    case DType::kFloat64:
+      return 8;
+    case DType::kUInt8:
+      return 1;
+    case DType::kInt32:
+      return 4;
+    case DType::kInt64:
+      return 8;
   }
   FT_CHECK(false);
 }
 
 const char* DTypeDescr(DType dtype) {
   switch (dtype) {
-    case DType::kFloat32: return "<f4";
-    case DType::kFloat64: return "<f8";
-    case DType::kUInt8: return "|u1";
-    case DType::kInt32: return "<i4";
-    case DType::kInt64: return "<i8";
+    case DType::kFloat32:
+      return "<f4";
+    case DType::kFloat64:
+      return "<f8";
+    case DType::kUInt8:
+      return "|u1";
+    case DType::kInt32:
+      return "<i4";
+    case DType::kInt64:
+      return "<i8";
   }
   FT_CHECK(false);
 }
 
 const char* DTypeName(DType dtype) {
   switch (dtype) {
-    case DType::kFloat32: return "float32";
-    case DType::kFloat64: return "float64";
-    case DType::kUInt8: return "uint8";
-    case DType::kInt32: return "int32";
-    case DType::kInt64: return "int64";
+    case DType::kFloat32:
+      return "float32";
+    case DType::kFloat64:
+      return "float64";
+    case DType::kUInt8:
+      return "uint8";
+    case DType::kInt32:
+      return "int32";
+    case DType::kInt64:
+      return "int64";
   }
   FT_CHECK(false);
 }
@@ -174,11 +190,26 @@ std::int64_t NpyArray::NumElements() const {
 namespace {
 template <typename T>
 DType DTypeOf();
-template <> DType DTypeOf<float>() { return DType::kFloat32; }
-template <> DType DTypeOf<double>() { return DType::kFloat64; }
-template <> DType DTypeOf<std::uint8_t>() { return DType::kUInt8; }
-template <> DType DTypeOf<std::int32_t>() { return DType::kInt32; }
-template <> DType DTypeOf<std::int64_t>() { return DType::kInt64; }
+template <>
+DType DTypeOf<float>() {
+  return DType::kFloat32;
+}
+template <>
+DType DTypeOf<double>() {
+  return DType::kFloat64;
+}
+template <>
+DType DTypeOf<std::uint8_t>() {
+  return DType::kUInt8;
+}
+template <>
+DType DTypeOf<std::int32_t>() {
+  return DType::kInt32;
+}
+template <>
+DType DTypeOf<std::int64_t>() {
+  return DType::kInt64;
+}
 }  // namespace
 
 template <typename T>
@@ -268,8 +299,7 @@ void WriteNpy(const std::filesystem::path& path, const std::vector<std::int64_t>
   WriteNpy(path, DType::kUInt8, shape, data.data());
 }
 
-NpyArray DecodeNpy(const std::string& bytes, const std::string& name,
-                   const NpyReadLimits& limits) {
+NpyArray DecodeNpy(const std::string& bytes, const std::string& name, const NpyReadLimits& limits) {
   if (!HostIsLittleEndian()) Fail(name, "big-endian hosts are not supported");
   if (bytes.size() < 10 || bytes.compare(0, 6, kMagic, 6) != 0) {
     Fail(name, "not a .npy file (bad magic)");
@@ -299,12 +329,19 @@ NpyArray DecodeNpy(const std::string& bytes, const std::string& name,
   HeaderParser(header, name).Parse(&descr, &fortran, &array.shape);
   if (fortran) Fail(name, "fortran_order arrays are not supported (expected C order)");
 
-  if (descr == "<f4") array.dtype = DType::kFloat32;
-  else if (descr == "<f8") array.dtype = DType::kFloat64;
-  else if (descr == "|u1" || descr == "<u1") array.dtype = DType::kUInt8;
-  else if (descr == "<i4") array.dtype = DType::kInt32;
-  else if (descr == "<i8") array.dtype = DType::kInt64;
-  else Fail(name, "unsupported dtype '" + descr + "' (expected float32, float64, uint8, int32 or int64, little-endian)");
+  if (descr == "<f4")
+    array.dtype = DType::kFloat32;
+  else if (descr == "<f8")
+    array.dtype = DType::kFloat64;
+  else if (descr == "|u1" || descr == "<u1")
+    array.dtype = DType::kUInt8;
+  else if (descr == "<i4")
+    array.dtype = DType::kInt32;
+  else if (descr == "<i8")
+    array.dtype = DType::kInt64;
+  else
+    Fail(name, "unsupported dtype '" + descr +
+                   "' (expected float32, float64, uint8, int32 or int64, little-endian)");
 
   if (static_cast<int>(array.shape.size()) > limits.max_dims) {
     Fail(name, "too many dimensions (" + std::to_string(array.shape.size()) + ")");

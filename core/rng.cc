@@ -36,9 +36,9 @@ std::uint64_t SceneSeed(std::uint64_t dataset_seed, std::string_view split,
 std::uint64_t FutureSeed(std::uint64_t scene_seed, std::uint64_t future_index,
                          std::uint64_t attempt) {
   // a distinct first counter keeps future seeds apart from any other stream of the scene
-  return DeriveSeed(DeriveSeed(DeriveSeed(scene_seed, 0x66757475726573ULL /* "futures" */),
-                               future_index),
-                    attempt);
+  return DeriveSeed(
+      DeriveSeed(DeriveSeed(scene_seed, 0x66757475726573ULL /* "futures" */), future_index),
+      attempt);
 }
 
 std::uint64_t Rng::NextU64() {

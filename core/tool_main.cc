@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "core/error.h"
 
@@ -24,6 +25,8 @@ int RunToolBody(const std::string& tool, const std::function<int()>& body) {
     return ReportFailure(tool, kExitBadInput, e.what());
   } catch (const IoError& e) {
     return ReportFailure(tool, kExitBadInput, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    return ReportFailure(tool, kExitBadInput, e.what());  // a user's path the system refused
   } catch (const std::exception& e) {
     return ReportFailure(tool, kExitInternalError, std::string("internal error: ") + e.what());
   }

@@ -2,7 +2,7 @@
 // The exit codes of every futuretracks tool, and the one place errors become them:
 //   0  success
 //   2  bad input: a flag, a file or folder of the user's that is malformed, cannot be read or
-//      cannot be written (ft::InputError, ft::IoError)
+//      cannot be written (ft::InputError, ft::IoError, std::filesystem::filesystem_error)
 //   1  internal error: a bug (ft::InternalError or any other exception)
 // A tool's main parses its flags, then returns RunToolBody(tool, body): body runs, and an
 // error is printed once as "<tool>: <message>" on stderr.

@@ -28,9 +28,9 @@ const OrderedJson& Field(const OrderedJson& object, const char* key, Check is, c
 
 int IntField(const OrderedJson& object, const char* key, const fs::path& path,
              const std::string& where, int min) {
-  const OrderedJson& v =
-      Field(object, key, [](const OrderedJson& j) { return j.is_number_integer(); },
-            "an integer", path, where);
+  const OrderedJson& v = Field(
+      object, key, [](const OrderedJson& j) { return j.is_number_integer(); }, "an integer", path,
+      where);
   const long long x = v.get<long long>();
   if (x < min || x > 1000000000) {
     throw InputError(Quote(path) + ": " + where + "." + key + " = " + std::to_string(x) +
@@ -41,15 +41,16 @@ int IntField(const OrderedJson& object, const char* key, const fs::path& path,
 
 std::string StringField(const OrderedJson& object, const char* key, const fs::path& path,
                         const std::string& where) {
-  return Field(object, key, [](const OrderedJson& j) { return j.is_string(); }, "a string",
-               path, where)
+  return Field(
+             object, key, [](const OrderedJson& j) { return j.is_string(); }, "a string", path,
+             where)
       .get<std::string>();
 }
 
 const OrderedJson& ObjectField(const OrderedJson& object, const char* key, const fs::path& path,
                                const std::string& where) {
-  return Field(object, key, [](const OrderedJson& j) { return j.is_object(); }, "an object",
-               path, where);
+  return Field(
+      object, key, [](const OrderedJson& j) { return j.is_object(); }, "an object", path, where);
 }
 
 SceneEntry ParseScene(const OrderedJson& s, const fs::path& path, const std::string& where) {
@@ -60,8 +61,9 @@ SceneEntry ParseScene(const OrderedJson& s, const fs::path& path, const std::str
     throw InputError(Quote(path) + ": " + where + ".id '" + e.id + "' does not match its index " +
                      std::to_string(e.index) + " (expected '" + SceneId(e.index) + "')");
   }
-  e.seed = Field(s, "seed", [](const OrderedJson& j) { return j.is_number_unsigned(); },
-                 "an unsigned integer", path, where)
+  e.seed = Field(
+               s, "seed", [](const OrderedJson& j) { return j.is_number_unsigned(); },
+               "an unsigned integer", path, where)
                .get<std::uint64_t>();
   e.objects = IntField(s, "objects", path, where, 0);
   for (const auto& [name, file] : ObjectField(s, "files", path, where).items()) {
@@ -103,15 +105,16 @@ OrderedJson ReadManifestJson(const fs::path& path) {
   } catch (const OrderedJson::parse_error& e) {
     throw InputError("'" + path.string() + "' is not valid JSON: " + e.what());
   }
-  if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" ||
-      !m.contains("splits") || !m["splits"].is_object()) {
-    throw InputError("'" + path.string() + "' is not a futuretracks dataset manifest "
+  if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" || !m.contains("splits") ||
+      !m["splits"].is_object()) {
+    throw InputError("'" + path.string() +
+                     "' is not a futuretracks dataset manifest "
                      "(expected an object with format \"futuretracks-dataset\" and \"splits\")");
   }
   if (m.value("format_version", 0) != kManifestFormatVersion) {
     throw InputError("'" + path.string() + "': format_version " +
-                     m.value("format_version", OrderedJson(0)).dump() + " is not supported (expected " +
-                     std::to_string(kManifestFormatVersion) + ")");
+                     m.value("format_version", OrderedJson(0)).dump() +
+                     " is not supported (expected " + std::to_string(kManifestFormatVersion) + ")");
   }
   return m;
 }
@@ -137,7 +140,8 @@ OrderedJson Statistics(const OrderedJson& scenes) {
   for (const auto& s : scenes) {
     placement += s.at("placement_attempt").get<long long>();
     objects += s.at("objects").get<long long>();
-    for (const auto& [fault, n] : s.at("rejected_futures").items()) rejected[fault] += n.get<long long>();
+    for (const auto& [fault, n] : s.at("rejected_futures").items())
+      rejected[fault] += n.get<long long>();
   }
   OrderedJson rej = OrderedJson::object();
   for (const auto& [fault, n] : rejected) rej[fault] = n;
@@ -211,7 +215,8 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
                 {"format_version", kManifestFormatVersion},
                 {"splits", OrderedJson::object()}};
   }
-  manifest["generator"] = {{"name", "futuretracks"}, {"version", kVersion}, {"git_commit", kGitCommit}};
+  manifest["generator"] = {
+      {"name", "futuretracks"}, {"version", kVersion}, {"git_commit", kGitCommit}};
 
   OrderedJson& splits = manifest["splits"];
   std::map<int, OrderedJson> scenes;
@@ -253,9 +258,11 @@ int MergeShardManifests(const fs::path& dir) {
     const std::string name = e.path().filename().string();
     if (IsShardManifestName(name)) shards.push_back(e.path());
   }
-  if (ec) throw IoError("generate-dataset merge: cannot read '" + dir.string() + "': " + ec.message());
+  if (ec)
+    throw IoError("generate-dataset merge: cannot read '" + dir.string() + "': " + ec.message());
   if (shards.empty()) {
-    throw InputError("generate-dataset merge: no dataset.shard-*-of-*.json manifests in '" + dir.string() + "'");
+    throw InputError("generate-dataset merge: no dataset.shard-*-of-*.json manifests in '" +
+                     dir.string() + "'");
   }
   std::sort(shards.begin(), shards.end());
   for (const auto& shard : shards) {

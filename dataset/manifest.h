@@ -23,7 +23,7 @@ struct SceneEntry {
   int index = 0;
   std::string id;  // SceneId(index)
   std::uint64_t seed = 0;
-  int objects = 0;                        // N, objects in the scene
+  int objects = 0;                            // N, objects in the scene
   std::map<std::string, std::string> sha256;  // file relative to the scene dir -> sha256
 
   // The sha256 of `file`, or "" when the manifest does not list it.

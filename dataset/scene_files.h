@@ -22,7 +22,9 @@ class SceneFiles {
   const SceneEntry& entry() const { return scene_; }
   const std::filesystem::path& dir() const { return dir_; }
   // dir() / relative (a file name of layout.h, or FrameRgbPath(...)).
-  std::filesystem::path Path(const std::filesystem::path& relative) const { return dir_ / relative; }
+  std::filesystem::path Path(const std::filesystem::path& relative) const {
+    return dir_ / relative;
+  }
 
   // ft::InputError when the scene's folder is missing (listed in the manifest, not on disk).
   void CheckExists() const;

@@ -6,9 +6,12 @@ namespace ft::generator {
 
 const char* FramesKeptName(FramesKept f) {
   switch (f) {
-    case FramesKept::kAll: return "all";
-    case FramesKept::kFirst: return "first";
-    case FramesKept::kNone: return "none";
+    case FramesKept::kAll:
+      return "all";
+    case FramesKept::kFirst:
+      return "first";
+    case FramesKept::kNone:
+      return "none";
   }
   FT_CHECK(false);
 }
@@ -33,12 +36,18 @@ void Validate(const GenerateConfig& c) {
     throw InputError("--split: expected a name of lower-case letters, digits, '-' and '_', got '" +
                      c.split + "'");
   }
-  if (c.scenes < 1) throw InputError("--scenes: expected a count >= 1, got " + std::to_string(c.scenes));
-  if (c.start < 0) throw InputError("--start: expected an index >= 0, got " + std::to_string(c.start));
-  if (c.start > 99999 - (c.scenes - 1)) throw InputError("--start/--scenes: scene indices must stay below 100000");
-  if (c.futures < 1) throw InputError("--futures: expected a count >= 1, got " + std::to_string(c.futures));
-  if (c.futures > 999) throw InputError("--futures: expected at most 999, got " + std::to_string(c.futures));
-  if (c.threads < 1) throw InputError("--threads: expected a count >= 1, got " + std::to_string(c.threads));
+  if (c.scenes < 1)
+    throw InputError("--scenes: expected a count >= 1, got " + std::to_string(c.scenes));
+  if (c.start < 0)
+    throw InputError("--start: expected an index >= 0, got " + std::to_string(c.start));
+  if (c.start > 99999 - (c.scenes - 1))
+    throw InputError("--start/--scenes: scene indices must stay below 100000");
+  if (c.futures < 1)
+    throw InputError("--futures: expected a count >= 1, got " + std::to_string(c.futures));
+  if (c.futures > 999)
+    throw InputError("--futures: expected at most 999, got " + std::to_string(c.futures));
+  if (c.threads < 1)
+    throw InputError("--threads: expected a count >= 1, got " + std::to_string(c.threads));
   if (c.shard_count < 1 || c.shard_index < 0 || c.shard_index >= c.shard_count) {
     throw InputError("--shard: expected i/N with 0 <= i < N");
   }
@@ -47,13 +56,15 @@ void Validate(const GenerateConfig& c) {
     throw InputError("--resolution: expected 1..2048 px, got " + std::to_string(*c.resolution));
   }
   if (c.frames_per_future && *c.frames_per_future < 2) {
-    throw InputError("--frames-per-future: expected T >= 2 (frame 0 plus at least one future frame), got " +
-                     std::to_string(*c.frames_per_future));
+    throw InputError(
+        "--frames-per-future: expected T >= 2 (frame 0 plus at least one future frame), got " +
+        std::to_string(*c.frames_per_future));
   }
   if (c.frames_per_future && *c.frames_per_future > 10000) {
     throw InputError("--frames-per-future: expected at most 10000");
   }
-  if (c.grid < 1) throw InputError("--grid: expected a grid size >= 1, got " + std::to_string(c.grid));
+  if (c.grid < 1)
+    throw InputError("--grid: expected a grid size >= 1, got " + std::to_string(c.grid));
 }
 
 void ApplyToPreset(const GenerateConfig& c, scenes::PresetConfig* preset) {

@@ -18,28 +18,28 @@ const char* FramesKeptName(FramesKept f);
 FramesKept FramesKeptFromName(const std::string& name);
 
 struct GenerateConfig {
-  std::filesystem::path out;          // dataset root (created if missing)
-  std::string split = "train";        // split name: [a-z0-9_-]+
+  std::filesystem::path out;    // dataset root (created if missing)
+  std::string split = "train";  // split name: [a-z0-9_-]+
   std::string preset = "movi-a";
   std::filesystem::path config_file;  // optional JSON overrides of the preset
   int scenes = 1;                     // number of scenes to generate
   int start = 0;                      // index of the first scene (for subsets and shards)
   int futures = 1;                    // futures per scene
   std::string engine = "bullet";
-  std::uint64_t seed = 0;             // dataset seed
+  std::uint64_t seed = 0;  // dataset seed
   FramesKept frames = FramesKept::kFirst;
-  int threads = 1;                    // worker threads (never changes the output)
-  int shard_index = 0;                // this process generates scenes i with i % shard_count
-  int shard_count = 1;                //   == shard_index
-  int max_future_attempts = 100;      // rejected rollouts tolerated per future
+  int threads = 1;                // worker threads (never changes the output)
+  int shard_index = 0;            // this process generates scenes i with i % shard_count
+  int shard_count = 1;            //   == shard_index
+  int max_future_attempts = 100;  // rejected rollouts tolerated per future
   // rendering and tracks; unset optionals keep the preset's (or config file's) values
-  std::optional<int> resolution;      // image width = height (px), 1..2048
+  std::optional<int> resolution;         // image width = height (px), 1..2048
   std::optional<int> frames_per_future;  // T >= 2
-  int grid = 32;                      // query grid Gx = Gy; must divide the resolution
-  std::filesystem::path mesh_dir;     // mesh files joining the preset's shape pool (--mesh-dir)
+  int grid = 32;                         // query grid Gx = Gy; must divide the resolution
+  std::filesystem::path mesh_dir;        // mesh files joining the preset's shape pool (--mesh-dir)
 };
 
-// Split-dependent defaults of the optional flags (SPEC section 4): train: 1 future, frames
+// Split-dependent defaults of the optional flags (docs/generator.md): train: 1 future, frames
 // first; eval-id / eval-ood: 16 scenes x 64 futures, frames all (eval-ood on movi-a-ood).
 struct SplitDefaults {
   int scenes;

@@ -58,11 +58,12 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   // a split is extended only with the identity it was made with: checked before any scene is
   // written, so a refused run leaves the dataset as it was
   GenerateSummary summary;
-  summary.manifest = config.shard_count == 1
-                         ? dataset::ManifestPath(config.out)
-                         : dataset::ShardManifestPath(config.out, config.shard_index,
-                                                      config.shard_count);
-  dataset::SplitIdentity identity{OutputDefiningJson(config), scenes::ToJson(preset),
+  summary.manifest =
+      config.shard_count == 1
+          ? dataset::ManifestPath(config.out)
+          : dataset::ShardManifestPath(config.out, config.shard_index, config.shard_count);
+  dataset::SplitIdentity identity{OutputDefiningJson(config),
+                                  scenes::ToJson(preset),
                                   {{"name", config.engine}, {"version", engine_version}},
                                   OrderedJson::object()};
   dataset::CheckSplitIdentity(summary.manifest, config.split, identity);

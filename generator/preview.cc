@@ -1,11 +1,10 @@
 #include "generator/preview.h"
 
 #include <cstdio>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -40,11 +39,13 @@ struct TrackArrays {
   int futures = 0, frames = 0, gy = 0, gx = 0;
 
   cv::Point2d At(int f, int t, int y, int x, double scale) const {
-    const float* p = xy.Data<float>() + ((((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx + x) * 2);
+    const float* p =
+        xy.Data<float>() + ((((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx + x) * 2);
     return {p[0] * scale, p[1] * scale};
   }
   bool Visible(int f, int t, int y, int x) const {
-    return visible.Data<std::uint8_t>()[((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx + x] != 0;
+    return visible.Data<std::uint8_t>()[((static_cast<std::size_t>(f) * frames + t) * gy + y) * gx +
+                                        x] != 0;
   }
 };
 
@@ -57,7 +58,8 @@ dataset::SceneFiles OpenScene(const fs::path& scene_dir) {
   if (!fs::is_regular_file(dataset::ManifestPath(root))) {
     throw InputError("generator::WritePreview(): '" + scene_dir.string() +
                      "' is not a scene folder of a dataset (expected ROOT/<split>/<scene> with "
-                     "ROOT/" + dataset::kManifestJson + ")");
+                     "ROOT/" +
+                     dataset::kManifestJson + ")");
   }
   const dataset::Manifest manifest = dataset::Manifest::Read(root);
   const dataset::SplitEntry& entry = manifest.Split(split);
@@ -92,7 +94,8 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
                      " does not exist in '" + scene_dir.string() + "' (it has " +
                      std::to_string(tracks.futures) + ")");
   }
-  if (o.stride < 1 || o.scale < 1) throw InputError("generator::WritePreview(): stride and scale must be >= 1");
+  if (o.stride < 1 || o.scale < 1)
+    throw InputError("generator::WritePreview(): stride and scale must be >= 1");
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw IoError("generator::WritePreview(): cannot create '" + out_dir.string() + "'");
@@ -128,7 +131,8 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   cv::VideoWriter video(tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
                         frame0.size());
   if (!video.isOpened()) {
-    throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" + files.video.string() + "'");
+    throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" +
+                  files.video.string() + "'");
   }
   for (int t = 0; t < T; ++t) {
     cv::Mat img = scene.HasFrame(f, t) ? ToBgr(scene.ReadFrameRgb(f, t)) : image.clone();
@@ -142,8 +146,8 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
           }
         }
         if (tracks.Visible(f, t, y, x)) {
-          cv::circle(img, tracks.At(f, t, y, x, o.scale), 2, TimeColour(static_cast<double>(t) / (T - 1)),
-                     cv::FILLED, cv::LINE_AA);
+          cv::circle(img, tracks.At(f, t, y, x, o.scale), 2,
+                     TimeColour(static_cast<double>(t) / (T - 1)), cv::FILLED, cv::LINE_AA);
         }
       }
     }

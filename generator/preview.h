@@ -7,10 +7,10 @@
 namespace ft::generator {
 
 struct PreviewOptions {
-  int future = 0;          // which future to draw
-  int stride = 2;          // draw every stride-th grid point in each direction
-  int scale = 2;           // upscaling of the 256 px frames for legibility
-  double fps = 12.0;       // video frame rate
+  int future = 0;     // which future to draw
+  int stride = 2;     // draw every stride-th grid point in each direction
+  int scale = 2;      // upscaling of the 256 px frames for legibility
+  double fps = 12.0;  // video frame rate
 };
 
 struct PreviewFiles {

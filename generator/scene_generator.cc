@@ -28,10 +28,13 @@ OrderedJson SceneEntry(const SceneRecord& r) {
   }
   OrderedJson files = OrderedJson::object();
   for (const auto& [name, sha] : r.files) files[name] = {{"sha256", sha}};
-  return {{"index", r.index},           {"id", r.id},
-          {"seed", r.seed},             {"objects", r.objects},
+  return {{"index", r.index},
+          {"id", r.id},
+          {"seed", r.seed},
+          {"objects", r.objects},
           {"placement_attempt", r.placement_attempt},
-          {"rejected_futures", rejections}, {"files", files}};
+          {"rejected_futures", rejections},
+          {"files", files}};
 }
 
 SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset,
@@ -56,7 +59,8 @@ class StagingDir {
     fs::remove_all(path_, ec);
     fs::create_directories(path_, ec);
     if (ec) {
-      throw IoError("generator::SceneWorker: cannot create '" + path_.string() + "': " + ec.message());
+      throw IoError("generator::SceneWorker: cannot create '" + path_.string() +
+                    "': " + ec.message());
     }
   }
   ~StagingDir() {
@@ -79,8 +83,8 @@ class StagingDir {
 OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
   OrderedJson velocities = OrderedJson::array();
   for (const auto& v : r.velocities) velocities.push_back({v.x(), v.y(), v.z()});
-  return {{"index", f}, {"seed", r.seed}, {"attempt", r.attempt},
-          {"initial_velocities", velocities}};
+  return {
+      {"index", f}, {"seed", r.seed}, {"attempt", r.attempt}, {"initial_velocities", velocities}};
 }
 
 }  // namespace
@@ -145,7 +149,8 @@ SceneRecord SceneWorker::Generate(int index) {
   OrderedJson scene_json = scenes::ToJson(scene);
   scene_json["futures"] = future_records;
   WriteJsonFile(dir / dataset::kSceneJson, scene_json);
-  WriteNpy(dir / dataset::kPosesNpy, {futures, frames, n, std::int64_t{scenes::Trajectory::kPoseSize}}, poses);
+  WriteNpy(dir / dataset::kPosesNpy,
+           {futures, frames, n, std::int64_t{scenes::Trajectory::kPoseSize}}, poses);
   WriteNpy(dir / dataset::kTracksNpy, DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
   WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {futures, frames, g, g}, visible.data());
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {

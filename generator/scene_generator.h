@@ -25,10 +25,10 @@ namespace ft::generator {
 // What the manifest records about a finished scene.
 struct SceneRecord {
   int index = 0;
-  std::string id;                           // "%05d" of index
+  std::string id;  // "%05d" of index
   std::uint64_t seed = 0;
   int objects = 0;
-  int placement_attempt = 0;                // whole-scene resamples during placement
+  int placement_attempt = 0;                              // whole-scene resamples during placement
   std::array<int, sim::kRolloutFaultCount> rejections{};  // rejected futures by fault
   std::map<std::string, std::string> files;  // path relative to the scene dir -> sha256
 };

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/parallel_for.h"
 #include "metrics/best_of_k.h"
 #include "metrics/fvmd.h"
 #include "metrics/kappa.h"
@@ -11,7 +12,6 @@
 #include "metrics/mse_meant.h"
 #include "metrics/mse_min.h"
 #include "metrics/pairwise_mse.h"
-#include "core/parallel_for.h"
 
 namespace ft::metrics {
 namespace {

@@ -1,20 +1,13 @@
-# ft::model: the built-in forecaster on the LibTorch C++ API (Debian: libtorch-dev).
-# Without LibTorch the folder is skipped and the rest of the suite builds as usual.
-find_package(Torch QUIET)
-if(NOT Torch_FOUND)
-  message(STATUS "futuretracks: LibTorch not found, skipping model/ (the built-in forecaster)")
-  return()
-endif()
-message(STATUS "futuretracks: building model/ with LibTorch ${Torch_VERSION}")
-
+# ft::model: the track model on the LibTorch C++ API (Debian: libtorch-dev). The folder is
+# added only when the build has LibTorch (FT_WITH_TORCH, cmake/FtOptions.cmake).
 ft_add_library(model
-  SOURCES model_config.cc layers.cc image_encoder.cc trajectory_vae.cc denoiser.cc motion_mask.cc network.cc
-          track_model.cc train_data.cc trainer.cc
+  SOURCES model_config.cc layers.cc image_encoder.cc trajectory_vae.cc denoiser.cc motion_mask.cc
+          network.cc track_model.cc train_data.cc train_config.cc train_stages.cc stage_loop.cc
+          vae_stage.cc denoiser_stage.cc trainer.cc
   PUBLIC_LIBS ft::core
-  PRIVATE_LIBS ${TORCH_LIBRARIES})
-target_compile_definitions(ft_model PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PRIVATE_LIBS ft::dataset ${TORCH_LIBRARIES})
 # the internal headers (layers.h, network.h, ...) include LibTorch: tests and benchmarks of
-# the internals call find_package(Torch) themselves (its imported targets are folder-scoped)
+# the internals link ${TORCH_LIBRARIES} themselves
 
 add_executable(train-forecaster ${PROJECT_SOURCE_DIR}/tools/train_forecaster.cc)
-target_link_libraries(train-forecaster PRIVATE ft::model CLI11::CLI11)
+target_link_libraries(train-forecaster PRIVATE ft::model ft::dataset CLI11::CLI11)

@@ -65,8 +65,8 @@ torch::Tensor ImageEncoderImpl::forward(const torch::Tensor& images) {
   // [B*F, C, h, w] -> [B, F, h*w, C]
   feat = feat.flatten(2).transpose(1, 2).reshape({b, f, -1, feat.size(1)});
   if (script_) feat = project_->forward(feat);
-  FT_CHECK_MSG(feat.size(2) == pos_.size(2), "image tokens " << feat.size(2) << " != "
-                                                             << pos_.size(2));
+  FT_CHECK_MSG(feat.size(2) == pos_.size(2),
+               "image tokens " << feat.size(2) << " != " << pos_.size(2));
   feat = feat + pos_ + frame_emb_.narrow(1, 0, f);
   return feat.reshape({b, -1, feat.size(3)});
 }

@@ -46,7 +46,8 @@ torch::Tensor AttentionImpl::SelfAttend(const torch::Tensor& x) {
 
 ImageKv AttentionImpl::ImageKeysValues(const torch::Tensor& image_tokens) {
   const int64_t b = image_tokens.size(0), m = image_tokens.size(1), dh = width_ / heads_;
-  torch::Tensor kv = kv_->forward(image_tokens).view({b, m, 2, heads_, dh}).permute({2, 0, 3, 1, 4});
+  torch::Tensor kv =
+      kv_->forward(image_tokens).view({b, m, 2, heads_, dh}).permute({2, 0, 3, 1, 4});
   return ImageKv{RmsNorm(kv[0]) * k_gain_, kv[1].contiguous()};
 }
 
@@ -57,8 +58,8 @@ torch::Tensor AttentionImpl::CrossAttend(const torch::Tensor& x, const ImageKv& 
   return out_->forward(y.transpose(1, 2).reshape({b, l, width_}));
 }
 
-SpatioTemporalBlockImpl::SpatioTemporalBlockImpl(int width, int heads, int mlp_ratio,
-                                                 bool temporal, bool adaptive)
+SpatioTemporalBlockImpl::SpatioTemporalBlockImpl(int width, int heads, int mlp_ratio, bool temporal,
+                                                 bool adaptive)
     : width_(width), temporal_(temporal), adaptive_(adaptive) {
   self_ = register_module("self_attn", Attention(width, heads, false));
   cross_ = register_module("cross_attn", Attention(width, heads, true));

@@ -1,5 +1,5 @@
 #pragma once
-// Building blocks of the forecaster's transformers (internal to ft::model, LibTorch API).
+// Building blocks of the track model's transformers (internal to ft::model, LibTorch API).
 //
 // Token layout: trajectory tokens are [N, T, S, W] (N samples, T frames, S = Gl * Gl latent
 // grid cells, W the width). Image tokens are [B, M, W] for B scenes; the N samples are
@@ -77,8 +77,7 @@ class SpatioTemporalTransformerImpl : public torch::nn::Module {
   // One ImageKv per block for image tokens [B, M, W].
   std::vector<ImageKv> ImageKeysValues(const torch::Tensor& image_tokens);
   // x [N, T, S, W] -> [N, T, S, W] (RMS-normalised output).
-  torch::Tensor forward(torch::Tensor x, const torch::Tensor& cond,
-                        const std::vector<ImageKv>& kv);
+  torch::Tensor forward(torch::Tensor x, const torch::Tensor& cond, const std::vector<ImageKv>& kv);
 
  private:
   torch::Tensor pos_space_, pos_time_;

@@ -1,6 +1,7 @@
 #include "model/model_config.h"
 
 #include <sstream>
+#include <utility>
 
 #include "core/error.h"
 #include "core/json_reader.h"
@@ -70,25 +71,34 @@ std::vector<double> ReadDoubles(JsonObjectReader& r, const char* key) {
 
 }  // namespace
 
+namespace {
+
+// Every variant with its name in files and on the command line, in the order of the messages.
+constexpr std::pair<Variant, const char*> kVariantNames[] = {
+    {Variant::kLatentFlow, "forecaster"},
+    {Variant::kRawFlow, "raw-flow"},
+    {Variant::kRegression, "regression"},
+};
+
+}  // namespace
+
 const char* VariantName(Variant v) {
-  switch (v) {
-    case Variant::kForecaster: return "forecaster";
-    case Variant::kRawFlow: return "raw-flow";
-    case Variant::kRegression: return "regression";
-  }
+  for (const auto& [variant, name] : kVariantNames)
+    if (variant == v) return name;
   return "?";
 }
 
 Variant VariantFromName(const std::string& name) {
-  if (name == "forecaster") return Variant::kForecaster;
-  if (name == "raw-flow") return Variant::kRawFlow;
-  if (name == "regression") return Variant::kRegression;
-  throw InputError("unknown forecaster variant '" + name +
-                   "' (valid: forecaster, raw-flow, regression)");
+  std::string valid;
+  for (const auto& [variant, n] : kVariantNames) {
+    if (name == n) return variant;
+    valid += (valid.empty() ? "" : ", ") + std::string(n);
+  }
+  throw InputError("unknown forecaster variant '" + name + "' (valid: " + valid + ")");
 }
 
 int ModelConfig::TokenChannels() const {
-  return variant == Variant::kForecaster ? latent_channels : patch * patch * 2;
+  return variant == Variant::kLatentFlow ? latent_channels : patch * patch * 2;
 }
 
 void Validate(const ModelConfig& c, const std::string& where) {

@@ -1,5 +1,5 @@
 #pragma once
-// The forecaster's configuration: a plain struct with in-class defaults and one place that
+// The track model's configuration: a plain struct with in-class defaults and one place that
 // (de)serialises it (config.json of a checkpoint). Sizes are chosen for a 2-core CPU (see
 // docs/forecaster.md for the cost model); every field can be changed at training time.
 #include <cstdint>
@@ -10,12 +10,14 @@
 
 namespace ft::model {
 
-// What the denoising network generates.
-//   kForecaster: latent flow matching in the trajectory VAE's latent space (the paper's method);
+// What the denoising network generates (docs/forecaster.md).
+//   kLatentFlow: latent flow matching in the trajectory VAE's latent space (the paper's method;
+//                named "forecaster" in files and on the command line);
 //   kRawFlow:    flow matching on patchified raw displacements, no VAE (the "w/o VAE" ablation);
 //   kRegression: the same network, deterministic, trained with MSE to the one observed future
 //                (it predicts the conditional mean; every sample is the same).
-enum class Variant { kForecaster, kRawFlow, kRegression };
+enum class Variant { kLatentFlow, kRawFlow, kRegression };
+// "forecaster", "raw-flow", "regression": the names in checkpoints, recipes and folder names.
 const char* VariantName(Variant v);
 // Parses "forecaster" / "raw-flow" / "regression"; ft::InputError listing them otherwise.
 Variant VariantFromName(const std::string& name);
@@ -24,14 +26,14 @@ Variant VariantFromName(const std::string& name);
 // temporal self-attention (spatial first), each with gated cross-attention to image tokens
 // and an MLP.
 struct TransformerConfig {
-  int width = 64;   // model dimension
-  int heads = 4;    // attention heads (width % heads == 0)
-  int blocks = 4;   // number of blocks (spatial, temporal, spatial, ...)
+  int width = 64;  // model dimension
+  int heads = 4;   // attention heads (width % heads == 0)
+  int blocks = 4;  // number of blocks (spatial, temporal, spatial, ...)
   int mlp_ratio = 4;
 };
 
 struct ModelConfig {
-  Variant variant = Variant::kForecaster;
+  Variant variant = Variant::kLatentFlow;
 
   // the data the model is made for (a checkpoint only accepts exactly these)
   int frames = 24;           // T, frames per future, frame 0 included
@@ -44,7 +46,7 @@ struct ModelConfig {
   // scratch maps it to image_tokens x image_tokens tokens
   int image_size = 128;
   int image_tokens = 8;
-  int cnn_width = 32;        // channels of the first CNN stage (doubled once)
+  int cnn_width = 32;  // channels of the first CNN stage (doubled once)
   // optional user TorchScript encoder (file in the checkpoint folder; empty: the CNN). It maps
   // float [B, 3, image_size, image_size] in [-1, 1] to [B, C, h, w]; it is frozen and a
   // linear layer projects C to the model width.
@@ -59,9 +61,9 @@ struct ModelConfig {
   int motion_mask_width = 0;
 
   // trajectory representation
-  int patch = 8;             // r: spatial patch of the trajectory grid (grid % patch == 0)
-  int latent_channels = 8;   // D of the VAE latent
-  int fourier_features = 16; // learnable Fourier features per point (even)
+  int patch = 8;              // r: spatial patch of the trajectory grid (grid % patch == 0)
+  int latent_channels = 8;    // D of the VAE latent
+  int fourier_features = 16;  // learnable Fourier features per point (even)
   // VAE decoder output (model/trajectory_vae.h): 0 = a linear map of each latent cell's token
   // to its r x r points' displacements (checkpoints made before the point decoder existed);
   // > 0 = the point decoder, with pixel-aligned image features of this many channels: each
@@ -80,13 +82,13 @@ struct ModelConfig {
   double motion_gate_threshold = 0.5;
 
   // statistics measured on the training split (set by training, stored in the checkpoint)
-  double displacement_scale = 0.05;   // std of normalised displacements x_t - x_0
-  std::vector<double> latent_mean;    // per latent channel (forecaster only)
+  double displacement_scale = 0.05;  // std of normalised displacements x_t - x_0
+  std::vector<double> latent_mean;   // per latent channel (latent flow only)
   std::vector<double> latent_std;
 
   int LatentGrid() const { return grid / patch; }
   int Tokens() const { return frames * LatentGrid() * LatentGrid(); }
-  // channels per generated token: latent D (forecaster) or r*r*2 raw displacements
+  // channels per generated token: latent D (latent flow) or r*r*2 raw displacements
   int TokenChannels() const;
 };
 

@@ -41,16 +41,16 @@ torch::Tensor PixelFeaturesImpl::AtPoints(const torch::Tensor& map, const torch:
   // grid_sample's normalised coordinates with align_corners = false put -1 and +1 on the
   // outer pixel edges: the same convention as the query grid (x = 2 px / resolution - 1)
   torch::Tensor where = grid.unsqueeze(0).expand({b, g, g, 2}).to(map.dtype());
-  return F::grid_sample(map, where, F::GridSampleFuncOptions()
-                                        .mode(torch::kBilinear)
-                                        .padding_mode(torch::kBorder)
-                                        .align_corners(false));
+  return F::grid_sample(map, where,
+                        F::GridSampleFuncOptions()
+                            .mode(torch::kBilinear)
+                            .padding_mode(torch::kBorder)
+                            .align_corners(false));
 }
 
 MotionMaskImpl::MotionMaskImpl(const ModelConfig& c) : PixelFeaturesImpl(c.motion_mask_width) {
   const int w = c.motion_mask_width;
-  head_ = register_module("head", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(w, w, 1)),
-                                                 nn::SiLU(),
+  head_ = register_module("head", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(w, w, 1)), nn::SiLU(),
                                                  nn::Conv2d(nn::Conv2dOptions(w, 1, 1))));
 }
 

@@ -10,21 +10,21 @@ namespace ft::model {
 
 namespace fs = std::filesystem;
 
-ForecasterNetImpl::ForecasterNetImpl(const ModelConfig& config, const fs::path& script_dir)
+TrackNetImpl::TrackNetImpl(const ModelConfig& config, const fs::path& script_dir)
     : config_(config) {
-  Validate(config_, "model::ForecasterNet");
-  if (config_.variant == Variant::kForecaster)
+  Validate(config_, "model::TrackNet");
+  if (config_.variant == Variant::kLatentFlow)
     vae = register_module("vae", TrajectoryVae(config_, script_dir));
   denoiser = register_module("denoiser", Denoiser(config_, script_dir));
   const int d = config_.latent_channels;
   latent_mean_ = register_buffer("latent_mean", torch::zeros({d}));
   latent_std_ = register_buffer("latent_std", torch::ones({d}));
-  if (!config_.latent_mean.empty()) SetStatistics(config_.displacement_scale, config_.latent_mean,
-                                                  config_.latent_std);
+  if (!config_.latent_mean.empty())
+    SetStatistics(config_.displacement_scale, config_.latent_mean, config_.latent_std);
 }
 
-void ForecasterNetImpl::SetStatistics(double displacement_scale, std::vector<double> mean,
-                                      std::vector<double> std) {
+void TrackNetImpl::SetStatistics(double displacement_scale, std::vector<double> mean,
+                                 std::vector<double> std) {
   FT_CHECK(displacement_scale > 0);
   config_.displacement_scale = displacement_scale;
   if (!mean.empty()) {
@@ -38,20 +38,21 @@ void ForecasterNetImpl::SetStatistics(double displacement_scale, std::vector<dou
   }
 }
 
-torch::Tensor ForecasterNetImpl::Grid(torch::Device device) const {
-  const int g = config_.grid;
+torch::Tensor QueryGrid(const ModelConfig& config, torch::Device device) {
+  const int g = config.grid;
   torch::Tensor i = torch::arange(g, torch::kFloat32);
-  torch::Tensor px = (config_.grid_offset + config_.grid_stride * i) * (2.0 / config_.resolution) - 1.0;
+  torch::Tensor px =
+      (config.grid_offset + config.grid_stride * i) * (2.0 / config.resolution) - 1.0;
   // point [iy, ix] = (x_ix, y_iy)
   torch::Tensor x = px.view({1, g}).expand({g, g});
   torch::Tensor y = px.view({g, 1}).expand({g, g});
   return torch::stack({x, y}, -1).to(device);
 }
 
-torch::Tensor ForecasterNetImpl::TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
-                                                const torch::Tensor& noise) {
-  const torch::Tensor grid = Grid(u.device());
-  if (config_.variant != Variant::kForecaster)
+torch::Tensor TrackNetImpl::TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
+                                           const torch::Tensor& noise) {
+  const torch::Tensor grid = QueryGrid(config_, u.device());
+  if (config_.variant != Variant::kLatentFlow)
     return PatchifyGrid((u - grid) / config_.displacement_scale, config_.patch);
   auto ctx = vae->ImageContext(images, /*for_decoding=*/false);
   auto [mean, logvar] = vae->Encode(u, grid, ctx);
@@ -59,11 +60,11 @@ torch::Tensor ForecasterNetImpl::TracksToTokens(const torch::Tensor& u, const to
   return (z - latent_mean_.to(z.device())) / latent_std_.to(z.device());
 }
 
-torch::Tensor ForecasterNetImpl::TokensToTracks(const torch::Tensor& tokens,
-                                                const TrajectoryVaeImpl::Context* vae_ctx,
-                                                const torch::Tensor& gate) {
-  const torch::Tensor grid = Grid(tokens.device());
-  if (config_.variant != Variant::kForecaster) {
+torch::Tensor TrackNetImpl::TokensToTracks(const torch::Tensor& tokens,
+                                           const TrajectoryVaeImpl::Context* vae_ctx,
+                                           const torch::Tensor& gate) {
+  const torch::Tensor grid = QueryGrid(config_, tokens.device());
+  if (config_.variant != Variant::kLatentFlow) {
     torch::Tensor delta = UnpatchifyGrid(tokens, config_.patch, config_.grid, 2);
     if (gate.defined()) delta = delta * gate;
     return grid + delta * config_.displacement_scale;
@@ -73,12 +74,12 @@ torch::Tensor ForecasterNetImpl::TokensToTracks(const torch::Tensor& tokens,
   return vae->Decode(z, grid, *vae_ctx, gate);
 }
 
-torch::Tensor ForecasterNetImpl::MotionGate(const torch::Tensor& images) {
-  torch::Tensor logits = denoiser->MotionLogits(images, Grid(images.device()));
+torch::Tensor TrackNetImpl::MotionGate(const torch::Tensor& images) {
+  torch::Tensor logits = denoiser->MotionLogits(images, QueryGrid(config_, images.device()));
   return logits.defined() ? GateFromLogits(logits, config_.motion_gate_threshold) : logits;
 }
 
-torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch::Tensor& noise) {
+torch::Tensor TrackNetImpl::Sample(const torch::Tensor& images, const torch::Tensor& noise) {
   FT_CHECK(images.size(0) == 1);
   const int64_t k = noise.size(0);
   const auto opts = noise.options();
@@ -99,7 +100,7 @@ torch::Tensor ForecasterNetImpl::Sample(const torch::Tensor& images, const torch
     }
   }
   const torch::Tensor gate = MotionGate(images);
-  if (config_.variant != Variant::kForecaster) return TokensToTracks(x, nullptr, gate);
+  if (config_.variant != Variant::kLatentFlow) return TokensToTracks(x, nullptr, gate);
   const auto ctx = vae->ImageContext(images);
   return TokensToTracks(x, &ctx, gate);
 }
@@ -130,16 +131,18 @@ void SaveModule(torch::nn::Module& module, const fs::path& path) {
 void LoadModule(torch::nn::Module& module, const fs::path& path) {
   // remember every tensor's shape: InputArchive replaces tensors wholesale
   std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
-  for (const auto& p : module.named_parameters()) shapes.emplace_back(p.key(), p.value().sizes().vec());
-  for (const auto& b : module.named_buffers()) shapes.emplace_back(b.key(), b.value().sizes().vec());
+  for (const auto& p : module.named_parameters())
+    shapes.emplace_back(p.key(), p.value().sizes().vec());
+  for (const auto& b : module.named_buffers())
+    shapes.emplace_back(b.key(), b.value().sizes().vec());
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path.string());
     module.load(archive);
   } catch (const c10::Error& e) {
-    throw InputError("model::LoadModule(): " + path.string() +
-                     " is not a readable weights file for this network: " +
-                     e.what_without_backtrace());
+    throw InputError(
+        "model::LoadModule(): " + path.string() +
+        " is not a readable weights file for this network: " + e.what_without_backtrace());
   }
   std::size_t i = 0;
   auto check = [&](const std::string& key, const torch::Tensor& t) {
@@ -152,7 +155,7 @@ void LoadModule(torch::nn::Module& module, const fs::path& path) {
   for (const auto& b : module.named_buffers()) check(b.key(), b.value());
 }
 
-void SaveCheckpoint(const fs::path& dir, ForecasterNet& net, const OrderedJson& training) {
+void SaveCheckpoint(const fs::path& dir, TrackNet& net, const OrderedJson& training) {
   std::error_code ec;
   if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
   const fs::path staged = TemporarySibling(dir);
@@ -175,7 +178,7 @@ void SaveCheckpoint(const fs::path& dir, ForecasterNet& net, const OrderedJson& 
   CommitDirectory(staged, dir);
 }
 
-ForecasterNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
+TrackNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
   const std::string where = "model::LoadCheckpoint(" + dir.string() + ")";
   const fs::path cfg_path = dir / "config.json";
   if (!fs::is_regular_file(cfg_path))
@@ -201,10 +204,10 @@ ForecasterNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
   if (Sha256File(weights) != expected)
     throw InputError(where + ": " + weights.string() +
                      " is corrupted (its sha256 differs from the one in config.json)");
-  ForecasterNet net(config, dir);
+  TrackNet net(config, dir);
   LoadModule(*net, weights);
   if (training)
-    *training = j.contains("training") ? OrderedJson::parse(j["training"].dump()) : OrderedJson::object();
+    *training = j.contains("training") ? OrderedJson(j["training"]) : OrderedJson::object();
   net->eval();
   return net;
 }

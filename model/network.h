@@ -1,7 +1,7 @@
 #pragma once
-// The whole forecaster as one LibTorch module (internal to ft::model): the trajectory VAE
-// (forecaster variant only) and the denoiser, the mapping between tracks and generated tokens,
-// the Euler sampler, and the checkpoint format.
+// The whole track model as one LibTorch module (internal to ft::model): the trajectory VAE
+// (latent-flow variant only) and the denoiser, the mapping between tracks and generated tokens,
+// the Euler sampler, and the checkpoint format (docs/forecaster.md).
 //
 // Checkpoint folder: config.json {"format": "futuretracks-forecaster", "format_version": 1,
 // "model": ModelConfig, "weights": {"file", "sha256", "parameters"}, "training": {...}} and
@@ -21,27 +21,29 @@ namespace ft::model {
 inline constexpr const char* kCheckpointFormat = "futuretracks-forecaster";
 inline constexpr int kCheckpointFormatVersion = 1;
 
-class ForecasterNetImpl : public torch::nn::Module {
+// The normalised query grid [G, G, 2] (x, y) of `config` on `device` (docs/format.md: point
+// [iy, ix] sits at pixel grid_offset + grid_stride * (ix, iy)).
+torch::Tensor QueryGrid(const ModelConfig& config, torch::Device device);
+
+class TrackNetImpl : public torch::nn::Module {
  public:
   // `script_dir`: folder of a TorchScript image encoder named in the config (if any).
-  ForecasterNetImpl(const ModelConfig& config, const std::filesystem::path& script_dir);
+  TrackNetImpl(const ModelConfig& config, const std::filesystem::path& script_dir);
 
   const ModelConfig& config() const { return config_; }
-  // Sets the statistics measured on the training data (latent mean/std: forecaster only).
+  // Sets the statistics measured on the training data (latent mean/std: latent flow only).
   void SetStatistics(double displacement_scale, std::vector<double> latent_mean,
                      std::vector<double> latent_std);
 
-  // The normalised query grid [G, G, 2] (x, y) on `device`.
-  torch::Tensor Grid(torch::Device device) const;
-
   // Generated tokens [N, T, S, C] of normalised tracks u [N, T, G, G, 2]: patchified
-  // displacements / displacement_scale (raw-flow, regression) or standardised VAE latents
-  // sampled from the posterior with `noise` (forecaster; `noise` may be undefined: the mean).
+  // displacements / displacement_scale (raw flow, regression) or standardised VAE latents
+  // sampled from the posterior with `noise` (latent flow; `noise` may be undefined: the mean).
   torch::Tensor TracksToTokens(const torch::Tensor& u, const torch::Tensor& images,
                                const torch::Tensor& noise);
-  // The inverse mapping; vae_ctx from vae->ImageContext (forecaster only). A defined `gate`
+  // The inverse mapping; vae_ctx from vae->ImageContext (latent flow only). A defined `gate`
   // (MotionGate) multiplies the displacements.
-  torch::Tensor TokensToTracks(const torch::Tensor& tokens, const TrajectoryVaeImpl::Context* vae_ctx,
+  torch::Tensor TokensToTracks(const torch::Tensor& tokens,
+                               const TrajectoryVaeImpl::Context* vae_ctx,
                                const torch::Tensor& gate = torch::Tensor());
   // The motion mask's gate [B, 1, G, G, 1] (exactly 0 or 1) for images [B, F, 3, S, S];
   // undefined without a motion mask.
@@ -51,27 +53,26 @@ class ForecasterNetImpl : public torch::nn::Module {
   // Returns normalised tracks [K, T, G, G, 2]. Image keys/values are computed once.
   torch::Tensor Sample(const torch::Tensor& images, const torch::Tensor& noise);
 
-  TrajectoryVae vae{nullptr};  // forecaster only
+  TrajectoryVae vae{nullptr};  // latent flow only
   Denoiser denoiser{nullptr};
 
  private:
   ModelConfig config_;
-  torch::Tensor latent_mean_, latent_std_;  // buffers [C] (forecaster)
+  torch::Tensor latent_mean_, latent_std_;  // buffers [C] (latent flow)
 };
-TORCH_MODULE(ForecasterNet);
+TORCH_MODULE(TrackNet);
 
 // Number of parameters of a module.
 std::int64_t CountParameters(const torch::nn::Module& module);
 
 // Writes a checkpoint folder atomically (staged next to `dir`, then renamed into place).
 // `training` is recorded as is (command, data, losses, ...).
-void SaveCheckpoint(const std::filesystem::path& dir, ForecasterNet& net,
-                    const OrderedJson& training);
+void SaveCheckpoint(const std::filesystem::path& dir, TrackNet& net, const OrderedJson& training);
 
 // Reads a checkpoint folder. Throws ft::InputError naming the folder when config.json is
 // missing or malformed, the format is unknown, weights.pt does not match its recorded
 // checksum, or its tensors do not fit the configured network.
-ForecasterNet LoadCheckpoint(const std::filesystem::path& dir, OrderedJson* training = nullptr);
+TrackNet LoadCheckpoint(const std::filesystem::path& dir, OrderedJson* training = nullptr);
 
 // Saves / loads the parameters and buffers of any module to one file (atomic write);
 // ft::InputError naming `path` if the file is unreadable or does not fit the module.

@@ -4,20 +4,17 @@
 
 #include <sstream>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "model/network.h"
-
-#ifndef FT_SOURCE_DIR
-#define FT_SOURCE_DIR "."
-#endif
 
 namespace ft::model {
 
 namespace fs = std::filesystem;
 
 fs::path ShippedCheckpoint(Variant variant) {
-  return fs::path(FT_SOURCE_DIR) / "model" / "checkpoints" / VariantName(variant);
+  return SharedDataDir() / "checkpoints" / VariantName(variant);
 }
 
 void SetNumThreads(int threads) {
@@ -27,7 +24,7 @@ void SetNumThreads(int threads) {
 struct TrackModel::Impl {
   fs::path dir;
   torch::Device device{torch::kCPU};
-  ForecasterNet net{nullptr};
+  TrackNet net{nullptr};
   OrderedJson training;
 };
 
@@ -70,8 +67,8 @@ void TrackModel::CheckCompatible(int frames, int grid_y, int grid_x, int resolut
   if (frames == c.frames && grid_y == c.grid && grid_x == c.grid && resolution == c.resolution)
     return;
   std::ostringstream os;
-  os << "model::TrackModel: checkpoint " << impl_->dir.string() << " was trained for T="
-     << c.frames << ", grid " << c.grid << "x" << c.grid << ", " << c.resolution
+  os << "model::TrackModel: checkpoint " << impl_->dir.string() << " was trained for T=" << c.frames
+     << ", grid " << c.grid << "x" << c.grid << ", " << c.resolution
      << " px frames; the data has T=" << frames << ", grid " << grid_y << "x" << grid_x << ", "
      << resolution << " px";
   throw InputError(os.str());
@@ -111,7 +108,7 @@ std::vector<float> TrackModel::Sample(const std::vector<Image8>& frames, int k,
   const char* fn = "model::TrackModel::Sample(): ";
   if (k < 1) throw InputError(std::string(fn) + "k must be >= 1");
   torch::NoGradGuard no_grad;
-  ForecasterNet& net = impl_->net;
+  TrackNet& net = impl_->net;
   const torch::Tensor images = ImagesOf(frames, c, fn).to(impl_->device);
   const int64_t t = c.frames, s = c.LatentGrid() * c.LatentGrid(), ch = c.TokenChannels();
   const int64_t per = t * c.grid * c.grid * 2;
@@ -138,23 +135,23 @@ std::vector<float> TrackModel::Reconstruct(const std::vector<Image8>& frames,
                                            const std::vector<float>& tracks, int k) const {
   const ModelConfig& c = config();
   const char* fn = "model::TrackModel::Reconstruct(): ";
-  if (c.variant != Variant::kForecaster)
+  if (c.variant != Variant::kLatentFlow)
     throw InputError(std::string(fn) + "checkpoint " + impl_->dir.string() + " is a " +
                      VariantName(c.variant) + " model; only the forecaster has a VAE");
   const int64_t per = static_cast<int64_t>(c.frames) * c.grid * c.grid * 2;
   if (k < 1 || tracks.size() != static_cast<std::size_t>(k * per))
-    throw InputError(std::string(fn) + "expected " + std::to_string(k) + " futures of [T=" +
-                     std::to_string(c.frames) + ", " + std::to_string(c.grid) + ", " +
-                     std::to_string(c.grid) + ", 2] floats, got " + std::to_string(tracks.size()) +
-                     " floats");
+    throw InputError(std::string(fn) + "expected " + std::to_string(k) +
+                     " futures of [T=" + std::to_string(c.frames) + ", " + std::to_string(c.grid) +
+                     ", " + std::to_string(c.grid) + ", 2] floats, got " +
+                     std::to_string(tracks.size()) + " floats");
   torch::NoGradGuard no_grad;
-  ForecasterNet& net = impl_->net;
+  TrackNet& net = impl_->net;
   const torch::Tensor images = ImagesOf(frames, c, fn).to(impl_->device);
   // one image context for every chunk: the attention blocks share a scene's keys/values
   // across its samples, in encoding as in decoding
   const auto ctx = net->vae->ImageContext(images);
   const torch::Tensor gate = net->MotionGate(images);
-  const torch::Tensor grid = net->Grid(impl_->device);
+  const torch::Tensor grid = QueryGrid(c, impl_->device);
   std::vector<float> out(tracks.size());
   for (int start = 0; start < k; start += c.sample_chunk) {
     const int n = std::min(c.sample_chunk, k - start);

@@ -1,9 +1,9 @@
 #pragma once
-// The built-in forecaster's inference API (SPEC section 7): load a checkpoint folder, draw K
+// The track model's inference API (docs/forecaster.md): load a checkpoint folder, draw K
 // futures of a scene from its frame 0. No LibTorch type appears here, so callers (the
 // benchmark registry) need not include or link it directly.
 //
-//   auto f = ft::model::TrackModel::Load("model/checkpoints/forecaster");
+//   auto f = ft::model::TrackModel::Load(ShippedCheckpoint(Variant::kLatentFlow));
 //   f.CheckCompatible(/*frames=*/24, /*grid_y=*/32, /*grid_x=*/32, /*resolution=*/256);
 //   std::vector<float> tracks = f.Sample(frame0, /*k=*/64, /*seed=*/7);  // [K, T, Gy, Gx, 2]
 #include <cstdint>
@@ -17,8 +17,8 @@
 
 namespace ft::model {
 
-// The folder of the shipped checkpoint of `variant` in the source tree
-// (<source>/model/checkpoints/<variant name>).
+// The folder of the shipped checkpoint of `variant`: SharedDataDir() / "checkpoints" /
+// VariantName(variant) (core/data_dir.h). ft::IoError when no shared data folder exists.
 std::filesystem::path ShippedCheckpoint(Variant variant);
 
 // Sets LibTorch's intra-op thread count (0: leave LibTorch's default).
@@ -65,13 +65,13 @@ class TrackModel {
   // Same with the first cond_frames() frames of a future (frames[0] = frame 0).
   std::vector<float> Sample(const std::vector<Image8>& frames, int k, std::uint64_t seed) const;
 
-  // The trajectory VAE's round trip of K given futures (forecaster variant only): each future
-  // `tracks` [K, T, Gy, Gx, 2] (pixels) is encoded to its posterior mean and decoded, gated by
-  // the motion mask as in Sample(). What sampling could give at best with this decoder: the
-  // tool behind `train-forecaster sample --reconstruct`. Throws ft::InputError for another
-  // variant or a size that does not fit the checkpoint.
-  std::vector<float> Reconstruct(const std::vector<Image8>& frames, const std::vector<float>& tracks,
-                                 int k) const;
+  // The trajectory VAE's round trip of K given futures (the latent-flow variant only): each
+  // future `tracks` [K, T, Gy, Gx, 2] (pixels) is encoded to its posterior mean and decoded, gated
+  // by the motion mask as in Sample(). What sampling could give at best with this decoder: the tool
+  // behind `train-forecaster sample --reconstruct`. Throws ft::InputError for another variant or a
+  // size that does not fit the checkpoint.
+  std::vector<float> Reconstruct(const std::vector<Image8>& frames,
+                                 const std::vector<float>& tracks, int k) const;
 
  private:
   struct Impl;

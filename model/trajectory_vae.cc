@@ -12,8 +12,7 @@ namespace {
 constexpr int kKeyWidth = 32;  // point decoder: query/key width of the point-to-cell attention
 }  // namespace
 
-TrajectoryVaeImpl::TrajectoryVaeImpl(const ModelConfig& c,
-                                     const std::filesystem::path& script_dir)
+TrajectoryVaeImpl::TrajectoryVaeImpl(const ModelConfig& c, const std::filesystem::path& script_dir)
     : config_(c) {
   const int we = c.vae_encoder.width, wd = c.vae_decoder.width;
   const int cells = c.LatentGrid() * c.LatentGrid();
@@ -21,16 +20,18 @@ TrajectoryVaeImpl::TrajectoryVaeImpl(const ModelConfig& c,
   // learnable Fourier features of the coordinates (Li et al. 2021)
   fourier_ = register_parameter("fourier", torch::randn({2, c.fourier_features / 2}) * 3.0);
   const int in_ch = 4 + c.fourier_features;  // u, displacement, cos, sin
-  patchify_ = register_module(
-      "patchify", nn::Conv2d(nn::Conv2dOptions(in_ch, we, c.patch).stride(c.patch)));
-  encoder_ = register_module("encoder", SpatioTemporalTransformer(
-      we, c.vae_encoder.heads, c.vae_encoder.blocks, c.vae_encoder.mlp_ratio, c.frames, cells,
-      /*adaptive=*/false));
+  patchify_ = register_module("patchify",
+                              nn::Conv2d(nn::Conv2dOptions(in_ch, we, c.patch).stride(c.patch)));
+  encoder_ = register_module(
+      "encoder", SpatioTemporalTransformer(we, c.vae_encoder.heads, c.vae_encoder.blocks,
+                                           c.vae_encoder.mlp_ratio, c.frames, cells,
+                                           /*adaptive=*/false));
   to_latent_ = register_module("to_latent", nn::Linear(we, 2 * c.latent_channels));
   from_latent_ = register_module("from_latent", nn::Linear(c.latent_channels, wd));
-  decoder_ = register_module("decoder", SpatioTemporalTransformer(
-      wd, c.vae_decoder.heads, c.vae_decoder.blocks, c.vae_decoder.mlp_ratio, c.frames, cells,
-      /*adaptive=*/false));
+  decoder_ = register_module(
+      "decoder", SpatioTemporalTransformer(wd, c.vae_decoder.heads, c.vae_decoder.blocks,
+                                           c.vae_decoder.mlp_ratio, c.frames, cells,
+                                           /*adaptive=*/false));
   // the decoder may have another width than the encoder (and the image encoder)
   torch::NoGradGuard no_grad;
   if (c.point_decoder_width > 0) {
@@ -83,8 +84,9 @@ torch::Tensor TrajectoryVaeImpl::Decode(const torch::Tensor& z, const torch::Ten
                                         const Context& ctx, const torch::Tensor& gate) {
   FT_CHECK(!ctx.decoder.empty());  // a context made with for_decoding = true
   torch::Tensor h = decoder_->forward(from_latent_->forward(z), torch::Tensor(), ctx.decoder);
-  torch::Tensor delta = pixel_ ? PointDecode(h, grid, ctx)
-                               : UnpatchifyGrid(to_patch_->forward(h), config_.patch, config_.grid, 2);
+  torch::Tensor delta = pixel_
+                            ? PointDecode(h, grid, ctx)
+                            : UnpatchifyGrid(to_patch_->forward(h), config_.patch, config_.grid, 2);
   if (gate.defined()) delta = delta * gate;
   return grid + delta * config_.displacement_scale;
 }
@@ -101,7 +103,8 @@ torch::Tensor TrajectoryVaeImpl::PointDecode(const torch::Tensor& h, const torch
   const torch::Tensor proj = torch::matmul(gp, fourier_) * (2.0 * M_PI);
   const torch::Tensor pos = torch::cat({torch::cos(proj), torch::sin(proj)}, -1);  // [P, F]
   torch::Tensor feat = PixelFeaturesImpl::AtPoints(ctx.pixel_map, grid).flatten(2).transpose(1, 2);
-  torch::Tensor q = point_query_->forward(torch::cat({feat, pos.unsqueeze(0).expand({b, p, -1})}, -1));
+  torch::Tensor q =
+      point_query_->forward(torch::cat({feat, pos.unsqueeze(0).expand({b, p, -1})}, -1));
   q = q.unsqueeze(1).expand({b, reps, p, kKeyWidth}).reshape({n, p, kKeyWidth});
   // which cells' motion a point takes: attention over the sample's cells, keys from the
   // time-averaged tokens (a point belongs to the same object in every frame)
@@ -109,7 +112,8 @@ torch::Tensor TrajectoryVaeImpl::PointDecode(const torch::Tensor& h, const torch
   const torch::Tensor alpha =
       torch::softmax(torch::matmul(q, k.transpose(1, 2)) / std::sqrt(double{kKeyWidth}), -1);
   // an affine motion per cell and frame, mixed per point: [N, 1, P, S] x [N, T, S, 6]
-  const torch::Tensor a = torch::matmul(alpha.unsqueeze(1), to_motion_->forward(h));  // [N, T, P, 6]
+  const torch::Tensor a =
+      torch::matmul(alpha.unsqueeze(1), to_motion_->forward(h));  // [N, T, P, 6]
   const torch::Tensor x0 = gp.select(1, 0), y0 = gp.select(1, 1);
   torch::Tensor dx = a.select(-1, 0) * x0 + a.select(-1, 1) * y0 + a.select(-1, 2);
   torch::Tensor dy = a.select(-1, 3) * x0 + a.select(-1, 4) * y0 + a.select(-1, 5);

@@ -1,13 +1,13 @@
 #include "scenes/mesh_loader.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
-
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "core/atomic_file.h"
 #include "core/checksum.h"
@@ -25,7 +25,8 @@ std::string LowerExtension(const fs::path& p) {
 }
 
 // Appends one aiMesh's triangles (world transform `xf` applied) to `out`.
-void AppendMesh(const aiMesh& m, const aiMatrix4x4& xf, TriangleMesh* out, const std::string& where) {
+void AppendMesh(const aiMesh& m, const aiMatrix4x4& xf, TriangleMesh* out,
+                const std::string& where) {
   if (out->vertices.size() + m.mNumVertices > kMaxMeshVertices) {
     throw InputError(where + ": more than " + std::to_string(kMaxMeshVertices) + " vertices");
   }
@@ -46,8 +47,10 @@ void AppendMesh(const aiMesh& m, const aiMatrix4x4& xf, TriangleMesh* out, const
 void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
                 TriangleMesh* out, const std::string& where) {
   const aiMatrix4x4 xf = parent * node.mTransformation;
-  for (unsigned k = 0; k < node.mNumMeshes; ++k) AppendMesh(*scene.mMeshes[node.mMeshes[k]], xf, out, where);
-  for (unsigned c = 0; c < node.mNumChildren; ++c) AppendNode(scene, *node.mChildren[c], xf, out, where);
+  for (unsigned k = 0; k < node.mNumMeshes; ++k)
+    AppendMesh(*scene.mMeshes[node.mMeshes[k]], xf, out, where);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    AppendNode(scene, *node.mChildren[c], xf, out, where);
 }
 
 // Reads the element counts a PLY header or binary STL declares and refuses absurd ones
@@ -62,7 +65,8 @@ void CheckDeclaredSize(const fs::path& file, const std::string& where) {
       char kind[32] = {0};
       unsigned long long count = 0;
       if (std::sscanf(head.c_str() + pos, "element %31s %llu", kind, &count) == 2) {
-        const std::size_t limit = std::string(kind) == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
+        const std::size_t limit =
+            std::string(kind) == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
         if (count > limit) {
           throw InputError(where + ": its header declares " + std::to_string(count) + " " + kind +
                            " elements, over the limit of " + std::to_string(limit));
@@ -80,9 +84,9 @@ void CheckDeclaredSize(const fs::path& file, const std::string& where) {
                          " triangles, over the limit of " + std::to_string(kMaxMeshTriangles));
       }
       if (bytes.size() != 84 + 50ull * triangles) {
-        throw InputError(where + ": binary STL of " + std::to_string(bytes.size()) + " bytes, expected " +
-                         std::to_string(84 + 50ull * triangles) + " for " + std::to_string(triangles) +
-                         " triangles (truncated file?)");
+        throw InputError(where + ": binary STL of " + std::to_string(bytes.size()) +
+                         " bytes, expected " + std::to_string(84 + 50ull * triangles) + " for " +
+                         std::to_string(triangles) + " triangles (truncated file?)");
       }
     }
   }
@@ -107,9 +111,9 @@ LoadedMesh LoadMeshFile(const fs::path& file) {
   Assimp::Importer importer;
   // refuse absurd inputs before assimp allocates for them
   importer.SetPropertyInteger(AI_CONFIG_PP_SLM_VERTEX_LIMIT, static_cast<int>(kMaxMeshVertices));
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(where + ": cannot be read (" + importer.GetErrorString() + ")");
   }
@@ -119,16 +123,19 @@ LoadedMesh LoadMeshFile(const fs::path& file) {
 }
 
 std::vector<LoadedMesh> LoadMeshDirectory(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError("--mesh-dir: '" + dir.string() + "' is not a directory");
+  if (!fs::is_directory(dir))
+    throw InputError("--mesh-dir: '" + dir.string() + "' is not a directory");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto& exts = MeshFileExtensions();
-    if (e.is_regular_file() && std::find(exts.begin(), exts.end(), LowerExtension(e.path())) != exts.end()) {
+    if (e.is_regular_file() &&
+        std::find(exts.begin(), exts.end(), LowerExtension(e.path())) != exts.end()) {
       files.push_back(e.path());
     }
   }
   if (files.empty()) {
-    throw InputError("--mesh-dir: '" + dir.string() + "' holds no .obj, .stl, .ply, .gltf or .glb file");
+    throw InputError("--mesh-dir: '" + dir.string() +
+                     "' holds no .obj, .stl, .ply, .gltf or .glb file");
   }
   std::sort(files.begin(), files.end());
   std::vector<LoadedMesh> meshes;

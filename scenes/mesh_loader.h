@@ -11,10 +11,10 @@ namespace ft::scenes {
 
 // A mesh file loaded as a shape.
 struct LoadedMesh {
-  std::string name;           // file stem, e.g. "teapot" for teapot.obj
+  std::string name;  // file stem, e.g. "teapot" for teapot.obj
   std::filesystem::path file;
-  std::string file_sha256;    // of the file's bytes
-  TriangleMesh mesh;          // normalised
+  std::string file_sha256;  // of the file's bytes
+  TriangleMesh mesh;        // normalised
 };
 
 // Extensions read (lower case, with the dot): .obj .stl .ply .gltf .glb

@@ -1,11 +1,10 @@
 #pragma once
 // Geometry of an object whatever its shape: primitives analytically (scenes/shape.h), mesh
 // shapes from their normalised mesh (mass properties) and its convex hull (bounds, support).
-#include <memory>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
+#include <string>
 
 #include "scenes/scene_spec.h"
 

@@ -66,8 +66,10 @@ bool TriangleCase(Simplex& s, Vec3& dir, const Vec3& a, const Vec3& b, const Vec
 
 bool UpdateSimplex(Simplex& s, Vec3& dir) {
   switch (s.n) {
-    case 2: return LineCase(s, dir, s.pts[1], s.pts[0]);
-    case 3: return TriangleCase(s, dir, s.pts[2], s.pts[1], s.pts[0]);
+    case 2:
+      return LineCase(s, dir, s.pts[1], s.pts[0]);
+    case 3:
+      return TriangleCase(s, dir, s.pts[2], s.pts[1], s.pts[0]);
     case 4: {
       const Vec3 a = s.pts[3], b = s.pts[2], c = s.pts[1], d = s.pts[0];
       const Vec3 ab = b - a, ac = c - a, ad = d - a, ao = -a;
@@ -76,7 +78,8 @@ bool UpdateSimplex(Simplex& s, Vec3& dir) {
       if (ad.cross(ab).dot(ao) > 0) return TriangleCase(s, dir, a, d, b);
       return true;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 

@@ -23,34 +23,34 @@ struct SizeOption {
 
 struct PresetConfig {
   std::string name = "movi-a";
-  int min_objects = 3;   // count ~ U{min_objects..max_objects}
+  int min_objects = 3;  // count ~ U{min_objects..max_objects}
   int max_objects = 10;
   // drawn uniformly: primitive names (cube, cylinder, sphere) and procedural mesh shapes
   // (capsule, cone, gear, torus, torus_knot); every mesh file in mesh_dir joins the pool
   std::vector<std::string> shapes = {"cube", "cylinder", "sphere"};
   std::string mesh_dir;
   std::vector<SizeOption> sizes = {{"small", 0.7}, {"large", 1.4}};
-  std::vector<ColorOption> colors = {
-      {"blue", {42, 75, 215}},   {"brown", {129, 74, 25}},  {"cyan", {41, 208, 208}},
-      {"gray", {87, 87, 87}},    {"green", {29, 105, 20}},  {"purple", {129, 38, 192}},
-      {"red", {173, 35, 35}},    {"yellow", {255, 238, 5}}};
+  std::vector<ColorOption> colors = {{"blue", {42, 75, 215}},  {"brown", {129, 74, 25}},
+                                     {"cyan", {41, 208, 208}}, {"gray", {87, 87, 87}},
+                                     {"green", {29, 105, 20}}, {"purple", {129, 38, 192}},
+                                     {"red", {173, 35, 35}},   {"yellow", {255, 238, 5}}};
   std::vector<MaterialSpec> materials = {{"metal", 0.4, 0.3, 2.7, true},
                                          {"rubber", 0.8, 0.7, 1.1, false}};
   // objects are placed uniformly in this box, shrunk by each rotated object's AABB
   Eigen::Vector3d spawn_min = Eigen::Vector3d(-5, -5, 1);
   Eigen::Vector3d spawn_max = Eigen::Vector3d(5, 5, 5);
-  int max_placement_tries = 100;   // per object, before the whole scene is resampled
-  int max_scene_attempts = 1000;   // whole-scene resamples before giving up
+  int max_placement_tries = 100;  // per object, before the whole scene is resampled
+  int max_scene_attempts = 1000;  // whole-scene resamples before giving up
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -10);
   FloorSpec floor;
-  CameraSpec camera;               // base pose; position jittered by U[0, camera_jitter)^3
+  CameraSpec camera;  // base pose; position jittered by U[0, camera_jitter)^3
   double camera_jitter = 1.0;
   std::vector<LightSpec> lights = {
       {"sun", {11.6608, -6.62799, 25.8232}, {1.0, 1.0, 1.0}, 0.45},
       {"key", {6.44671, -2.90517, 4.2584}, {1.0, 237.0 / 255, 208.0 / 255}, 100.0},
       {"fill", {-4.67112, -4.0136, 3.01122}, {194.0 / 255, 208.0 / 255, 1.0}, 30.0},
       {"back", {-1.1685, 2.64602, 5.81574}, {1.0, 1.0, 1.0}, 50.0}};
-  double light_jitter = 1.0;       // each light position += U[0, light_jitter)^3
+  double light_jitter = 1.0;  // each light position += U[0, light_jitter)^3
   VelocityLaw velocity;
   TimingSpec timing;
 };

@@ -49,7 +49,8 @@ TriangleMesh Revolve(const std::vector<Eigen::Vector2d>& profile, int segments) 
   for (int k = 1; k + 1 < p; ++k) {
     for (int s = 0; s < segments; ++s) {
       const double a = 2 * M_PI * s / segments;
-      m.vertices.push_back(Vec3(profile[k].x() * std::cos(a), profile[k].x() * std::sin(a), profile[k].y()));
+      m.vertices.push_back(
+          Vec3(profile[k].x() * std::cos(a), profile[k].x() * std::sin(a), profile[k].y()));
     }
   }
   const int top = static_cast<int>(m.vertices.size());
@@ -88,7 +89,8 @@ TriangleMesh MakeCapsule(double radius, double cylinder_length, int segments, in
   return Revolve(profile, segments);
 }
 
-TriangleMesh MakeTorus(double major_radius, double minor_radius, int major_segments, int minor_segments) {
+TriangleMesh MakeTorus(double major_radius, double minor_radius, int major_segments,
+                       int minor_segments) {
   return SweepClosedTube(
       [&](double s, Vec3* c, Vec3* n, Vec3* b) {
         *c = major_radius * Vec3(std::cos(s), std::sin(s), 0);
@@ -98,7 +100,8 @@ TriangleMesh MakeTorus(double major_radius, double minor_radius, int major_segme
       minor_radius, major_segments, minor_segments);
 }
 
-TriangleMesh MakeTorusKnot(int p, int q, double radius, double tube_radius, int segments, int tube_segments) {
+TriangleMesh MakeTorusKnot(int p, int q, double radius, double tube_radius, int segments,
+                           int tube_segments) {
   auto curve = [=](double s) {
     const double r = radius * (0.6 + 0.4 * std::cos(q * s));
     return Vec3(r * std::cos(p * s), r * std::sin(p * s), 0.4 * radius * std::sin(q * s));
@@ -124,7 +127,8 @@ TriangleMesh MakeGear(int teeth, double root_radius, double tip_radius, double t
     const double a0 = 2 * M_PI * k / teeth, step = 2 * M_PI / teeth;
     const double angles[4] = {a0, a0 + 0.3 * step, a0 + 0.5 * step, a0 + 0.8 * step};
     const double radii[4] = {root_radius, tip_radius, tip_radius, root_radius};
-    for (int i = 0; i < 4; ++i) outline.emplace_back(radii[i] * std::cos(angles[i]), radii[i] * std::sin(angles[i]));
+    for (int i = 0; i < 4; ++i)
+      outline.emplace_back(radii[i] * std::cos(angles[i]), radii[i] * std::sin(angles[i]));
   }
   // the outline is star-shaped about the axis: fans from the cap centres close it
   TriangleMesh m;
@@ -159,11 +163,16 @@ bool IsProceduralShape(const std::string& name) {
 
 TriangleMesh MakeProceduralMesh(const std::string& name) {
   TriangleMesh m;
-  if (name == "cone") m = MakeCone(0.5, 1.0, 48);
-  else if (name == "capsule") m = MakeCapsule(0.25, 0.5, 32, 8);
-  else if (name == "torus") m = MakeTorus(0.35, 0.15, 48, 16);
-  else if (name == "gear") m = MakeGear(12, 0.4, 0.5, 0.3);
-  else if (name == "torus_knot") m = MakeTorusKnot(2, 3, 0.4, 0.1, 192, 12);
+  if (name == "cone")
+    m = MakeCone(0.5, 1.0, 48);
+  else if (name == "capsule")
+    m = MakeCapsule(0.25, 0.5, 32, 8);
+  else if (name == "torus")
+    m = MakeTorus(0.35, 0.15, 48, 16);
+  else if (name == "gear")
+    m = MakeGear(12, 0.4, 0.5, 0.3);
+  else if (name == "torus_knot")
+    m = MakeTorusKnot(2, 3, 0.4, 0.1, 192, 12);
   else {
     std::string valid;
     for (const auto& n : ProceduralShapeNames()) valid += (valid.empty() ? "" : ", ") + n;

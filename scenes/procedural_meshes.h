@@ -17,9 +17,11 @@ TriangleMesh MakeProceduralMesh(const std::string& name);
 
 // The generators (un-normalised, axis along local z where there is one).
 TriangleMesh MakeCone(double radius, double height, int segments);
-TriangleMesh MakeTorus(double major_radius, double minor_radius, int major_segments, int minor_segments);
+TriangleMesh MakeTorus(double major_radius, double minor_radius, int major_segments,
+                       int minor_segments);
 TriangleMesh MakeCapsule(double radius, double cylinder_length, int segments, int rings);
 TriangleMesh MakeGear(int teeth, double root_radius, double tip_radius, double thickness);
-TriangleMesh MakeTorusKnot(int p, int q, double radius, double tube_radius, int segments, int tube_segments);
+TriangleMesh MakeTorusKnot(int p, int q, double radius, double tube_radius, int segments,
+                           int tube_segments);
 
 }  // namespace ft::scenes

@@ -18,22 +18,25 @@ Eigen::Vector3d UniformVec(Rng& rng, const Eigen::Vector3d& lo, const Eigen::Vec
 
 template <typename T>
 const T& Choose(Rng& rng, const std::vector<T>& options) {
-  return options[static_cast<std::size_t>(rng.UniformInt(0, static_cast<std::int64_t>(options.size()) - 1))];
+  return options[static_cast<std::size_t>(
+      rng.UniformInt(0, static_cast<std::int64_t>(options.size()) - 1))];
 }
 
-PosedShape Posed(const ObjectSpec& o) { return {o.shape, o.mesh.get(), o.scale, o.position, o.rotation}; }
+PosedShape Posed(const ObjectSpec& o) {
+  return {o.shape, o.mesh.get(), o.scale, o.position, o.rotation};
+}
 
 // One attempt at a whole scene; false if some object could not be placed.
 bool TrySampleScene(const PresetConfig& c, const std::vector<ShapeOption>& pool, Rng& rng,
                     SceneSpec* scene) {
   // camera and lights
   scene->camera = c.camera;
-  scene->camera.position += UniformVec(rng, Eigen::Vector3d::Zero(),
-                                       Eigen::Vector3d::Constant(c.camera_jitter));
+  scene->camera.position +=
+      UniformVec(rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(c.camera_jitter));
   scene->lights = c.lights;
   for (auto& light : scene->lights) {
-    light.position += UniformVec(rng, Eigen::Vector3d::Zero(),
-                                 Eigen::Vector3d::Constant(c.light_jitter));
+    light.position +=
+        UniformVec(rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(c.light_jitter));
   }
 
   // objects
@@ -105,7 +108,8 @@ SceneSpec SampleScene(const PresetConfig& config, const std::vector<ShapeOption>
       return scene;
     }
   }
-  throw InputError("scenes::SampleScene(): preset '" + config.name + "': could not place the objects in " +
+  throw InputError("scenes::SampleScene(): preset '" + config.name +
+                   "': could not place the objects in " +
                    std::to_string(config.max_scene_attempts) +
                    " attempts (spawn box too small for the object count and sizes?)");
 }

@@ -7,9 +7,7 @@ namespace ft::scenes {
 Eigen::Matrix3d CameraSpec::Intrinsics() const {
   const double f = focal_length_mm / sensor_width_mm * width;
   Eigen::Matrix3d k;
-  k << f, 0, 0.5 * width,
-       0, f, 0.5 * height,
-       0, 0, 1;
+  k << f, 0, 0.5 * width, 0, f, 0.5 * height, 0, 0, 1;
   return k;
 }
 

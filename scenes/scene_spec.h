@@ -3,13 +3,12 @@
 // A SceneSpec is produced by the scene sampler, written to scene.json, and consumed by the
 // physics engines and the renderer (which never modify it). All units SI (m, kg, s); world
 // frame z up.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "scenes/shape.h"
 #include "scenes/triangle_mesh.h"
@@ -18,11 +17,11 @@ namespace ft::scenes {
 
 // Surface material and its contact coefficients (combined by product between two bodies).
 struct MaterialSpec {
-  std::string name;            // "metal", "rubber"
+  std::string name;  // "metal", "rubber"
   double friction = 0.5;
   double restitution = 0.5;
-  double density = 1.0;        // kg / m^3 (relative, as in Kubric's KuBasic assets)
-  bool metallic = false;       // shiny specular rendering
+  double density = 1.0;   // kg / m^3 (relative, as in Kubric's KuBasic assets)
+  bool metallic = false;  // shiny specular rendering
 };
 
 // The geometry of a mesh shape (Shape::kMesh), shared read-only by every object using it.
@@ -39,15 +38,15 @@ struct MeshShape {
 // One rigid object. Its pose at frame 0 is (position, rotation).
 struct ObjectSpec {
   Shape shape = Shape::kCube;
-  std::shared_ptr<const MeshShape> mesh;  // set iff shape == Shape::kMesh
-  std::string size_label;      // "small" / "large"
-  double scale = 1.0;          // multiplies the unit shape's lengths
-  std::string color_name;      // CLEVR colour name
+  std::shared_ptr<const MeshShape> mesh;                // set iff shape == Shape::kMesh
+  std::string size_label;                               // "small" / "large"
+  double scale = 1.0;                                   // multiplies the unit shape's lengths
+  std::string color_name;                               // CLEVR colour name
   Eigen::Vector3d color_rgb = Eigen::Vector3d::Ones();  // sRGB in 0..1 (byte value / 255)
   MaterialSpec material;
-  double mass = 1.0;           // kg = UnitVolume * density * scale^3
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                  // centre of mass, m
-  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();        // world from local
+  double mass = 1.0;                                   // kg = UnitVolume * density * scale^3
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre of mass, m
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // world from local
 };
 
 // The static floor: the plane z = 0.
@@ -104,11 +103,11 @@ struct TimingSpec {
 
 struct SceneSpec {
   std::string preset = "movi-a";
-  std::uint64_t seed = 0;            // the scene's counter-based seed
-  int placement_attempt = 0;         // whole-scene resamples needed before placement succeeded
+  std::uint64_t seed = 0;     // the scene's counter-based seed
+  int placement_attempt = 0;  // whole-scene resamples needed before placement succeeded
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -10);
   FloorSpec floor;
-  std::vector<ObjectSpec> objects;   // object i of the spec has instance id i + 1
+  std::vector<ObjectSpec> objects;  // object i of the spec has instance id i + 1
   CameraSpec camera;
   std::vector<LightSpec> lights;
   VelocityLaw velocity;

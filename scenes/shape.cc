@@ -8,10 +8,14 @@ namespace ft::scenes {
 
 const char* ShapeName(Shape shape) {
   switch (shape) {
-    case Shape::kCube: return "cube";
-    case Shape::kCylinder: return "cylinder";
-    case Shape::kSphere: return "sphere";
-    case Shape::kMesh: return "mesh";
+    case Shape::kCube:
+      return "cube";
+    case Shape::kCylinder:
+      return "cylinder";
+    case Shape::kSphere:
+      return "sphere";
+    case Shape::kMesh:
+      return "mesh";
   }
   FT_CHECK(false);
 }
@@ -34,10 +38,14 @@ Shape ShapeFromName(const std::string& name) {
 
 double UnitVolume(Shape shape) {
   switch (shape) {
-    case Shape::kCube: return 1.0;
-    case Shape::kCylinder: return M_PI / 4.0;
-    case Shape::kSphere: return M_PI / 6.0;
-    case Shape::kMesh: break;
+    case Shape::kCube:
+      return 1.0;
+    case Shape::kCylinder:
+      return M_PI / 4.0;
+    case Shape::kSphere:
+      return M_PI / 6.0;
+    case Shape::kMesh:
+      break;
   }
   FT_CHECK(false);
 }
@@ -59,7 +67,8 @@ Eigen::Vector3d PrincipalInertia(Shape shape, double scale, double mass) {
       const double i = 0.4 * mass * r * r;
       return {i, i, i};
     }
-    case Shape::kMesh: break;
+    case Shape::kMesh:
+      break;
   }
   FT_CHECK(false);
 }
@@ -82,7 +91,8 @@ Eigen::Vector3d RotatedAabbHalfExtents(Shape shape, double scale,
     }
     case Shape::kSphere:
       return Eigen::Vector3d::Constant(h);
-    case Shape::kMesh: break;
+    case Shape::kMesh:
+      break;
   }
   FT_CHECK(false);
 }
@@ -106,7 +116,8 @@ Eigen::Vector3d LocalSupport(Shape shape, double scale, const Eigen::Vector3d& d
       const double n = dir.norm();
       return n > 0 ? Eigen::Vector3d(h * dir / n) : Eigen::Vector3d(h, 0, 0);
     }
-    case Shape::kMesh: break;
+    case Shape::kMesh:
+      break;
   }
   FT_CHECK(false);
 }

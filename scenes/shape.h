@@ -3,11 +3,10 @@
 // its centre of mass in its local frame (metres): cube edge 1, cylinder diameter 1 and height
 // 1 with its axis along local +z, sphere diameter 1. An object's `scale` multiplies all
 // lengths uniformly.
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 namespace ft::scenes {
 

@@ -27,7 +27,8 @@ std::vector<ShapeOption> BuildShapePool(const PresetConfig& config) {
     o.name = name;
     if (IsProceduralShape(name)) {
       o.shape = Shape::kMesh;
-      o.mesh = MakeMeshShape(name, "procedural", MakeProceduralMesh(name), "procedural shape '" + name + "'");
+      o.mesh = MakeMeshShape(name, "procedural", MakeProceduralMesh(name),
+                             "procedural shape '" + name + "'");
     } else {
       o.shape = ShapeFromName(name);
     }
@@ -38,27 +39,34 @@ std::vector<ShapeOption> BuildShapePool(const PresetConfig& config) {
       ShapeOption o;
       o.name = m.name;
       o.shape = Shape::kMesh;
-      o.mesh = MakeMeshShape(m.name, m.file.string(), m.mesh, "mesh '" + m.file.string() + "'", m.file_sha256);
+      o.mesh = MakeMeshShape(m.name, m.file.string(), m.mesh, "mesh '" + m.file.string() + "'",
+                             m.file_sha256);
       pool.push_back(std::move(o));
     }
   }
-  if (pool.empty()) throw InputError("preset '" + config.name + "': no shapes to draw from (shapes is empty and no mesh_dir / --mesh-dir)");
+  if (pool.empty())
+    throw InputError("preset '" + config.name +
+                     "': no shapes to draw from (shapes is empty and no mesh_dir / --mesh-dir)");
   return pool;
 }
 
-std::shared_ptr<const MeshShape> ResolveMeshShape(const std::string& name, const std::string& source,
-                                                  const std::string& sha256, const std::string& where) {
+std::shared_ptr<const MeshShape> ResolveMeshShape(const std::string& name,
+                                                  const std::string& source,
+                                                  const std::string& sha256,
+                                                  const std::string& where) {
   if (source == "procedural") {
     auto shape = MakeMeshShape(name, source, MakeProceduralMesh(name), where);
     if (shape->sha256 != sha256) {
-      throw InputError(where + ": procedural shape '" + name + "' no longer matches its sha256 "
+      throw InputError(where + ": procedural shape '" + name +
+                       "' no longer matches its sha256 "
                        "(made by another futuretracks version?)");
     }
     return shape;
   }
   const LoadedMesh m = LoadMeshFile(source);
   if (m.file_sha256 != sha256) {
-    throw InputError(where + ": mesh file '" + source + "' changed since the scene was made (sha256 differs)");
+    throw InputError(where + ": mesh file '" + source +
+                     "' changed since the scene was made (sha256 differs)");
   }
   return MakeMeshShape(name, source, m.mesh, where, m.file_sha256);
 }

@@ -11,7 +11,7 @@
 namespace ft::scenes {
 
 struct ShapeOption {
-  std::string name;                        // "cube", "torus", "teapot", ...
+  std::string name;  // "cube", "torus", "teapot", ...
   Shape shape = Shape::kCube;
   std::shared_ptr<const MeshShape> mesh;  // set for Shape::kMesh
 };
@@ -25,7 +25,9 @@ std::vector<ShapeOption> BuildShapePool(const PresetConfig& config);
 
 // The mesh shape an object of scene.json names: a procedural shape rebuilt from its name,
 // or a mesh file re-read from `source` whose bytes must still hash to `sha256`.
-std::shared_ptr<const MeshShape> ResolveMeshShape(const std::string& name, const std::string& source,
-                                                  const std::string& sha256, const std::string& where);
+std::shared_ptr<const MeshShape> ResolveMeshShape(const std::string& name,
+                                                  const std::string& source,
+                                                  const std::string& sha256,
+                                                  const std::string& where);
 
 }  // namespace ft::scenes

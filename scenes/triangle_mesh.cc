@@ -1,10 +1,9 @@
 #include "scenes/triangle_mesh.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <Eigen/Eigenvalues>
 
 #include "core/checksum.h"
 #include "core/error.h"
@@ -23,7 +22,8 @@ void ValidateMesh(const TriangleMesh& mesh, const std::string& where) {
          std::to_string(kMaxMeshTriangles));
   }
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (!mesh.vertices[i].allFinite()) fail("vertex " + std::to_string(i) + " is not finite (NaN or Inf)");
+    if (!mesh.vertices[i].allFinite())
+      fail("vertex " + std::to_string(i) + " is not finite (NaN or Inf)");
   }
   const int n = static_cast<int>(mesh.vertices.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -81,7 +81,8 @@ MassProperties ComputeMassProperties(const TriangleMesh& mesh) {
     const Eigen::Vector3d s = a + b + c;
     volume += v;
     first += v * s / 4.0;
-    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+    second +=
+        v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
   MassProperties m;
   m.volume = volume;
@@ -150,8 +151,10 @@ Eigen::Vector3d MeshSupport(const TriangleMesh& mesh, double scale, const Eigen:
 
 std::string MeshHash(const TriangleMesh& mesh) {
   std::string bytes;
-  bytes.append(reinterpret_cast<const char*>(mesh.vertices.data()), mesh.vertices.size() * sizeof(Eigen::Vector3d));
-  bytes.append(reinterpret_cast<const char*>(mesh.triangles.data()), mesh.triangles.size() * sizeof(Eigen::Vector3i));
+  bytes.append(reinterpret_cast<const char*>(mesh.vertices.data()),
+               mesh.vertices.size() * sizeof(Eigen::Vector3d));
+  bytes.append(reinterpret_cast<const char*>(mesh.triangles.data()),
+               mesh.triangles.size() * sizeof(Eigen::Vector3i));
   return Sha256Hex(bytes);
 }
 

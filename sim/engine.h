@@ -21,7 +21,6 @@
 
 namespace ft::sim {
 
-
 // What a backend observed during a rollout, for rejection checks.
 struct RolloutDiagnostics {
   double max_penetration = 0.0;  // deepest contact penetration seen at any step (m, >= 0)

@@ -1,10 +1,9 @@
 // generate-dataset: writes a futuretracks dataset (docs/format.md), previews, verifies and merges
 // one. Exit codes: core/tool_main.h.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <optional>
-
-#include <CLI/CLI.hpp>
 
 #include "core/error.h"
 #include "core/tool_main.h"
@@ -48,24 +47,28 @@ int Run(int argc, char** argv) {
   app.add_option("--futures", futures, "futures per scene (default: train 1, eval-* 64)");
   app.add_option("--engine", c.engine, "physics engine")->capture_default_str();
   app.add_option("--seed", c.seed, "dataset seed")->capture_default_str();
-  app.add_option("--frames", frames, "frames kept on disk: all|first|none (default: train first, eval-* all)");
+  app.add_option("--frames", frames,
+                 "frames kept on disk: all|first|none (default: train first, eval-* all)");
   app.add_option("--threads", c.threads, "worker threads (output is identical for any count)")
       ->capture_default_str();
   app.add_option("--resolution", c.resolution, "image width = height in px (default 256)");
   app.add_option("--grid", c.grid, "query grid Gx = Gy; must divide the resolution")
       ->capture_default_str();
   app.add_option("--frames-per-future", c.frames_per_future, "frames T per future (default 24)");
-  app.add_option("--mesh-dir", c.mesh_dir, "folder of OBJ/STL/PLY/glTF meshes joining the shape pool");
+  app.add_option("--mesh-dir", c.mesh_dir,
+                 "folder of OBJ/STL/PLY/glTF meshes joining the shape pool");
   app.add_option("--shard", shard, "generate only scenes with index % N == i (i/N)");
   app.add_flag("--list", list, "list engines and presets, then exit");
 
   // generate-dataset preview SCENE_DIR: an MP4 and a trajectory PNG of one future
-  CLI::App* preview = app.add_subcommand("preview", "write an MP4 and a trajectory PNG of a generated scene");
+  CLI::App* preview =
+      app.add_subcommand("preview", "write an MP4 and a trajectory PNG of a generated scene");
   std::string preview_scene, preview_out;
   ft::generator::PreviewOptions preview_options;
   preview->add_option("scene_dir", preview_scene, "a generated scene directory")->required();
   preview->add_option("--future", preview_options.future, "which future")->capture_default_str();
-  preview->add_option("--stride", preview_options.stride, "draw every n-th grid point")->capture_default_str();
+  preview->add_option("--stride", preview_options.stride, "draw every n-th grid point")
+      ->capture_default_str();
   preview->add_option("--preview-out", preview_out, "output folder (default: the scene directory)");
   // generate-dataset verify DIR / merge DIR
   CLI::App* verify = app.add_subcommand("verify", "check a dataset's files against its manifest");
@@ -107,7 +110,8 @@ int Run(int argc, char** argv) {
   }
   if (list) {
     std::cout << "engines:\n";
-    for (const auto& e : ft::sim::Engines().entries()) std::cout << "  " << e.name << "  " << e.description << "\n";
+    for (const auto& e : ft::sim::Engines().entries())
+      std::cout << "  " << e.name << "  " << e.description << "\n";
     std::cout << "presets:\n";
     for (const auto& p : ft::scenes::PresetNames()) std::cout << "  " << p << "\n";
     return 0;

@@ -2,14 +2,13 @@
 // output, checksums), as rollouts per second of wall time on `--threads` workers:
 //   full:        256x256, T = 24, frames all (RGB + mask PNG of every frame) + tracks
 //   tracks-only: frames first (frame-0 image and mask only) + tracks for every future
-// Run: build/bench/pipeline_bench [--benchmark_repetitions=3]. Set FT_BENCH_THREADS (default 2).
+// Run: build/perf/pipeline_bench [--benchmark_repetitions=3]. Set FT_BENCH_THREADS (default 2).
+#include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "generator/generator.h"
 
@@ -22,8 +21,10 @@ int Threads() {
   return t ? std::atoi(t) : 2;
 }
 
-void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int scenes, int futures) {
-  const fs::path out = fs::temp_directory_path() / ("ft_pipeline_bench_" + std::to_string(::getpid()));
+void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int scenes,
+                 int futures) {
+  const fs::path out =
+      fs::temp_directory_path() / ("ft_pipeline_bench_" + std::to_string(::getpid()));
   int run = 0;
   for (auto _ : state) {
     fs::remove_all(out);
@@ -38,13 +39,17 @@ void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int 
     ft::generator::GenerateDataset(c);
   }
   fs::remove_all(out);
-  state.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * scenes * futures,
-                                                    benchmark::Counter::kIsRate);
+  state.counters["rollouts/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * scenes * futures, benchmark::Counter::kIsRate);
   state.counters["threads"] = Threads();
 }
 
-void BM_FullPipeline(benchmark::State& state) { RunPipeline(state, ft::generator::FramesKept::kAll, 4, 8); }
-void BM_TracksOnly(benchmark::State& state) { RunPipeline(state, ft::generator::FramesKept::kFirst, 4, 32); }
+void BM_FullPipeline(benchmark::State& state) {
+  RunPipeline(state, ft::generator::FramesKept::kAll, 4, 8);
+}
+void BM_TracksOnly(benchmark::State& state) {
+  RunPipeline(state, ft::generator::FramesKept::kFirst, 4, 32);
+}
 
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_TracksOnly)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);

@@ -1,9 +1,9 @@
-// Speed of the built-in forecaster on this machine (issue 6's targets: 64 futures of one
-// scene in <= 30 s, the training recipe in <= 2 h on 2 cores).
-//   build/bench/model_bench                       the shipped architecture (model/recipe.json),
-//                                                 2 threads
-//   FT_MODEL_BENCH_CONFIG=cfg.json model_bench    another architecture (train-forecaster's
-//                                                 --config format; only "model" is read)
+// Speed of the track model on this machine (docs/forecaster.md: 64 futures of one scene in
+// <= 30 s, the training recipe in <= 2 h on 2 cores).
+//   build/perf/model_bench                        the shipped architecture (the recipe.json of
+//                                                 core/data_dir.h's SharedDataDir()), 2 threads
+//   FT_MODEL_BENCH_CONFIG=cfg.json model_bench    another architecture (a train-forecaster
+//                                                 --config file; its "model" is used)
 //   FT_MODEL_BENCH_THREADS=1 model_bench
 // Counters: params (parameters of the variant's network), gflop (analytic forward FLOPs of
 // the measured call), gflop_per_s.
@@ -12,26 +12,21 @@
 
 #include <cstdlib>
 
+#include "core/data_dir.h"
 #include "core/json_io.h"
-#include "core/rng.h"
-#include "model/track_model.h"
 #include "model/network.h"
+#include "model/train_config.h"
 
 namespace ft::model {
 namespace {
 
 ModelConfig BenchConfig(Variant v) {
-  ModelConfig c;
-  // default: the architecture of the shipped checkpoints (model/recipe.json)
-  std::string recipe = std::string(FT_SOURCE_DIR) + "/model/recipe.json";
+  // default: the architecture of the shipped checkpoints (their training recipe)
   const char* env = std::getenv("FT_MODEL_BENCH_CONFIG");
-  if (const char* path = env ? env : recipe.c_str()) {
-    Json j = ReadJsonFile(path);
-    if (j.contains("model")) {
-      j["model"]["variant"] = "forecaster";
-      c = ModelConfigFromJson(j["model"], path);
-    }
-  }
+  const std::filesystem::path path = env ? env : SharedDataDir() / "recipe.json";
+  TrainConfig recipe;
+  ReadTrainConfigJson(ReadJsonFile(path), path.string(), &recipe);
+  ModelConfig c = recipe.model;
   c.variant = v;
   c.latent_mean.assign(c.latent_channels, 0.0);
   c.latent_std.assign(c.latent_channels, 1.0);
@@ -46,10 +41,10 @@ void SetThreads() {
 // Forward FLOPs of one transformer over n samples (matmuls only; 2 per multiply-add).
 double TransformerFlops(const TransformerConfig& t, const ModelConfig& c, double n, double img) {
   const double w = t.width, tokens = n * c.Tokens(), cells = c.LatentGrid() * c.LatentGrid();
-  double per_block_token = 2 * (3 * w * w + w * w)            // self q, k, v, out
-                           + 2 * (w * w + w * w)              // cross q, out
-                           + 2 * (2 * t.mlp_ratio * w * w)    // MLP
-                           + 2 * 2 * img * w;                 // cross scores and values
+  double per_block_token = 2 * (3 * w * w + w * w)          // self q, k, v, out
+                           + 2 * (w * w + w * w)            // cross q, out
+                           + 2 * (2 * t.mlp_ratio * w * w)  // MLP
+                           + 2 * 2 * img * w;               // cross scores and values
   double flops = 0;
   for (int b = 0; b < t.blocks; ++b)
     flops += tokens * (per_block_token + 2 * 2 * w * (b % 2 ? c.frames : cells));
@@ -73,17 +68,18 @@ void BM_Sample64(benchmark::State& state) {
   const Variant v = static_cast<Variant>(state.range(0));
   const ModelConfig c = BenchConfig(v);
   torch::manual_seed(0);
-  ForecasterNet net(c, std::filesystem::path());
+  TrackNet net(c, std::filesystem::path());
   net->eval();
   torch::NoGradGuard no_grad;
   const int k = 64;
   torch::Tensor images = torch::rand({1, c.cond_frames, 3, c.image_size, c.image_size}) * 2 - 1;
-  torch::Tensor noise = torch::randn({k, c.frames, c.LatentGrid() * c.LatentGrid(), c.TokenChannels()});
+  torch::Tensor noise =
+      torch::randn({k, c.frames, c.LatentGrid() * c.LatentGrid(), c.TokenChannels()});
   for (auto _ : state) benchmark::DoNotOptimize(net->Sample(images, noise));
   const double img = ImageTokens(c);
   double gflop = (v == Variant::kRegression ? 1 : c.sampling_steps) *
                  TransformerFlops(c.denoiser, c, v == Variant::kRegression ? 1 : k, img);
-  if (v == Variant::kForecaster) gflop += TransformerFlops(c.vae_decoder, c, k, img);
+  if (v == Variant::kLatentFlow) gflop += TransformerFlops(c.vae_decoder, c, k, img);
   SetCounters(state, *net, gflop / 1e9);
   state.SetLabel(VariantName(v));
 }
@@ -94,18 +90,18 @@ BENCHMARK(BM_Sample64)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterat
 void BM_TrainStep(benchmark::State& state) {
   SetThreads();
   const int which = static_cast<int>(state.range(0));
-  const Variant v = which == 3 ? Variant::kForecaster : static_cast<Variant>(which);
+  const Variant v = which == 3 ? Variant::kLatentFlow : static_cast<Variant>(which);
   const ModelConfig c = BenchConfig(v);
   torch::manual_seed(0);
-  ForecasterNet net(c, std::filesystem::path());
+  TrackNet net(c, std::filesystem::path());
   const int b = 16;
   torch::Tensor images = torch::rand({b, c.cond_frames, 3, c.image_size, c.image_size}) * 2 - 1;
-  torch::Tensor u = net->Grid(torch::kCPU).expand({b, c.frames, c.grid, c.grid, 2}) +
+  torch::Tensor u = QueryGrid(c, torch::kCPU).expand({b, c.frames, c.grid, c.grid, 2}) +
                     0.05 * torch::randn({b, c.frames, c.grid, c.grid, 2});
   torch::nn::Module& trained = which == 3 ? static_cast<torch::nn::Module&>(*net->vae)
                                           : static_cast<torch::nn::Module&>(*net->denoiser);
   torch::optim::AdamW opt(trained.parameters(), torch::optim::AdamWOptions(1e-4));
-  const torch::Tensor grid = net->Grid(torch::kCPU);
+  const torch::Tensor grid = QueryGrid(c, torch::kCPU);
   const double img = ImageTokens(c);
   double gflop = 0;
   for (auto _ : state) {
@@ -119,9 +115,9 @@ void BM_TrainStep(benchmark::State& state) {
       torch::Tensor x1;
       {
         torch::NoGradGuard ng;
-        x1 = v == Variant::kForecaster ? torch::randn({b, c.frames, c.LatentGrid() * c.LatentGrid(),
-                                                       c.latent_channels})
-                                       : net->TracksToTokens(u, images, {});
+        x1 = v == Variant::kLatentFlow
+                 ? torch::randn({b, c.frames, c.LatentGrid() * c.LatentGrid(), c.latent_channels})
+                 : net->TracksToTokens(u, images, {});
       }
       auto kv = net->denoiser->ImageContext(images);
       loss = (net->denoiser->forward(x1, torch::rand({b}), kv) - x1).pow(2).mean();

@@ -9,7 +9,7 @@
 // A "/threads:2" row runs one RolloutRenderer per thread (one context each), as the dataset
 // generator's workers do; its rollouts/s is the machine's throughput.
 //
-//   build-render/bench/render_bench --benchmark_counters_tabular=true
+//   build/perf/render_bench --benchmark_counters_tabular=true
 //
 // Scenes: the first 16 movi-a scenes of seed 1000 + i; futures from the first compiled-in
 // engine (Bullet, else ODE), or synthetic motion when none is.

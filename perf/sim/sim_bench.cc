@@ -1,8 +1,8 @@
 // Physics-only rollouts per second for each compiled-in engine: movi-a scenes (3-10
-// objects), 24 frames of 20 steps at 1/240 s, one thread. Run: build/bench/sim_bench
-#include <vector>
-
+// objects), 24 frames of 20 steps at 1/240 s, one thread. Run: build/perf/sim_bench
 #include <benchmark/benchmark.h>
+
+#include <vector>
 
 #include "core/rng.h"
 #include "scenes/preset.h"
@@ -15,7 +15,8 @@ namespace {
 void BM_Rollout(benchmark::State& state, const std::string& engine_name) {
   const ft::scenes::PresetConfig preset = ft::scenes::PresetByName("movi-a");
   std::vector<ft::scenes::SceneSpec> scenes;
-  for (int i = 0; i < 64; ++i) scenes.push_back(ft::scenes::SampleScene(preset, ft::SceneSeed(1, "bench", i)));
+  for (int i = 0; i < 64; ++i)
+    scenes.push_back(ft::scenes::SampleScene(preset, ft::SceneSeed(1, "bench", i)));
   auto engine = ft::sim::MakeEngine(engine_name);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -24,8 +25,8 @@ void BM_Rollout(benchmark::State& state, const std::string& engine_name) {
     benchmark::DoNotOptimize(r.trajectory.data().data());
     ++k;
   }
-  state.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["rollouts/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 const bool kRegistered = [] {

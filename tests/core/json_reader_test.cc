@@ -43,10 +43,9 @@ TEST(JsonReaderTest, UnknownKeyNamesFileFieldAndValidKeys) {
   JsonObjectReader cam = r.Child("camera");
   double f = 0;
   cam.Read("focal_length_mm", &f);
-  EXPECT_THAT([&] { cam.Finish(); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr("cfg.json: camera.focal"),
-                                              HasSubstr("unknown key"),
-                                              HasSubstr("focal_length_mm"))));
+  EXPECT_THAT([&] { cam.Finish(); }, ThrowsMessage<InputError>(AllOf(
+                                         HasSubstr("cfg.json: camera.focal"),
+                                         HasSubstr("unknown key"), HasSubstr("focal_length_mm"))));
 }
 
 TEST(JsonReaderTest, TypeErrorsNameTheExpectedType) {

@@ -1,10 +1,10 @@
 #include "core/npy.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -119,31 +119,36 @@ std::string WithPayload(const std::string& header, std::size_t n) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, NpyBadInputTest,
     ::testing::Values(
-        BadCase{"bad_magic", "NOTNPY....", "bad magic"},
-        BadCase{"empty", "", "bad magic"},
-        BadCase{"truncated_payload",
-                WithPayload(Header("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }"), 15),
-                "truncated"},
-        BadCase{"too_long_payload",
-                WithPayload(Header("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }"), 17),
-                "expected 16"},
+        BadCase{"bad_magic", "NOTNPY....", "bad magic"}, BadCase{"empty", "", "bad magic"},
+        BadCase{
+            "truncated_payload",
+            WithPayload(Header("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }"), 15),
+            "truncated"},
+        BadCase{
+            "too_long_payload",
+            WithPayload(Header("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }"), 17),
+            "expected 16"},
         BadCase{"truncated_header", std::string("\x93NUMPY\x01\x00\xff\x00{'descr'", 18),
                 "truncated header"},
-        BadCase{"fortran", Header("{'descr': '<f4', 'fortran_order': True, 'shape': (1,), }") +
-                               std::string(4, '\0'),
+        BadCase{"fortran",
+                Header("{'descr': '<f4', 'fortran_order': True, 'shape': (1,), }") +
+                    std::string(4, '\0'),
                 "fortran_order"},
         BadCase{"big_endian", Header("{'descr': '>f4', 'fortran_order': False, 'shape': (1,), }"),
                 "unsupported dtype"},
         BadCase{"object_dtype", Header("{'descr': '|O', 'fortran_order': False, 'shape': (1,), }"),
                 "unsupported dtype"},
-        BadCase{"absurd_shape",
-                Header("{'descr': '<f4', 'fortran_order': False, 'shape': (100000000, 100000000), }"),
-                "exceeds the limit"},
-        BadCase{"negative_dim", Header("{'descr': '<f4', 'fortran_order': False, 'shape': (-1,), }"),
+        BadCase{
+            "absurd_shape",
+            Header("{'descr': '<f4', 'fortran_order': False, 'shape': (100000000, 100000000), }"),
+            "exceeds the limit"},
+        BadCase{"negative_dim",
+                Header("{'descr': '<f4', 'fortran_order': False, 'shape': (-1,), }"),
                 "non-negative"},
         BadCase{"missing_shape", Header("{'descr': '<f4', 'fortran_order': False, }"), "lacks"},
         BadCase{"garbage_header", Header("not a dict"), "malformed header"},
-        BadCase{"version9", std::string("\x93NUMPY\x09\x00\x00\x00", 10), "unsupported .npy version"}),
+        BadCase{"version9", std::string("\x93NUMPY\x09\x00\x00\x00", 10),
+                "unsupported .npy version"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.id); });
 
 TEST(NpyTest, MissingFileIsAnIoErrorNamingIt) {

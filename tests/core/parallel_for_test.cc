@@ -7,8 +7,8 @@
 #include <memory>
 #include <mutex>
 #include <set>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace ft {

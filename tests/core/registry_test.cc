@@ -1,9 +1,9 @@
 #include "core/registry.h"
 
-#include <functional>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <functional>
 
 namespace ft {
 namespace {
@@ -28,8 +28,9 @@ TEST(RegistryTest, UnknownNameListsTheValidOnes) {
 }
 
 TEST(RegistryTest, DuplicatesAreABug) {
-  EXPECT_THROW(Registry<Factory>("widget", {{"a", "", [] { return 0; }}, {"a", "", [] { return 1; }}}),
-               InternalError);
+  EXPECT_THROW(
+      Registry<Factory>("widget", {{"a", "", [] { return 0; }}, {"a", "", [] { return 1; }}}),
+      InternalError);
 }
 
 }  // namespace

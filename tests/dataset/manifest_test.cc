@@ -1,10 +1,10 @@
 #include "dataset/manifest.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -15,13 +15,13 @@ namespace ft::dataset {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
-using test_support::ReadTree;
-using test_support::TempDir;
 using generator::FramesKept;
 using generator::GenerateConfig;
 using generator::GenerateDataset;
+using test_support::ReadTree;
+using test_support::TempDir;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 GenerateConfig Tiny(const fs::path& out) {
   GenerateConfig c;

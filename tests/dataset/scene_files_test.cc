@@ -2,10 +2,10 @@
 // every scene file, on a generated dataset and on broken copies of it.
 #include "dataset/scene_files.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -62,10 +62,10 @@ TEST_F(SceneFilesTest, ManifestEntriesAreTyped) {
   EXPECT_GE(s.scenes[1].objects, 3);
   EXPECT_EQ(s.scenes[1].Sha256("tracks.npy").size(), 64u);
   EXPECT_EQ(s.scenes[1].Sha256("no-such-file"), "");
-  EXPECT_THAT([&] { m.Split("train"); },
-              ThrowsMessage<InputError>(
-                  AllOf(HasSubstr("dataset.json"), HasSubstr("no split 'train'"),
-                        HasSubstr("the dataset has: eval-id"))));
+  EXPECT_THAT(
+      [&] { m.Split("train"); },
+      ThrowsMessage<InputError>(AllOf(HasSubstr("dataset.json"), HasSubstr("no split 'train'"),
+                                      HasSubstr("the dataset has: eval-id"))));
 }
 
 TEST_F(SceneFilesTest, LoadsEveryFileWithItsShape) {
@@ -101,8 +101,9 @@ fs::path BrokenCopy(const fs::path& root, const std::string& name, const std::st
 
 TEST_F(SceneFilesTest, AFileOfTheWrongShapeIsNamed) {
   // visible.npy replaced by a [Gy, Gx] array
-  const fs::path copy = BrokenCopy(root(), "shape", kVisibleNpy,
-                                   ReadFile(SceneDir(root(), "eval-id", "00000") / kQueryObjectsNpy));
+  const fs::path copy =
+      BrokenCopy(root(), "shape", kVisibleNpy,
+                 ReadFile(SceneDir(root(), "eval-id", "00000") / kQueryObjectsNpy));
   const SceneFiles s = SplitScenes(Manifest::Read(copy), "eval-id")[0];
   EXPECT_THAT([&] { s.ReadVisible(); },
               ThrowsMessage<InputError>(AllOf(HasSubstr("visible.npy"),

@@ -1,25 +1,25 @@
 #include "generator/generator.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/npy.h"
-#include "tests/support/temp_tree.h"
 #include "sim/engine_registry.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::generator {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using test_support::ReadTree;
 using test_support::TempDir;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 GenerateConfig Small(const fs::path& out, const std::string& engine) {
   GenerateConfig c;
@@ -140,8 +140,7 @@ TEST_P(GeneratorBadInputTest, FailsCleanlyAndLeavesNoSceneDirectory) {
   TempDir dir("gen_bad");
   GenerateConfig c = Small(dir.path() / "out", sim::Engines().entries().front().name);
   GetParam().mutate(&c, dir.path());
-  EXPECT_THAT([&] { GenerateDataset(c); },
-              ThrowsMessage<Error>(HasSubstr(GetParam().message)));
+  EXPECT_THAT([&] { GenerateDataset(c); }, ThrowsMessage<Error>(HasSubstr(GetParam().message)));
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "eval-id" / "00000"));
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "dataset.json"));
 }
@@ -151,7 +150,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadConfig{"unknown_engine", [](GenerateConfig* c, const fs::path&) { c->engine = "havok"; },
                   "unknown engine 'havok' (valid:"},
-        BadConfig{"unknown_preset", [](GenerateConfig* c, const fs::path&) { c->preset = "movi-z"; },
+        BadConfig{"unknown_preset",
+                  [](GenerateConfig* c, const fs::path&) { c->preset = "movi-z"; },
                   "unknown preset 'movi-z'"},
         BadConfig{"negative_scenes", [](GenerateConfig* c, const fs::path&) { c->scenes = -3; },
                   "--scenes: expected a count >= 1, got -3"},

@@ -1,9 +1,9 @@
 // User meshes end to end: an OBJ and an STL written here are loaded through --mesh-dir,
-// scenes are generated with them, and the rendering issue's track/mask consistency holds.
-#include <filesystem>
-
+// scenes are generated with them, and the track/mask consistency of tests/render holds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -70,7 +70,8 @@ TEST(MeshDirTest, UserMeshesRenderWithConsistentTracksAndMasks) {
       const std::string name = o["mesh"]["name"];
       EXPECT_TRUE(name == "pyramid" || name == "slab");
       EXPECT_EQ(o["mesh"]["sha256"].get<std::string>().size(), 64u);
-      EXPECT_THAT(o["mesh"]["source"].get<std::string>(), ::testing::EndsWith(name == "pyramid" ? ".obj" : ".stl"));
+      EXPECT_THAT(o["mesh"]["source"].get<std::string>(),
+                  ::testing::EndsWith(name == "pyramid" ? ".obj" : ".stl"));
       ++mesh_objects;
     }
     EXPECT_NO_THROW(scenes::ReadSceneJson(scene_dir / "scene.json"));
@@ -86,7 +87,8 @@ TEST(MeshDirTest, UserMeshesRenderWithConsistentTracksAndMasks) {
       const float* xy = tracks.Data<float>() + 2 * q;
       const int px = static_cast<int>(xy[0]), py = static_cast<int>(xy[1]);
       ++visible;
-      agree += mask.pixels[static_cast<std::size_t>(py) * mask.width + px] == objects.Data<std::uint8_t>()[q];
+      agree += mask.pixels[static_cast<std::size_t>(py) * mask.width + px] ==
+               objects.Data<std::uint8_t>()[q];
     }
     // some queries hit the meshes
     int on_objects = 0;

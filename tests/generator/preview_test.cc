@@ -2,10 +2,10 @@
 // the dataset's manifest.
 #include "generator/preview.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/error.h"
 #include "core/png.h"

@@ -1,18 +1,18 @@
 // The velocity law measured end to end on generated data: over the first frame, an object in
 // free flight moves horizontally by v / fps, so (x1 - x0) * fps + x0 must be uniform on
 // [-4, 4] in x and y (v = U([-4,-4,0], [4,4,0]) - (x, y, 0)).
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "core/json_io.h"
 #include "core/npy.h"
-#include "tests/support/temp_tree.h"
 #include "generator/generator.h"
 #include "sim/engine_registry.h"
 #include "tests/support/statistics.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::generator {
 namespace {
@@ -43,8 +43,8 @@ TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
   for (const auto& scene : manifest["splits"]["stats"]["scenes"]) {
     const auto scene_dir = dir.path() / "stats" / scene["id"].get<std::string>();
     const NpyArray poses = ReadNpy(scene_dir / "poses.npy");
-    const int f_count = static_cast<int>(poses.shape[0]), t_count = static_cast<int>(poses.shape[1]),
-              n = static_cast<int>(poses.shape[2]);
+    const int f_count = static_cast<int>(poses.shape[0]),
+              t_count = static_cast<int>(poses.shape[1]), n = static_cast<int>(poses.shape[2]);
     const float* p = poses.Data<float>();
     auto at = [&](int f, int t, int i, int k) {
       return static_cast<double>(p[((static_cast<std::size_t>(f) * t_count + t) * n + i) * 7 + k]);
@@ -71,8 +71,8 @@ TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
   EXPECT_LT(KsUniform(ux, -4, 4), critical);
   EXPECT_LT(KsUniform(uy, -4, 4), critical);
   // a glancing side contact can pass the vertical filter; such outliers stay rare
-  const auto outside = std::count_if(ux.begin(), ux.end(),
-                                     [](double u) { return u < -4 - 1e-3 || u > 4 + 1e-3; });
+  const auto outside =
+      std::count_if(ux.begin(), ux.end(), [](double u) { return u < -4 - 1e-3 || u > 4 + 1e-3; });
   EXPECT_LT(outside, static_cast<long>(ux.size() / 200));
 }
 

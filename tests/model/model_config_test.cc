@@ -52,7 +52,7 @@ TEST(ModelConfigTest, GateThresholdMustBeAProbability) {
 }
 
 TEST(ModelConfigTest, VariantNames) {
-  for (Variant v : {Variant::kForecaster, Variant::kRawFlow, Variant::kRegression})
+  for (Variant v : {Variant::kLatentFlow, Variant::kRawFlow, Variant::kRegression})
     EXPECT_EQ(VariantFromName(VariantName(v)), v);
   EXPECT_THAT([] { VariantFromName("diffusion"); },
               ThrowsMessage<InputError>(HasSubstr("forecaster, raw-flow, regression")));

@@ -45,7 +45,7 @@ TEST_P(ShippedCheckpointTest, LoadsFitsTheDefaultsAndSamples) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, ShippedCheckpointTest,
-                         ::testing::Values(Variant::kForecaster, Variant::kRegression,
+                         ::testing::Values(Variant::kLatentFlow, Variant::kRegression,
                                            Variant::kRawFlow),
                          [](const auto& info) {
                            std::string n = VariantName(info.param);

@@ -21,15 +21,14 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-class ForecasterTest : public ::testing::TestWithParam<Variant> {
+class TrackModelTest : public ::testing::TestWithParam<Variant> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ft_forecaster_test_" + std::to_string(::getpid()) + "_" +
-            std::to_string(static_cast<int>(GetParam())));
+    dir_ = fs::temp_directory_path() / ("ft_track_model_test_" + std::to_string(::getpid()) + "_" +
+                                        std::to_string(static_cast<int>(GetParam())));
     fs::remove_all(dir_);
     torch::manual_seed(3);
-    ForecasterNet net(testing::TinyConfig(GetParam()), fs::path());
+    TrackNet net(testing::TinyConfig(GetParam()), fs::path());
     // give the zero-initialised output layers some weight so samples depend on everything
     torch::NoGradGuard no_grad;
     for (auto& p : net->parameters()) p.add_(torch::randn_like(p) * 0.05);
@@ -37,7 +36,7 @@ class ForecasterTest : public ::testing::TestWithParam<Variant> {
     for (std::size_t i = 0; i < frame_.pixels.size(); ++i) frame_.pixels[i] = (i * 37) % 251;
     // centre the motion mask's logits on this frame, so that it gates about half the points
     const torch::Tensor logits = net->denoiser->MotionLogits(
-        FramesToTensor({frame_.pixels.data()}, 32, 16), net->Grid(torch::kCPU));
+        FramesToTensor({frame_.pixels.data()}, 32, 16), QueryGrid(net->config(), torch::kCPU));
     net->denoiser->named_parameters()["motion_mask.head.2.bias"].sub_(logits.median());
     SaveCheckpoint(dir_ / "ckpt", net, {{"note", "random weights"}});
   }
@@ -47,7 +46,7 @@ class ForecasterTest : public ::testing::TestWithParam<Variant> {
   Image8 frame_;
 };
 
-TEST_P(ForecasterTest, SampleShapeAndRange) {
+TEST_P(TrackModelTest, SampleShapeAndRange) {
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   EXPECT_EQ(f.variant(), GetParam());
   EXPECT_EQ(f.frames(), 4);
@@ -58,7 +57,7 @@ TEST_P(ForecasterTest, SampleShapeAndRange) {
   for (float v : s) ASSERT_TRUE(std::isfinite(v));
 }
 
-TEST_P(ForecasterTest, FixedSeedIsDeterministic) {
+TEST_P(TrackModelTest, FixedSeedIsDeterministic) {
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   const auto a = f.Sample(frame_, 3, 7);
   const auto b = f.Sample(frame_, 3, 7);
@@ -74,7 +73,7 @@ TEST_P(ForecasterTest, FixedSeedIsDeterministic) {
   }
 }
 
-TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
+TEST_P(TrackModelTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
   // the gate depends on the image only: a point is static (every frame exactly at its query
   // position) in all samples or in none; with these random weights some points are gated
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
@@ -100,7 +99,7 @@ TEST_P(ForecasterTest, PointsTheMotionMaskGatesAreExactlyStaticInEverySample) {
   EXPECT_GT(moving, 0);
 }
 
-TEST_P(ForecasterTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
+TEST_P(TrackModelTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   const int k = 3, t = 4, g = 8;
   // futures: the query grid drifting right by (i + 1) * f0 px
@@ -113,7 +112,7 @@ TEST_P(ForecasterTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
           p[0] = 2.0f + 4.0f * ix + (i + 1.0f) * f0;
           p[1] = 2.0f + 4.0f * iy;
         }
-  if (GetParam() != Variant::kForecaster) {
+  if (GetParam() != Variant::kLatentFlow) {
     EXPECT_THAT([&] { f.Reconstruct({frame_}, tracks, k); },
                 ThrowsMessage<InputError>(HasSubstr("only the forecaster has a VAE")));
     return;
@@ -141,15 +140,16 @@ TEST_P(ForecasterTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
               ThrowsMessage<InputError>(HasSubstr("expected 1 futures")));
 }
 
-TEST(ForecasterLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample) {
+TEST(TrackModelLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample) {
   // the first shipped checkpoints: linear patch decoder, no motion mask
-  const fs::path dir = fs::temp_directory_path() / ("ft_forecaster_old_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ft_track_model_old_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   ModelConfig c = testing::TinyConfig();
   c.motion_mask_width = 0;
   c.point_decoder_width = 0;
   torch::manual_seed(4);
-  ForecasterNet net(c, fs::path());
+  TrackNet net(c, fs::path());
   SaveCheckpoint(dir, net, {{"note", "linear decoder"}});
   const TrackModel f = TrackModel::Load(dir);
   EXPECT_EQ(f.config().point_decoder_width, 0);
@@ -166,7 +166,7 @@ TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
   // one affine map, so the track matrix of all points has rank <= 3 (LRTL 0)
   ModelConfig c = testing::TinyConfig();
   torch::manual_seed(5);
-  ForecasterNet net(c, fs::path());
+  TrackNet net(c, fs::path());
   torch::NoGradGuard no_grad;
   for (auto& p : net->vae->parameters()) p.add_(torch::randn_like(p) * 0.05);
   net->vae->named_parameters()["point_query.weight"].zero_();  // equal attention for all points
@@ -174,11 +174,15 @@ TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
   const torch::Tensor images = torch::rand({1, 1, 3, 16, 16}) * 2 - 1;
   const auto ctx = net->vae->ImageContext(images);
   const torch::Tensor z = torch::randn({1, 4, 4, 4});
-  const torch::Tensor u = net->vae->Decode(z, net->Grid(torch::kCPU), ctx);  // [1, 4, 8, 8, 2]
-  EXPECT_TRUE(torch::equal(u[0][0], net->Grid(torch::kCPU)));  // frame 0 is the query grid
+  const torch::Tensor u =
+      net->vae->Decode(z, QueryGrid(net->config(), torch::kCPU), ctx);  // [1, 4, 8, 8, 2]
+  EXPECT_TRUE(
+      torch::equal(u[0][0], QueryGrid(net->config(), torch::kCPU)));  // frame 0 is the query grid
   // rows: points, columns: x_0..x_3, y_0..y_3
-  const torch::Tensor m = torch::cat({u[0].select(-1, 0).reshape({4, 64}).t(),
-                                      u[0].select(-1, 1).reshape({4, 64}).t()}, 1).to(torch::kFloat64);
+  const torch::Tensor m =
+      torch::cat({u[0].select(-1, 0).reshape({4, 64}).t(), u[0].select(-1, 1).reshape({4, 64}).t()},
+                 1)
+          .to(torch::kFloat64);
   const torch::Tensor sv = torch::linalg::svdvals(m, c10::nullopt);
   EXPECT_GT(sv[2].item<double>(), 1e-3);
   EXPECT_LT(sv[3].item<double>(), 1e-6 * sv[0].item<double>());
@@ -206,18 +210,19 @@ TEST(MotionMaskTest, OneLogitPerQueryPoint) {
   torch::manual_seed(1);
   ModelConfig c = testing::TinyConfig();
   MotionMask mask(c);
-  ForecasterNet net(c, fs::path());
-  const torch::Tensor grid = net->Grid(torch::kCPU);
+  TrackNet net(c, fs::path());
+  const torch::Tensor grid = QueryGrid(net->config(), torch::kCPU);
   torch::NoGradGuard no_grad;
   torch::Tensor img = torch::zeros({1, 1, 3, 16, 16});
-  img.index_put_({0, 0, torch::indexing::Slice(), torch::indexing::Slice(0, 4),
-                  torch::indexing::Slice(0, 4)}, 1.0);
+  img.index_put_(
+      {0, 0, torch::indexing::Slice(), torch::indexing::Slice(0, 4), torch::indexing::Slice(0, 4)},
+      1.0);
   const torch::Tensor a = mask->forward(img, grid);
   ASSERT_EQ(a.sizes().vec(), (std::vector<int64_t>{1, 8, 8}));
   EXPECT_GT((a - a[0][7][7]).abs().max().item<float>(), 1e-4);
 }
 
-TEST_P(ForecasterTest, SaveLoadRoundTripGivesIdenticalSamples) {
+TEST_P(TrackModelTest, SaveLoadRoundTripGivesIdenticalSamples) {
   const TrackModel a = TrackModel::Load(dir_ / "ckpt");
   a.Save(dir_ / "copy");
   const TrackModel b = TrackModel::Load(dir_ / "copy");
@@ -225,7 +230,7 @@ TEST_P(ForecasterTest, SaveLoadRoundTripGivesIdenticalSamples) {
   EXPECT_THAT(b.TrainingRecord(), HasSubstr("random weights"));
 }
 
-TEST_P(ForecasterTest, WrongFrameSizeIsAnInputError) {
+TEST_P(TrackModelTest, WrongFrameSizeIsAnInputError) {
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   Image8 small{16, 16, 3, std::vector<std::uint8_t>(16 * 16 * 3)};
   EXPECT_THAT([&] { f.Sample(small, 2, 0); },
@@ -233,14 +238,14 @@ TEST_P(ForecasterTest, WrongFrameSizeIsAnInputError) {
   EXPECT_THAT([&] { f.Sample(frame_, 0, 0); }, ThrowsMessage<InputError>(HasSubstr("k must")));
 }
 
-TEST_P(ForecasterTest, OtherGridOrFramesIsAClearError) {
+TEST_P(TrackModelTest, OtherGridOrFramesIsAClearError) {
   const TrackModel f = TrackModel::Load(dir_ / "ckpt");
   EXPECT_NO_THROW(f.CheckCompatible(4, 8, 8, 32));
   EXPECT_THAT([&] { f.CheckCompatible(24, 32, 32, 256); },
               ThrowsMessage<InputError>(HasSubstr("was trained for T=4, grid 8x8")));
 }
 
-TEST_P(ForecasterTest, CorruptedWeightsAreDetected) {
+TEST_P(TrackModelTest, CorruptedWeightsAreDetected) {
   {
     std::fstream w(dir_ / "ckpt" / "weights.pt", std::ios::in | std::ios::out | std::ios::binary);
     w.seekp(200);
@@ -250,7 +255,7 @@ TEST_P(ForecasterTest, CorruptedWeightsAreDetected) {
               ThrowsMessage<InputError>(HasSubstr("corrupted")));
 }
 
-TEST_P(ForecasterTest, ConfigOfAnotherGridDoesNotFitTheWeights) {
+TEST_P(TrackModelTest, ConfigOfAnotherGridDoesNotFitTheWeights) {
   // a config.json edited to another grid (checksum still matching) must not load silently
   Json j = Json::parse(ReadFile(dir_ / "ckpt" / "config.json"));
   j["model"]["grid"] = 16;
@@ -259,7 +264,7 @@ TEST_P(ForecasterTest, ConfigOfAnotherGridDoesNotFitTheWeights) {
               ThrowsMessage<InputError>(HasSubstr("another shape")));
 }
 
-TEST_P(ForecasterTest, TruncatedWeightsAreAnInputError) {
+TEST_P(TrackModelTest, TruncatedWeightsAreAnInputError) {
   // a truncated file whose checksum was updated: the archive itself is unreadable
   const std::string bytes = ReadFile(dir_ / "ckpt" / "weights.pt");
   WriteFileAtomic(dir_ / "ckpt" / "weights.pt", bytes.substr(0, bytes.size() / 2));
@@ -270,8 +275,8 @@ TEST_P(ForecasterTest, TruncatedWeightsAreAnInputError) {
               ThrowsMessage<InputError>(HasSubstr("not a readable weights file")));
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, ForecasterTest,
-                         ::testing::Values(Variant::kForecaster, Variant::kRawFlow,
+INSTANTIATE_TEST_SUITE_P(Variants, TrackModelTest,
+                         ::testing::Values(Variant::kLatentFlow, Variant::kRawFlow,
                                            Variant::kRegression),
                          [](const auto& info) {
                            std::string n = VariantName(info.param);
@@ -279,10 +284,12 @@ INSTANTIATE_TEST_SUITE_P(Variants, ForecasterTest,
                            return n;
                          });
 
-TEST(ForecasterLoadTest, MissingOrGarbageCheckpointIsAnInputError) {
-  const fs::path dir = fs::temp_directory_path() / ("ft_forecaster_bad_" + std::to_string(::getpid()));
+TEST(TrackModelLoadTest, MissingOrGarbageCheckpointIsAnInputError) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("ft_track_model_bad_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  EXPECT_THAT([&] { TrackModel::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("no config.json")));
+  EXPECT_THAT([&] { TrackModel::Load(dir); },
+              ThrowsMessage<InputError>(HasSubstr("no config.json")));
   fs::create_directories(dir);
   WriteFileAtomic(dir / "config.json", std::string("{not json"));
   EXPECT_THAT([&] { TrackModel::Load(dir); }, ThrowsMessage<InputError>(HasSubstr("config.json")));

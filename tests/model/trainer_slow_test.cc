@@ -1,16 +1,13 @@
 // A short training run lowers the loss by a stated factor (tiny model, synthetic scenes of
 // one moving square): the VAE's Huber reconstruction loss drops at least 1.5x in 150 steps
 // (measured: 1.85x), and the motion mask tells the square's points from the background's.
-#include "model/trainer.h"
-
-#include "core/npy.h"
-#include "core/png.h"
-#include "model/track_model.h"
-
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
+#include "dataset/manifest.h"
+#include "dataset/scene_files.h"
+#include "model/track_model.h"
+#include "model/trainer.h"
 #include "tests/model/tiny_model.h"
 
 namespace ft::model {
@@ -19,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
-  const fs::path root = fs::temp_directory_path() / ("ft_trainer_slow_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("ft_trainer_slow_" + std::to_string(::getpid()));
   fs::remove_all(root);
   TrainConfig cfg;
   cfg.data = root / "data";
@@ -30,7 +28,7 @@ TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
   cfg.checkpoint_every = 1000;
   cfg.stages = {"vae", "forecaster"};
   cfg.vae = {150, 8, 3e-3, 10, 0.1};
-  cfg.forecaster = {150, 8, 3e-3, 10, 0.1};
+  cfg.latent_flow = {150, 8, 3e-3, 10, 0.1};
   testing::WriteSyntheticDataset(cfg.data, "train", 8, cfg.model);
   const auto results = Train(cfg);
   ASSERT_EQ(results.size(), 2u);
@@ -43,13 +41,11 @@ TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
   const ModelConfig& c = cfg.model;
   const int g = c.grid, t = c.frames;
   int right = 0, all = 0;
-  for (int i = 0; i < 8; ++i) {
-    char id[16];
-    std::snprintf(id, sizeof id, "%05d", i);
-    const fs::path dir = cfg.data / "train" / id;
-    const NpyArray truth = ReadNpy(dir / "tracks.npy");
+  for (const dataset::SceneFiles& scene :
+       dataset::SplitScenes(dataset::Manifest::Read(cfg.data), "train")) {
+    const NpyArray truth = scene.ReadTracks();
     const float* tr = truth.Data<float>();
-    const std::vector<float> s = f.Sample(ReadPng(dir / "image.png"), 1, 3);
+    const std::vector<float> s = f.Sample(scene.ReadImage(), 1, 3);
     for (int p = 0; p < g * g; ++p) {
       bool moves = false, sample_moves = false;
       for (int k = 1; k < t; ++k)

@@ -3,7 +3,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include "core/error.h"
@@ -28,7 +27,7 @@ class TrainerTest : public ::testing::Test {
     cfg_.threads = 1;
     cfg_.log_every = 5;
     cfg_.checkpoint_every = 10;
-    for (StageConfig* s : {&cfg_.vae, &cfg_.forecaster, &cfg_.regression, &cfg_.raw_flow}) {
+    for (StageConfig* s : {&cfg_.vae, &cfg_.latent_flow, &cfg_.regression, &cfg_.raw_flow}) {
       s->steps = 10;
       s->batch_size = 4;
       s->warmup_steps = 2;
@@ -51,7 +50,8 @@ TEST_F(TrainerTest, EmptySplitFailsFast) {
 
 TEST_F(TrainerTest, UnknownSplitListsTheSplits) {
   testing::WriteSyntheticDataset(cfg_.data, "eval-id", 2, cfg_.model);
-  EXPECT_THAT([&] { Train(cfg_); }, ThrowsMessage<InputError>(HasSubstr("(it has: eval-id)")));
+  EXPECT_THAT([&] { Train(cfg_); },
+              ThrowsMessage<InputError>(HasSubstr("(the dataset has: eval-id)")));
 }
 
 TEST_F(TrainerTest, MismatchedTracksFailFast) {

@@ -25,8 +25,9 @@ TEST(ConvexHullTest, HullOfConvexShapeIsItselfAndOfTorusIsADisc) {
     const TriangleMesh m = MakeProceduralMesh(name);
     const TriangleMesh h = ConvexHull(m, name);
     for (const auto& t : h.triangles) {
-      const Eigen::Vector3d n =
-          (h.vertices[t[1]] - h.vertices[t[0]]).cross(h.vertices[t[2]] - h.vertices[t[0]]).normalized();
+      const Eigen::Vector3d n = (h.vertices[t[1]] - h.vertices[t[0]])
+                                    .cross(h.vertices[t[2]] - h.vertices[t[0]])
+                                    .normalized();
       for (const auto& v : m.vertices) ASSERT_LE(n.dot(v - h.vertices[t[0]]), 1e-9) << name;
     }
   }

@@ -1,8 +1,8 @@
 #include "scenes/overlap.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/rng.h"
 #include "scenes/scene_sampler.h"
@@ -68,11 +68,15 @@ TEST(OverlapTest, RotatedBoxesAgreeWithTheSeparatingAxisTheorem) {
 
 TEST(OverlapTest, CylinderCases) {
   // two upright unit cylinders side by side: touching at distance 1, apart beyond
-  EXPECT_TRUE(ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0.99, 0, 0})));
-  EXPECT_FALSE(ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {1.01, 0, 0})));
+  EXPECT_TRUE(
+      ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0.99, 0, 0})));
+  EXPECT_FALSE(
+      ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {1.01, 0, 0})));
   // stacked: the faces meet at distance 1 along z
-  EXPECT_FALSE(ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0, 0, 1.01})));
-  EXPECT_TRUE(ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0, 0, 0.99})));
+  EXPECT_FALSE(
+      ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0, 0, 1.01})));
+  EXPECT_TRUE(
+      ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}), At(Shape::kCylinder, 1, {0, 0, 0.99})));
   // diagonal: a sphere near the rim of a cylinder, just outside the rounded corner region
   const Eigen::Vector3d dir = Eigen::Vector3d(1, 0, 1).normalized();
   EXPECT_FALSE(ShapesOverlap(At(Shape::kCylinder, 1, {0, 0, 0}),

@@ -41,8 +41,9 @@ TEST(PresetTest, OverridesApplyAndUnknownKeysAreErrors) {
               ThrowsMessage<InputError>(HasSubstr("frames must be >= 2")));
   EXPECT_THAT([&] { ApplyOverrides(Json::parse(R"({"min_objects": -1})"), "cfg.json", &c); },
               ThrowsMessage<InputError>(HasSubstr("min_objects must be >= 1")));
-  EXPECT_THAT([&] { ApplyOverrides(Json::parse(R"({"shapes": ["cube", "blob"]})"), "cfg.json", &c); },
-              ThrowsMessage<InputError>(HasSubstr("unknown shape 'blob'")));
+  EXPECT_THAT(
+      [&] { ApplyOverrides(Json::parse(R"({"shapes": ["cube", "blob"]})"), "cfg.json", &c); },
+      ThrowsMessage<InputError>(HasSubstr("unknown shape 'blob'")));
   EXPECT_THAT([&] { ApplyOverrides(Json::parse(R"([1, 2])"), "cfg.json", &c); },
               ThrowsMessage<InputError>(HasSubstr("expected a JSON object")));
 }

@@ -1,9 +1,9 @@
 #include "scenes/scene_json.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -57,8 +57,9 @@ TEST(SceneJsonTest, BadFieldsNameTheFileAndField) {
   j = ToJson(SampleScene(PresetByName("movi-a"), 1));
   j["objects"][1]["rotation_wxyz"] = {1, 1, 0, 0};
   WriteFileAtomic(path, j.dump());
-  EXPECT_THAT([&] { ReadSceneJson(path); },
-              ThrowsMessage<InputError>(HasSubstr("objects[1].rotation_wxyz: expected a unit quaternion")));
+  EXPECT_THAT(
+      [&] { ReadSceneJson(path); },
+      ThrowsMessage<InputError>(HasSubstr("objects[1].rotation_wxyz: expected a unit quaternion")));
   fs::remove(path);
 }
 

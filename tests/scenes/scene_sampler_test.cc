@@ -1,11 +1,11 @@
 #include "scenes/scene_sampler.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -36,7 +36,8 @@ class SceneStatisticsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const PresetConfig config = PresetByName("movi-a");
-    for (int i = 0; i < 3000; ++i) scenes_.push_back(SampleScene(config, SceneSeed(11, "stats", i)));
+    for (int i = 0; i < 3000; ++i)
+      scenes_.push_back(SampleScene(config, SceneSeed(11, "stats", i)));
   }
   static std::vector<SceneSpec> scenes_;
 };

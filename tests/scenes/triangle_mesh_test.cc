@@ -1,10 +1,10 @@
 #include "scenes/triangle_mesh.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "core/error.h"
 #include "scenes/procedural_meshes.h"
@@ -43,7 +43,8 @@ TEST(TriangleMeshTest, ProceduralShapesMatchTheirClosedForms) {
   EXPECT_NEAR(ComputeMassProperties(MakeCone(0.5, 1, 48)).centroid.z(), 0.25, 1e-9);
   const double k16 = 16 * std::sin(2 * M_PI / 16) / (2 * M_PI);
   const double torus = 2 * M_PI * M_PI * 0.35 * 0.15 * 0.15;
-  EXPECT_NEAR(ComputeMassProperties(MakeTorus(0.35, 0.15, 480, 16)).volume, torus * k16, 1e-3 * torus);
+  EXPECT_NEAR(ComputeMassProperties(MakeTorus(0.35, 0.15, 480, 16)).volume, torus * k16,
+              1e-3 * torus);
   for (const auto& name : ProceduralShapeNames()) {
     SCOPED_TRACE(name);
     const TriangleMesh m = MakeProceduralMesh(name);
@@ -65,12 +66,14 @@ TEST(TriangleMeshTest, ProceduralShapesMatchTheirClosedForms) {
 
 TEST(TriangleMeshTest, NormalizationRotatesIntoThePrincipalFrame) {
   TriangleMesh m = Box(1, 2, 4);
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   for (auto& v : m.vertices) v = r * v + Eigen::Vector3d(5, 6, 7);
   const TriangleMesh n = NormalizeMesh(m, "box");
   const MassProperties p = ComputeMassProperties(n);
   EXPECT_LT(p.centroid.norm(), 1e-9);
-  EXPECT_LT(std::abs(p.inertia(0, 1)) + std::abs(p.inertia(0, 2)) + std::abs(p.inertia(1, 2)), 1e-9);
+  EXPECT_LT(std::abs(p.inertia(0, 1)) + std::abs(p.inertia(0, 2)) + std::abs(p.inertia(1, 2)),
+            1e-9);
   // the long side (4) is now an axis of length 1; the others scale with it
   const Eigen::Vector3d half = MeshAabbHalfExtents(n, 1.0, Eigen::Matrix3d::Identity());
   std::vector<double> sides = {2 * half.x(), 2 * half.y(), 2 * half.z()};
@@ -82,22 +85,28 @@ TEST(TriangleMeshTest, NormalizationRotatesIntoThePrincipalFrame) {
 
 TEST(TriangleMeshTest, BadMeshesAreRejectedWithTheirName) {
   TriangleMesh empty;
-  EXPECT_THAT([&] { ValidateMesh(empty, "a.obj"); }, ThrowsMessage<InputError>(HasSubstr("a.obj: the mesh is empty")));
+  EXPECT_THAT([&] { ValidateMesh(empty, "a.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("a.obj: the mesh is empty")));
   TriangleMesh nan = Box(1, 1, 1);
   nan.vertices[3].x() = std::nan("");
-  EXPECT_THAT([&] { ValidateMesh(nan, "b.obj"); }, ThrowsMessage<InputError>(HasSubstr("vertex 3 is not finite")));
+  EXPECT_THAT([&] { ValidateMesh(nan, "b.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("vertex 3 is not finite")));
   TriangleMesh range = Box(1, 1, 1);
   range.triangles[2][1] = 99;
-  EXPECT_THAT([&] { ValidateMesh(range, "c.obj"); }, ThrowsMessage<InputError>(HasSubstr("out of range")));
+  EXPECT_THAT([&] { ValidateMesh(range, "c.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("out of range")));
   TriangleMesh inside_out = Box(1, 1, 1);
   for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
-  EXPECT_THAT([&] { ValidateMesh(inside_out, "d.obj"); }, ThrowsMessage<InputError>(HasSubstr("does not bound a solid")));
+  EXPECT_THAT([&] { ValidateMesh(inside_out, "d.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("does not bound a solid")));
   TriangleMesh open = Box(1, 1, 1);
   open.triangles.resize(6);  // half the faces: an open, non-manifold shell
-  EXPECT_THAT([&] { ValidateMesh(open, "e.obj"); }, ThrowsMessage<InputError>(HasSubstr("e.obj: the mesh is not closed")));
+  EXPECT_THAT([&] { ValidateMesh(open, "e.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("e.obj: the mesh is not closed")));
   TriangleMesh doubled = Box(1, 1, 1);
   doubled.triangles.push_back(doubled.triangles[0]);
-  EXPECT_THAT([&] { ValidateMesh(doubled, "f.obj"); }, ThrowsMessage<InputError>(HasSubstr("not a manifold")));
+  EXPECT_THAT([&] { ValidateMesh(doubled, "f.obj"); },
+              ThrowsMessage<InputError>(HasSubstr("not a manifold")));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the tests that write dataset trees: temporary roots and whole-tree byte comparison.
+// Helpers shared by the tests that write dataset trees: temporary roots and whole-tree byte
+// comparison.
 #include <unistd.h>
 
 #include <filesystem>

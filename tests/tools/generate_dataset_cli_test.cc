@@ -1,5 +1,7 @@
 // generate-dataset as a user runs it: exit codes (core/tool_main.h), one-line errors, files on
 // disk.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,9 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
 #include "tests/support/subprocess.h"
@@ -21,7 +20,9 @@ using ::testing::HasSubstr;
 
 using Result = ft::testing::ToolResult;
 
-Result RunTool(const std::string& args) { return ft::testing::RunBuiltTool("generate-dataset", args); }
+Result RunTool(const std::string& args) {
+  return ft::testing::RunBuiltTool("generate-dataset", args);
+}
 
 class CliTest : public ::testing::Test {
  protected:
