@@ -8,6 +8,3 @@ ft_add_library(model
   PRIVATE_LIBS ft::dataset ${TORCH_LIBRARIES})
 # the internal headers (layers.h, network.h, ...) include LibTorch: tests and benchmarks of
 # the internals link ${TORCH_LIBRARIES} themselves
-
-add_executable(train-forecaster ${PROJECT_SOURCE_DIR}/tools/train_forecaster.cc)
-target_link_libraries(train-forecaster PRIVATE ft::model ft::dataset CLI11::CLI11)
