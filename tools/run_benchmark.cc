@@ -24,6 +24,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/tool_main.h"
+#include "core/version.h"
 #include "reports/leaderboard.h"
 
 namespace {
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
       "with no arguments, the embedded default",
       kName};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string("futuretracks run-benchmark ") + ft::kVersion);
   app.footer(ft::ExitCodeHelp());
 
   // the runner: flags straight into the config structs
@@ -115,11 +117,8 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     return ft::ReportFailure(kName, ft::kExitBadInput, std::string(e.what()) + " (see --help)");
   }
 

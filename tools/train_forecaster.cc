@@ -18,6 +18,7 @@
 #include "core/npy.h"
 #include "core/rng.h"
 #include "core/tool_main.h"
+#include "core/version.h"
 #include "dataset/manifest.h"
 #include "dataset/scene_files.h"
 #include "model/track_model.h"
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
   namespace model = ft::model;
   model::TrainConfig cfg;
   CLI::App app{"train-forecaster: train the track model and its variants"};
+  app.set_version_flag("--version", std::string("futuretracks train-forecaster ") + ft::kVersion);
   app.footer(ft::ExitCodeHelp());
   std::string config_file;
   std::string all_stages;
