@@ -41,6 +41,11 @@ fs::path SceneStagingDir(const fs::path& root, const std::string& split,
   return SplitDir(root, split) / ("." + scene_id + ".staging");
 }
 
+fs::path SceneRecordPath(const fs::path& root, const std::string& split,
+                         const std::string& scene_id) {
+  return SplitDir(root, split) / ("." + scene_id + ".record.json");
+}
+
 fs::path FutureFramesDir(int future) { return fs::path("frames") / Format("f%03d", future); }
 
 fs::path FrameRgbPath(int future, int frame) {

@@ -6,6 +6,8 @@
 //   ROOT/dataset.shard-I-of-N.json           a shard's manifest, until `merge`
 //   ROOT/<split>/<scene>/                    one scene, <scene> = SceneId(index) ("00042")
 //   ROOT/<split>/.<scene>.staging/           a scene being written (renamed into place)
+//   ROOT/<split>/.<scene>.record.json        a written scene's manifest entry, kept until the
+//                                            run's manifest is written (resuming a killed run)
 //   .../<scene>/scene.json, image.png, mask.png, poses.npy, tracks.npy, visible.npy,
 //               query_objects.npy
 //   .../<scene>/frames/fFFF/rgb_TTTTT.png, mask_TTTTT.png   (frames kept "all")
@@ -41,6 +43,11 @@ std::filesystem::path SceneDir(const std::filesystem::path& root, const std::str
                                const std::string& scene_id);
 // ROOT/<split>/.<scene id>.staging: where a scene is written before it is renamed into place.
 std::filesystem::path SceneStagingDir(const std::filesystem::path& root, const std::string& split,
+                                      const std::string& scene_id);
+
+// ROOT/<split>/.<scene id>.record.json: the manifest entry of a scene written by a run that has
+// not yet written its manifest, so that a rerun after a kill keeps the scene.
+std::filesystem::path SceneRecordPath(const std::filesystem::path& root, const std::string& split,
                                       const std::string& scene_id);
 
 // Paths of a kept frame relative to a scene directory: frames/fFFF/rgb_TTTTT.png and

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -9,6 +10,7 @@
 #include "core/progress.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
+#include "generator/resume.h"
 #include "generator/scene_generator.h"
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
@@ -70,32 +72,45 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   summary.split_dir = dataset::SplitDir(config.out, config.split);
   CreateOutputDirectory(summary.split_dir);
 
+  // what an earlier run of the same command left complete is kept (generator/resume.h)
+  const ResumeState resume(config.out, config.split, summary.manifest, identity);
+  std::vector<OrderedJson> entries(indices.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (std::optional<OrderedJson> kept = resume.CompletedScene(indices[k])) {
+      entries[k] = std::move(*kept);
+    } else {
+      todo.push_back(k);
+    }
+  }
+
   // one SceneWorker (engine, renderer, OSMesa context) per worker thread, each made before any
-  // scene is generated, so a missing OSMesa fails before any work; each record lands in its
-  // scene's slot
-  std::vector<SceneRecord> records(indices.size());
+  // scene is generated, so a missing OSMesa fails before any work; each entry lands in its
+  // scene's slot, and its record beside the scene once the scene is in place
   std::string renderer_info;
-  Progress progress("generate " + config.split, static_cast<std::int64_t>(indices.size()));
+  Progress progress("generate " + config.split, static_cast<std::int64_t>(todo.size()));
   ParallelForEach(
-      static_cast<std::int64_t>(indices.size()), ParallelOptions{config.threads, true},
+      static_cast<std::int64_t>(todo.size()), ParallelOptions{config.threads, true},
       [&](int w) {
         auto worker = std::make_unique<SceneWorker>(config, preset, shapes);
         if (w == 0) renderer_info = worker->renderer_info();
         return worker;
       },
-      [&](std::unique_ptr<SceneWorker>& worker, std::int64_t k) {
-        records[k] = worker->Generate(indices[k]);
+      [&](std::unique_ptr<SceneWorker>& worker, std::int64_t i) {
+        const std::size_t k = todo[i];
+        entries[k] = SceneEntry(worker->Generate(indices[k]));
+        resume.RecordScene(entries[k]);
         progress.Advance();
       });
   progress.Finish();
-  if (indices.empty()) renderer_info = SceneWorker(config, preset, shapes).renderer_info();
+  if (todo.empty()) renderer_info = SceneWorker(config, preset, shapes).renderer_info();
 
-  // the manifest (one per shard when sharded; `merge` joins them)
+  // the manifest (one per shard when sharded; `merge` joins them), then the records go
   identity.render = {{"renderer", renderer_info}};
-  std::vector<OrderedJson> entries;
-  for (const auto& r : records) entries.push_back(SceneEntry(r));
   dataset::MergeIntoManifest(summary.manifest, config.split, identity, entries);
-  summary.scenes_written = static_cast<int>(indices.size());
+  resume.RemoveRecords(config.start, config.start + config.scenes);
+  summary.scenes_written = static_cast<int>(todo.size());
+  summary.scenes_kept = static_cast<int>(indices.size() - todo.size());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -125,8 +125,17 @@ int Run(int argc, char** argv) {
   if (!shard.empty()) ParseShard(shard, &c);
 
   const ft::generator::GenerateSummary s = ft::generator::GenerateDataset(c);
-  std::printf("wrote %d scene(s) of split '%s' to %s in %.2f s\nmanifest: %s\n", s.scenes_written,
-              c.split.c_str(), s.split_dir.c_str(), s.seconds, s.manifest.c_str());
+  if (s.scenes_kept > 0 && s.scenes_written == 0) {
+    std::printf("all %d scene(s) of split '%s' in %s were already complete: nothing generated\n",
+                s.scenes_kept, c.split.c_str(), s.split_dir.c_str());
+  } else if (s.scenes_kept > 0) {
+    std::printf("kept %d complete scene(s) from an earlier run\n", s.scenes_kept);
+  }
+  if (s.scenes_written > 0 || s.scenes_kept == 0) {
+    std::printf("wrote %d scene(s) of split '%s' to %s in %.2f s\n", s.scenes_written,
+                c.split.c_str(), s.split_dir.c_str(), s.seconds);
+  }
+  std::printf("manifest: %s\n", s.manifest.c_str());
   return 0;
 }
 

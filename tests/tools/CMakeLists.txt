@@ -16,3 +16,7 @@ if(TARGET run-benchmark)
   ft_add_test(run_benchmark_browser_test LIBS ft::core LABELS browser)
   add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
 endif()
+
+# generate-dataset killed at 20 moments and rerun: byte-identical results (resume)
+ft_add_test(generate_dataset_resume_test LIBS ft::core LABELS slow)
+add_dependencies(generate_dataset_resume_test generate-dataset)
