@@ -49,13 +49,14 @@ struct SplitScore {
 };
 
 struct BenchmarkResult {
-  RunConfig config;  // as run: splits and methods resolved
-  std::vector<SplitScore> splits;
+  RunConfig config;                  // as run: splits and methods resolved
+  std::vector<SplitScore> splits;    // empty for a shard run (config.shard.count > 1)
   std::vector<std::string> skipped;  // "forecaster: <reason>" (skip_unavailable only)
   OrderedJson versions;              // futuretracks, git commit, engines, Eigen, renderer
   double seconds = 0.0;              // wall time of the run
   int computed = 0;                  // (method, scene) predictions computed
   int reused = 0;                    // ... and reused from the cache
+  int other_shards = 0;              // ... and left to the other shards (shard runs only)
 };
 
 }  // namespace ft::benchmarks

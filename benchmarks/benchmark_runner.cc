@@ -42,6 +42,10 @@ struct Todo {
 
 metrics::FvmdAccel Validate(const RunConfig& config) {
   if (config.data.empty()) throw InputError("--data: a dataset folder is required");
+  if (config.shard.count < 1 || config.shard.index < 0 ||
+      config.shard.index >= config.shard.count) {
+    throw InputError("--shard: expected i/N with 0 <= i < N");
+  }
   if (!fs::is_regular_file(dataset::ManifestPath(config.data))) {
     throw InputError("--data: " + Quote(config.data) + " is not a dataset (no " +
                      dataset::kManifestJson + "; make one with generate-dataset)");
@@ -137,7 +141,9 @@ ForecastInput MakeInput(const EvalSplit& split, const EvalScene& scene, const Ru
 
 // Every (split, method, scene) with its cache slot, and which of them are already done.
 Plan PlanPredictions(const RunConfig& config, const std::vector<EvalSplit>& splits,
-                     const std::vector<ResolvedMethod>& methods, std::vector<Todo>* todo) {
+                     const std::vector<ResolvedMethod>& methods, std::vector<Todo>* todo,
+                     int* other_shards) {
+  long long g = 0;  // the prediction's place in (split, method, scene) order
   Plan plan(splits.size(), std::vector<std::vector<ScenePrediction>>(methods.size()));
   for (std::size_t s = 0; s < splits.size(); ++s) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
@@ -151,7 +157,12 @@ Plan PlanPredictions(const RunConfig& config, const std::vector<EvalSplit>& spli
             CacheEntry(config.out, splits[s].name, scene.id, methods[m].slug, std::move(key),
                        {input.samples, input.frames, input.grid_y, input.grid_x, 2})};
         p.cached = p.cache.Hit(&p.seconds);
-        if (!p.cached) todo->push_back({static_cast<int>(s), static_cast<int>(m), p.scene});
+        if (!p.cached && config.shard.Owns(g)) {
+          todo->push_back({static_cast<int>(s), static_cast<int>(m), p.scene});
+        } else if (!p.cached) {
+          ++*other_shards;
+        }
+        ++g;
         plan[s][m].push_back(std::move(p));
       }
     }
@@ -251,12 +262,17 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
 
   // the predictions not in the cache yet
   std::vector<Todo> todo;
-  Plan plan = PlanPredictions(config, splits, methods, &todo);
+  Plan plan = PlanPredictions(config, splits, methods, &todo, &result.other_shards);
   std::size_t total = 0;
   for (const EvalSplit& split : splits) total += split.scenes.size() * methods.size();
-  result.reused = static_cast<int>(total - todo.size());
   result.computed = static_cast<int>(todo.size());
+  result.reused = static_cast<int>(total - todo.size()) - result.other_shards;
   Predict(config, splits, methods, todo, &plan);
+  result.versions = RunVersions(manifest);
+  if (config.shard.count > 1) {  // a share of the predictions: the unsharded run scores
+    result.seconds = SecondsSince(t0);
+    return result;
+  }
 
   // scores per split and method, from the cached samples
   metrics::MetricSuiteOptions suite;
@@ -265,7 +281,6 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
   for (std::size_t s = 0; s < splits.size(); ++s) {
     result.splits.push_back(ScoreSplit(splits[s], methods, plan[s], suite));
   }
-  result.versions = RunVersions(manifest);
   result.seconds = SecondsSince(t0);
   return result;
 }

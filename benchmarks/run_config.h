@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/shard.h"
+
 namespace ft::benchmarks {
 
 struct RunConfig {
@@ -19,6 +21,10 @@ struct RunConfig {
   std::filesystem::path checkpoints;          // LibTorch methods' checkpoints (empty: shipped)
   std::string fvmd_accel = "reference";       // reference | second-difference
   std::uint64_t seed = 0;  // benchmark seed (every method's sampling derives from it)
+  // --shard i/N: make only this share of the (split, method, scene) predictions (the g-th in
+  // split, method, scene order belongs to shard g % N) into the shared cache, and score
+  // nothing; a later run without a shard finds them all cached and scores.
+  Shard shard;
   // The embedded default: methods that cannot be resolved (e.g. no checkpoint) are skipped
   // with a note instead of failing the run.
   bool skip_unavailable = false;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/shard.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "dataset/layout.h"
@@ -16,17 +17,6 @@
 #include "sim/engine_registry.h"
 
 namespace {
-
-// "i/N" -> (i, N).
-void ParseShard(const std::string& text, ft::generator::GenerateConfig* c) {
-  int i = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2) {
-    throw ft::InputError("--shard: expected i/N (e.g. 0/4), got '" + text + "'");
-  }
-  c->shard_index = i;
-  c->shard_count = n;
-}
 
 int Run(int argc, char** argv) {
   CLI::App app{"generate-dataset: simulate, render and export futuretracks scenes"};
@@ -122,7 +112,11 @@ int Run(int argc, char** argv) {
   c.futures = futures.value_or(d.futures);
   c.frames = frames ? ft::generator::FramesKeptFromName(*frames) : d.frames;
   c.preset = preset.value_or(d.preset);
-  if (!shard.empty()) ParseShard(shard, &c);
+  if (!shard.empty()) {
+    const ft::Shard sh = ft::ParseShard(shard);
+    c.shard_index = sh.index;
+    c.shard_count = sh.count;
+  }
 
   const ft::generator::GenerateSummary s = ft::generator::GenerateDataset(c);
   if (s.scenes_kept > 0 && s.scenes_written == 0) {

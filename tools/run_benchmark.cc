@@ -23,6 +23,7 @@
 #include "benchmarks/score_arrays.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/shard.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "reports/leaderboard.h"
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
   ft::benchmarks::RunConfig run;
   ft::benchmarks::DefaultBenchmarkConfig def;
   ft::reports::ReportOptions report;
-  std::string data, out, cache;
+  std::string data, out, cache, shard;
   bool list = false;
   app.add_option("--data", data,
                  "dataset root (holds dataset.json); without it: the embedded default");
@@ -93,6 +94,9 @@ int main(int argc, char** argv) {
   app.add_option("--cache", cache,
                  "embedded default only: where its data is generated (default: "
                  ".cache/futuretracks/default-eval)");
+  app.add_option("--shard", shard,
+                 "i/N: make only this share of the predictions into --out's cache and write no "
+                 "leaderboard; a final run without --shard scores them all");
   app.add_flag("--list", list, "list the methods compiled into this build, then exit");
 
   // score: arrays of forecasts
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
     }
     if (data.empty()) {
       // the embedded default: only the output, cache and thread flags apply
-      for (const char* flag : {"--methods", "--samples", "--splits", "--train-split",
+      for (const char* flag : {"--methods", "--samples", "--splits", "--train-split", "--shard",
                                "--checkpoints", "--fvmd-accel", "--seed", "--pictures"}) {
         if (app.count(flag) > 0) {
           throw ft::InputError(std::string(flag) +
@@ -161,6 +165,16 @@ int main(int argc, char** argv) {
     }
     run.data = data;
     if (!out.empty()) run.out = out;
+    if (!shard.empty()) {
+      run.shard = ft::ParseShard(shard);
+      const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
+      std::cout << "shard " << shard << ": " << r.computed << " predictions computed, " << r.reused
+                << " reused, " << r.other_shards << " left to other shards, in "
+                << ft::FormatDuration(r.seconds) << "; cache in "
+                << fs::absolute(run.out).lexically_normal().string()
+                << " (run without --shard to write the leaderboard)\n";
+      return ft::kExitSuccess;
+    }
     RunAndReport(run.out, report, [&] { return ft::benchmarks::RunBenchmark(run); });
     return ft::kExitSuccess;
   });

@@ -20,3 +20,7 @@ endif()
 # generate-dataset killed at 20 moments and rerun: byte-identical results (resume)
 ft_add_test(generate_dataset_resume_test LIBS ft::core LABELS slow)
 add_dependencies(generate_dataset_resume_test generate-dataset)
+
+# run-benchmark --shard i/N into one cache, then the final scoring run
+ft_add_test(run_benchmark_shard_test LIBS ft::core)
+add_dependencies(run_benchmark_shard_test run-benchmark generate-dataset)
