@@ -14,6 +14,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy chromium clang-format
+  slurm-wlm munge
 )
 
 missing=()
