@@ -3,7 +3,8 @@
 # folder (generated slurm.conf; state, spool, logs and pid files there), the chain of
 # scripts/slurm/submit.sh run on a small dataset and a benchmark, and its results compared with
 # a single-process run: the merged dataset byte-identical, the leaderboard the same. Every
-# daemon it started is stopped by pid, also when it fails.
+# daemon it started is stopped by pid, also when it fails. Then a running generation task is
+# requeued (killed and queued again) and the chain still ends with the identical dataset.
 #   slurm_test.sh BIN_DIR SOURCE_DIR      (exit 77: skipped, SLURM or root not available)
 set -euo pipefail
 bin=$1
@@ -91,3 +92,30 @@ timeout 600 "$src/scripts/slurm/submit.sh" --out "$work/cluster" --shards 4 --wa
 diff -r -x slurm-logs -x leaderboard "$work/single" "$work/cluster"
 cmp "$work/single-lb/leaderboard.csv" "$work/cluster/leaderboard/leaderboard.csv"
 echo "slurm test: the sharded chain equals the single-process run"
+
+# a running generation task is killed and put back in the queue (scontrol requeue, as a
+# preemption does); it runs again, resumes, and the chain ends with the same dataset
+flags=(--split eval-id --scenes 8 --futures 6 --seed 4 --frames all)
+ids=$("$src/scripts/slurm/submit.sh" --out "$work/requeued" --shards 2 --bin "$bin" -- "${flags[@]}")
+gen=$(echo "$ids" | sed -n 's/^generate: //p')
+merge=$(echo "$ids" | sed -n 's/^merge: //p')
+task=
+for _ in $(seq 300); do
+  task=$(squeue -h -t R -j "$gen" -o %i 2>/dev/null | head -1)
+  [ -n "$task" ] && break
+  sleep 0.1
+done
+[ -n "$task" ] || { echo "no generation task started"; exit 1; }
+sleep 1  # into its first scenes
+scontrol requeue "$task"
+for _ in $(seq 600); do
+  squeue -h -j "$merge" 2>/dev/null | grep -q . || break
+  sleep 1
+done
+scontrol show job "$merge" | grep -q "JobState=COMPLETED" ||
+  { echo "merge did not complete"; scontrol show job "$merge"; exit 1; }
+scontrol show job "$task" | grep -q "Restarts=1" ||
+  { echo "task $task was not requeued"; scontrol show job "$task"; exit 1; }
+"$bin/generate-dataset" --out "$work/single2" "${flags[@]}" >/dev/null
+diff -r -x slurm-logs "$work/single2" "$work/requeued"
+echo "slurm test: a requeued task resumed and the dataset is identical"
