@@ -278,6 +278,35 @@ int MergeShardManifests(const fs::path& dir) {
   return static_cast<int>(shards.size());
 }
 
+std::vector<std::string> CheckSceneFolder(const fs::path& dir, const OrderedJson& files,
+                                          long* files_checked) {
+  std::vector<std::string> problems;
+  for (const auto& [name, file] : files.items()) {
+    const fs::path path = dir / name;
+    if (!fs::is_regular_file(path)) {
+      problems.push_back(path.string() + ": missing");
+      continue;
+    }
+    if (files_checked != nullptr) ++*files_checked;
+    if (!file.is_object() || !file.contains("sha256") || !file["sha256"].is_string() ||
+        Sha256File(path) != file["sha256"].get<std::string>()) {
+      problems.push_back(path.string() + ": sha256 differs from the manifest");
+    }
+  }
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    if (e.is_directory()) continue;
+    if (!e.is_regular_file()) {
+      problems.push_back(e.path().string() + ": not a regular file");
+      continue;
+    }
+    const std::string rel = fs::relative(e.path(), dir).generic_string();
+    if (!files.contains(rel)) problems.push_back(e.path().string() + ": not in the manifest");
+  }
+  if (ec) problems.push_back(dir.string() + ": cannot be read: " + ec.message());
+  return problems;
+}
+
 std::vector<std::string> VerifyDataset(const fs::path& dir, long* files_checked) {
   const OrderedJson m = ReadManifestJson(ManifestPath(dir));
   std::vector<std::string> problems;
@@ -285,23 +314,8 @@ std::vector<std::string> VerifyDataset(const fs::path& dir, long* files_checked)
   for (const auto& [split, entry] : m.at("splits").items()) {
     for (const auto& scene : entry.at("scenes")) {
       const fs::path scene_dir = SceneDir(dir, split, scene.at("id").get<std::string>());
-      const OrderedJson& files = scene.at("files");
-      for (const auto& [name, file] : files.items()) {
-        const fs::path path = scene_dir / name;
-        if (!fs::is_regular_file(path)) {
-          problems.push_back(path.string() + ": missing");
-          continue;
-        }
-        ++checked;
-        if (Sha256File(path) != file.at("sha256").get<std::string>()) {
-          problems.push_back(path.string() + ": sha256 differs from the manifest");
-        }
-      }
-      std::error_code ec;
-      for (const auto& e : fs::recursive_directory_iterator(scene_dir, ec)) {
-        if (!e.is_regular_file()) continue;
-        const std::string rel = fs::relative(e.path(), scene_dir).generic_string();
-        if (!files.contains(rel)) problems.push_back(e.path().string() + ": not in the manifest");
+      for (std::string& p : CheckSceneFolder(scene_dir, scene.at("files"), &checked)) {
+        problems.push_back(std::move(p));
       }
     }
   }

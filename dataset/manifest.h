@@ -103,6 +103,13 @@ void MergeIntoManifest(const std::filesystem::path& path, const std::string& spl
 // or their splits disagree.
 int MergeShardManifests(const std::filesystem::path& dir);
 
+// Checks one scene folder against its manifest entry's "files" (relative path -> {"sha256"}):
+// every listed file present with its sha256, no unlisted file, nothing but files and folders.
+// Returns one line per problem (empty when the folder matches); `files_checked`, if given, is
+// incremented for every file read.
+std::vector<std::string> CheckSceneFolder(const std::filesystem::path& dir,
+                                          const OrderedJson& files, long* files_checked = nullptr);
+
 // `generate-dataset verify DIR`: checks every file listed in DIR/dataset.json against its
 // sha256 and that each scene directory holds no unlisted file. Returns one line per problem
 // (empty when the dataset is intact); `files_checked` receives the number of files read.

@@ -1,42 +1,11 @@
 #include "generator/resume.h"
 
-#include <set>
-
 #include "core/atomic_file.h"
-#include "core/checksum.h"
 #include "core/error.h"
 #include "dataset/layout.h"
 
 namespace ft::generator {
 namespace fs = std::filesystem;
-
-namespace {
-
-// Whether `dir` holds exactly the files of `entry` with their sha256.
-bool FolderMatches(const fs::path& dir, const OrderedJson& entry) {
-  if (!entry.contains("files") || !entry["files"].is_object() || !fs::is_directory(dir)) {
-    return false;
-  }
-  const OrderedJson& files = entry["files"];
-  std::set<std::string> seen;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
-    if (e.is_directory()) continue;
-    const std::string rel = fs::relative(e.path(), dir).generic_string();
-    if (!e.is_regular_file() || !files.contains(rel)) return false;
-    seen.insert(rel);
-  }
-  if (ec || seen.size() != files.size()) return false;
-  for (const auto& [name, file] : files.items()) {
-    if (!file.is_object() || !file.contains("sha256") ||
-        Sha256File(dir / name) != file["sha256"].get<std::string>()) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 ResumeState::ResumeState(const fs::path& out, const std::string& split, const fs::path& manifest,
                          const dataset::SplitIdentity& identity)
@@ -69,7 +38,11 @@ std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {
       return std::nullopt;  // a damaged record: the scene is generated again
     }
   }
-  if (entry->value("index", -1) != index || !FolderMatches(dir, *entry)) return std::nullopt;
+  if (entry->value("index", -1) != index || !entry->contains("files") ||
+      !(*entry)["files"].is_object() || !fs::is_directory(dir) ||
+      !dataset::CheckSceneFolder(dir, (*entry)["files"]).empty()) {
+    return std::nullopt;
+  }
   return entry;
 }
 
