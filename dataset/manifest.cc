@@ -260,6 +260,9 @@ int MergeShardManifests(const fs::path& dir) {
   }
   if (ec)
     throw IoError("generate-dataset merge: cannot read '" + dir.string() + "': " + ec.message());
+  if (shards.empty() && fs::is_regular_file(ManifestPath(dir))) {
+    return 0;  // merged before (a rerun of an interrupted merge that had finished its work)
+  }
   if (shards.empty()) {
     throw InputError("generate-dataset merge: no dataset.shard-*-of-*.json manifests in '" +
                      dir.string() + "'");

@@ -99,8 +99,9 @@ void MergeIntoManifest(const std::filesystem::path& path, const std::string& spl
 
 // `generate-dataset merge DIR`: folds every DIR/dataset.shard-I-of-N.json into
 // DIR/dataset.json (the result is byte-identical to an unsharded run) and removes the shard
-// manifests. Returns the number of shard manifests merged; ft::InputError if there are none
-// or their splits disagree.
+// manifests. Returns the number of shard manifests merged: 0 when there are none left and
+// DIR/dataset.json exists (merged before, so a rerun of a killed merge is safe);
+// ft::InputError when there is neither, or when their splits disagree.
 int MergeShardManifests(const std::filesystem::path& dir);
 
 // Checks one scene folder against its manifest entry's "files" (relative path -> {"sha256"}):

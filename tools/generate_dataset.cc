@@ -88,8 +88,13 @@ int Run(int argc, char** argv) {
   }
   if (merge->parsed()) {
     const int n = ft::dataset::MergeShardManifests(merge_dir);
-    std::printf("merged %d shard manifest(s) into %s\n", n,
-                ft::dataset::ManifestPath(merge_dir).c_str());
+    if (n == 0) {
+      std::printf("nothing to merge: no shard manifests left in %s, and %s exists\n",
+                  merge_dir.c_str(), ft::dataset::ManifestPath(merge_dir).c_str());
+    } else {
+      std::printf("merged %d shard manifest(s) into %s\n", n,
+                  ft::dataset::ManifestPath(merge_dir).c_str());
+    }
     return 0;
   }
   if (preview->parsed()) {

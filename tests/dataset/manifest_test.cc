@@ -47,7 +47,11 @@ TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
   EXPECT_EQ(MergeShardManifests(sharded.path()), 3);
   EXPECT_FALSE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
   EXPECT_TRUE(ReadTree(one.path()) == ReadTree(sharded.path()));
-  EXPECT_THAT([&] { MergeShardManifests(sharded.path()); },
+  // merging again (a rerun of a merge killed after its work) changes nothing
+  EXPECT_EQ(MergeShardManifests(sharded.path()), 0);
+  EXPECT_TRUE(ReadTree(one.path()) == ReadTree(sharded.path()));
+  TempDir empty("manifest_merge_empty");
+  EXPECT_THAT([&] { MergeShardManifests(empty.path()); },
               ThrowsMessage<InputError>(HasSubstr("no dataset.shard-")));
 }
 

@@ -1,6 +1,6 @@
 // generate-dataset killed with SIGKILL at many moments of a run (physics, rendering, PNG
-// writes, records, the manifest), then run again: the result is byte-identical to an
-// uninterrupted run, and a rerun of a finished command generates nothing.
+// writes, records, the manifest) and of a shard merge, then run again: the result is
+// byte-identical to an uninterrupted run, and a rerun of a finished command generates nothing.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -38,9 +39,10 @@ std::string Joined(const std::vector<std::string>& args) {
   return s;
 }
 
-// Starts generate-dataset, kills it with SIGKILL after `delay` (if still running); returns
-// whether it was killed.
-bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
+// Starts generate-dataset and kills it with SIGKILL after `delay` unless it ends first.
+// Returns whether it was killed; when it ended by itself, `ended_after` is how long it ran.
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay,
+                std::chrono::milliseconds* ended_after) {
   const std::string tool = std::string(FT_BIN_DIR) + "/generate-dataset";
   std::vector<char*> argv{const_cast<char*>(tool.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -50,14 +52,23 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds 
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
+  const auto t0 = Clock::now();
   const int rc = posix_spawn(&pid, tool.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) return false;
-  std::this_thread::sleep_for(delay);
-  const bool killed = ::kill(pid, SIGKILL) == 0;
   int status = 0;
+  while (Clock::now() - t0 < delay) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      *ended_after = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0);
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGKILL);
   ::waitpid(pid, &status, 0);
-  return killed && WIFSIGNALED(status);
+  if (WIFSIGNALED(status)) return true;
+  *ended_after = delay;
+  return false;
 }
 
 double Seconds(Clock::time_point t0) {
@@ -82,14 +93,24 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   EXPECT_THAT(again.output, HasSubstr("nothing generated"));
   EXPECT_EQ(ft::test_support::ReadTree(reference), expected);
 
-  // 20 kill moments spread over the run, from the first scene to the manifest write
+  // 20 kill moments spread over the run, from the first scene to the manifest write. The
+  // run's length is estimated from the uninterrupted run; a run that ends before its kill
+  // moment (the machine got faster) shortens the estimate and the moment is tried again.
   const int kMoments = 20;
+  std::chrono::milliseconds run_length(static_cast<int>(1000.0 * full));
   int killed = 0;
   for (int m = 0; m < kMoments; ++m) {
     const fs::path out = dir.path() / ("killed_" + std::to_string(m));
-    const auto delay =
-        std::chrono::milliseconds(static_cast<int>(1000.0 * full * (m + 0.5) / kMoments));
-    killed += RunAndKill(Args(out), delay) ? 1 : 0;
+    std::chrono::milliseconds delay{0};
+    bool was_killed = false;
+    for (int attempt = 0; attempt < 4 && !was_killed; ++attempt) {
+      fs::remove_all(out);
+      delay = std::chrono::milliseconds(run_length.count() * (2 * m + 1) / (2 * kMoments));
+      std::chrono::milliseconds ended_after{0};
+      was_killed = RunAndKill(Args(out), delay, &ended_after);
+      if (!was_killed) run_length = std::min(run_length, ended_after);
+    }
+    killed += was_killed ? 1 : 0;
     t0 = Clock::now();
     const ft::testing::ToolResult rerun =
         ft::testing::RunBuiltTool("generate-dataset", Joined(Args(out)));
@@ -97,13 +118,60 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
     ASSERT_EQ(rerun.code, 0) << rerun.output;
     EXPECT_TRUE(ft::test_support::ReadTree(out) == expected)
         << "killed after " << delay.count() << " ms";
-    std::printf("kill at %5lld ms (%4.0f%% of %.2f s): rerun took %.2f s (%.0f%%)\n",
-                static_cast<long long>(delay.count()), 100.0 * (m + 0.5) / kMoments, full,
-                rerun_seconds, 100.0 * rerun_seconds / full);
+    std::printf("kill at %5lld ms (%4.0f%% of %.2f s): rerun took %.2f s\n",
+                static_cast<long long>(delay.count()), 100.0 * (2 * m + 1) / (2 * kMoments),
+                run_length.count() / 1000.0, rerun_seconds);
     fs::remove_all(out);
   }
-  // most moments fall inside the run (the last ones may find it finished)
-  EXPECT_GE(killed, kMoments / 2);
+  // every moment but possibly the last few falls inside a run
+  EXPECT_GE(killed, kMoments - 2);
+
+  // the same dataset as 3 shards, merged: killed merges rerun to the unsharded bytes
+  const fs::path shards = dir.path() / "shards";
+  for (int i = 0; i < 3; ++i) {
+    std::vector<std::string> args = Args(shards);
+    args.insert(args.end(), {"--shard", std::to_string(i) + "/3"});
+    ASSERT_EQ(ft::testing::RunBuiltTool("generate-dataset", Joined(args)).code, 0);
+  }
+  const auto merge_args = [](const fs::path& root) {
+    return std::vector<std::string>{"merge", root.string()};
+  };
+  const fs::path merged = dir.path() / "merged";
+  fs::copy(shards, merged, fs::copy_options::recursive);
+  t0 = Clock::now();
+  ASSERT_EQ(ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(merged))).code, 0);
+  const double merge_seconds = Seconds(t0);
+  EXPECT_TRUE(ft::test_support::ReadTree(merged) == expected);
+  // a merge with nothing left to do: the program's start-up, before the merge's own work
+  t0 = Clock::now();
+  const ft::testing::ToolResult noop =
+      ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(merged)));
+  const double startup_seconds = Seconds(t0);
+  EXPECT_EQ(noop.code, 0) << noop.output;
+  EXPECT_THAT(noop.output, HasSubstr("nothing to merge"));
+  EXPECT_TRUE(ft::test_support::ReadTree(merged) == expected);
+
+  const int kMergeMoments = 8;
+  int merges_killed = 0;
+  for (int m = 0; m < kMergeMoments; ++m) {
+    const fs::path out = dir.path() / ("merge_killed_" + std::to_string(m));
+    fs::copy(shards, out, fs::copy_options::recursive);
+    const double at = startup_seconds * 0.8 +
+                      (merge_seconds - startup_seconds * 0.8) * (2 * m + 1) / (2 * kMergeMoments);
+    std::chrono::milliseconds ended_after{0};
+    merges_killed +=
+        RunAndKill(merge_args(out), std::chrono::milliseconds(static_cast<int>(1000.0 * at)),
+                   &ended_after)
+            ? 1
+            : 0;
+    const ft::testing::ToolResult rerun =
+        ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(out)));
+    ASSERT_EQ(rerun.code, 0) << rerun.output;
+    EXPECT_TRUE(ft::test_support::ReadTree(out) == expected) << "merge killed after " << at << " s";
+    fs::remove_all(out);
+  }
+  std::printf("merge: %.3f s (start-up %.3f s); %d of %d killed merges resumed identically\n",
+              merge_seconds, startup_seconds, merges_killed, kMergeMoments);
 }
 
 }  // namespace
