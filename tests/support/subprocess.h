@@ -1,10 +1,19 @@
 #pragma once
 // Runs a built tool as a user would, for the command-line tests.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace ft::testing {
 
@@ -22,6 +31,41 @@ inline ToolResult RunBuiltTool(const std::string& tool, const std::string& args)
   while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Starts `FT_BIN_DIR/<tool> <args...>` (output discarded) and kills it with SIGKILL after
+// `delay` unless it ends first. Returns whether it was killed; when it ended by itself,
+// `ended_after` is how long it ran.
+inline bool RunKilledAfter(const std::string& tool, const std::vector<std::string>& args,
+                           std::chrono::milliseconds delay,
+                           std::chrono::milliseconds* ended_after) {
+  using Clock = std::chrono::steady_clock;
+  const std::string path = std::string(FT_BIN_DIR) + "/" + tool;
+  std::vector<char*> argv{const_cast<char*>(path.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const auto t0 = Clock::now();
+  const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return false;
+  int status = 0;
+  while (Clock::now() - t0 < delay) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      *ended_after = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0);
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return true;
+  *ended_after = delay;
+  return false;
 }
 
 }  // namespace ft::testing

@@ -24,3 +24,9 @@ add_dependencies(generate_dataset_resume_test generate-dataset)
 # run-benchmark --shard i/N into one cache, then the final scoring run
 ft_add_test(run_benchmark_shard_test LIBS ft::core)
 add_dependencies(run_benchmark_shard_test run-benchmark generate-dataset)
+
+# run-benchmark killed while it makes predictions and rerun: finished ones are reused
+if(TARGET run-benchmark)
+  ft_add_test(run_benchmark_resume_test LIBS ft::core LABELS slow)
+  add_dependencies(run_benchmark_resume_test run-benchmark generate-dataset)
+endif()

@@ -1,26 +1,18 @@
 // generate-dataset killed with SIGKILL at many moments of a run (physics, rendering, PNG
 // writes, records, the manifest) and of a shard merge, then run again: the result is
 // byte-identical to an uninterrupted run, and a rerun of a finished command generates nothing.
-#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "tests/support/subprocess.h"
 #include "tests/support/temp_tree.h"
-
-extern char** environ;
 
 namespace {
 
@@ -39,36 +31,9 @@ std::string Joined(const std::vector<std::string>& args) {
   return s;
 }
 
-// Starts generate-dataset and kills it with SIGKILL after `delay` unless it ends first.
-// Returns whether it was killed; when it ended by itself, `ended_after` is how long it ran.
 bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay,
                 std::chrono::milliseconds* ended_after) {
-  const std::string tool = std::string(FT_BIN_DIR) + "/generate-dataset";
-  std::vector<char*> argv{const_cast<char*>(tool.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const auto t0 = Clock::now();
-  const int rc = posix_spawn(&pid, tool.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return false;
-  int status = 0;
-  while (Clock::now() - t0 < delay) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
-      *ended_after = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0);
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status)) return true;
-  *ended_after = delay;
-  return false;
+  return ft::testing::RunKilledAfter("generate-dataset", args, delay, ended_after);
 }
 
 double Seconds(Clock::time_point t0) {
