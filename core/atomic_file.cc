@@ -21,24 +21,36 @@ fs::path TemporarySibling(const fs::path& path) {
   return path.parent_path() / name.str();
 }
 
+namespace {
+std::atomic<WriteFaultHook> g_write_fault_hook{nullptr};
+}  // namespace
+
+void SetWriteFaultHook(WriteFaultHook hook) { g_write_fault_hook.store(hook); }
+
 void WriteFileAtomic(const fs::path& path, const void* data, std::size_t size) {
+  const WriteFaultHook hook = g_write_fault_hook.load();
+  const int injected = hook != nullptr ? hook(path) : 0;
   const fs::path tmp = TemporarySibling(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
-    throw IoError("ft::WriteFileAtomic(): cannot create '" + path.string() +
-                  "': " + std::strerror(errno));
+    throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   }
-  const bool ok = std::fwrite(data, 1, size, f) == size;
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) {
+  int err = 0;
+  if (injected != 0) {
+    std::fwrite(data, 1, size / 2, f);  // a write that fails partway
+    err = injected;
+  } else if (std::fwrite(data, 1, size, f) != size) {
+    err = errno;
+  }
+  if (std::fclose(f) != 0 && err == 0) err = errno;
+  if (err != 0) {
     std::remove(tmp.c_str());
-    throw IoError("ft::WriteFileAtomic(): cannot write '" + path.string() + "'");
+    throw IoError("cannot write '" + path.string() + "': " + std::strerror(err));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
+    const int rename_err = errno;
     std::remove(tmp.c_str());
-    throw IoError("ft::WriteFileAtomic(): cannot rename into '" + path.string() +
-                  "': " + std::strerror(err));
+    throw IoError("cannot rename into '" + path.string() + "': " + std::strerror(rename_err));
   }
 }
 
@@ -48,10 +60,10 @@ void WriteFileAtomic(const fs::path& path, std::string_view contents) {
 
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("ft::ReadFile(): cannot open '" + path.string() + "'");
+  if (!in) throw IoError("cannot open '" + path.string() + "': " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw IoError("ft::ReadFile(): cannot read '" + path.string() + "'");
+  if (in.bad()) throw IoError("cannot read '" + path.string() + "'");
   return ss.str();
 }
 
@@ -62,8 +74,7 @@ void CommitDirectory(const fs::path& staged, const fs::path& final_path) {
     const fs::path old = TemporarySibling(final_path);
     fs::rename(final_path, old, ec);
     if (ec) {
-      throw IoError("ft::CommitDirectory(): cannot replace '" + final_path.string() +
-                    "': " + ec.message());
+      throw IoError("cannot replace '" + final_path.string() + "': " + ec.message());
     }
     fs::rename(staged, final_path, ec);
     fs::remove_all(old);
@@ -71,8 +82,8 @@ void CommitDirectory(const fs::path& staged, const fs::path& final_path) {
     fs::rename(staged, final_path, ec);
   }
   if (ec) {
-    throw IoError("ft::CommitDirectory(): cannot rename '" + staged.string() + "' to '" +
-                  final_path.string() + "': " + ec.message());
+    throw IoError("cannot rename '" + staged.string() + "' to '" + final_path.string() +
+                  "': " + ec.message());
   }
 }
 

@@ -20,6 +20,13 @@ std::string ReadFile(const std::filesystem::path& path);
 // A unique temporary sibling name for `path` (same folder, so rename() is atomic).
 std::filesystem::path TemporarySibling(const std::filesystem::path& path);
 
+// A seam for fault-injection tests: when a hook is set, WriteFileAtomic calls it before each
+// write with the final path; a non-zero return is an errno value (ENOSPC, EIO, ...) with which
+// that write then fails halfway, as the system would fail it. Only tests set a hook; nullptr
+// removes it. Thread-safe.
+using WriteFaultHook = int (*)(const std::filesystem::path& path);
+void SetWriteFaultHook(WriteFaultHook hook);
+
 // Moves a fully written directory `staged` to `final_path`, replacing an existing one.
 // Throws ft::IoError on failure.
 void CommitDirectory(const std::filesystem::path& staged, const std::filesystem::path& final_path);

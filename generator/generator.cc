@@ -1,6 +1,9 @@
 #include "generator/generator.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -25,14 +28,15 @@ void CreateOutputDirectory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw IoError("generate-dataset: cannot create output directory '" + dir.string() +
+    throw IoError("cannot create output directory '" + dir.string() +
                   "': " + (ec ? ec.message() : "not a directory"));
   }
   // probe that files can be created here before any work is done
   const fs::path probe = dir / ".write-probe";
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (f == nullptr) {
-    throw IoError("generate-dataset: output directory '" + dir.string() + "' is not writable");
+    throw IoError("output directory '" + dir.string() +
+                  "' is not writable: " + std::strerror(errno));
   }
   std::fclose(f);
   fs::remove(probe, ec);

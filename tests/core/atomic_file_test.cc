@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "core/error.h"
@@ -12,6 +14,7 @@ namespace ft {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -38,6 +41,23 @@ TEST_F(AtomicFileTest, FailureNamesTheFileAndLeavesNothing) {
   EXPECT_THAT([&] { WriteFileAtomic(dir_ / "missing" / "a.txt", "x"); },
               ThrowsMessage<IoError>(HasSubstr("missing/a.txt")));
   EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
+int FailWithNoSpace(const fs::path&) { return ENOSPC; }
+
+TEST_F(AtomicFileTest, AFailedWriteGivesTheSystemsReasonAndKeepsTheOldFile) {
+  WriteFileAtomic(dir_ / "a.txt", "old");
+  SetWriteFaultHook(&FailWithNoSpace);
+  EXPECT_THAT([&] { WriteFileAtomic(dir_ / "a.txt", std::string(100000, 'x')); },
+              ThrowsMessage<IoError>(AllOf(HasSubstr("cannot write '" + (dir_ / "a.txt").string()),
+                                           HasSubstr(std::strerror(ENOSPC)))));
+  SetWriteFaultHook(nullptr);
+  EXPECT_EQ(ReadFile(dir_ / "a.txt"), "old");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) entries += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 1);  // the temporary is gone
+  WriteFileAtomic(dir_ / "a.txt", "new");
+  EXPECT_EQ(ReadFile(dir_ / "a.txt"), "new");
 }
 
 TEST_F(AtomicFileTest, CommitDirectoryReplacesAWholeDirectory) {

@@ -30,3 +30,11 @@ if(TARGET run-benchmark)
   ft_add_test(run_benchmark_resume_test LIBS ft::core LABELS slow)
   add_dependencies(run_benchmark_resume_test run-benchmark generate-dataset)
 endif()
+
+# a real full (tmpfs), read-only or wrong output location: exit 2 with the reason, reruns
+# identical once the fault is gone (needs root to mount; skipped otherwise)
+if(TARGET run-benchmark)
+  add_test(NAME disk_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_faults_test.sh
+                                    ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(disk_faults PROPERTIES LABELS "fast" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
