@@ -6,12 +6,15 @@
 ft_add_library(benchmarks
   SOURCES
     score_arrays.cc
+    track_score.cc
     forecaster.cc
     eval_data.cc
     prediction_cache.cc
     static_forecaster.cc
     nearest_neighbour.cc
     oracle_resim.cc
+    external_files.cc
+    video_mapping.cc
     external_predictions.cc
     forecaster_registry.cc
     method_scoring.cc

@@ -1,9 +1,8 @@
 #include "benchmarks/external_predictions.h"
 
-#include <cmath>
-#include <sstream>
-
+#include "benchmarks/external_files.h"
 #include "benchmarks/prediction_cache.h"
+#include "benchmarks/video_mapping.h"
 #include "core/error.h"
 #include "core/npy.h"
 
@@ -19,26 +18,6 @@ std::string Expected(const ForecastInput& input) {
   return "expected float32 [K, T, Gy, Gx, 2] = " + input.OutputShapeString();
 }
 
-// Whether `path` lies inside `root` (both canonical).
-bool Inside(const fs::path& path, const fs::path& root) {
-  auto r = root.begin(), p = path.begin();
-  for (; r != root.end(); ++r, ++p) {
-    if (p == path.end() || *r != *p) return false;
-  }
-  return true;
-}
-
-// The first symlink on the way from `root` to `path` (lexically below root), or empty.
-fs::path FirstSymlink(const fs::path& root, const fs::path& relative) {
-  fs::path walk = root;
-  std::error_code ec;
-  for (const auto& part : relative) {
-    walk /= part;
-    if (fs::is_symlink(fs::symlink_status(walk, ec))) return walk;
-  }
-  return {};
-}
-
 }  // namespace
 
 fs::path ExternalPredictionPath(const fs::path& dir, const std::string& split,
@@ -48,59 +27,15 @@ fs::path ExternalPredictionPath(const fs::path& dir, const std::string& split,
 
 std::vector<float> ReadExternalPrediction(const fs::path& dir, const ForecastInput& input) {
   const fs::path path = ExternalPredictionPath(dir, input.split, input.scene_id);
-  std::error_code ec;
-  const fs::path root = fs::canonical(dir, ec);
-  if (ec) {
-    throw InputError("predictions folder " + Quote(dir) + ": " + ec.message() + "; expected " +
-                     "<dir>/<split>/<scene>/tracks.npy files");
-  }
   const std::string where = Quote(path) + " (scene " + input.split + "/" + input.scene_id + ")";
-
-  // the file, and where it really is
-  if (!fs::exists(fs::symlink_status(path, ec)) || ec) {
-    throw InputError(where + ": missing; " + Expected(input));
-  }
-  const fs::path real = fs::weakly_canonical(path, ec);
-  if (ec || !Inside(real, root)) {
-    const fs::path link = FirstSymlink(dir, path.lexically_relative(dir));
-    throw InputError(where + ": resolves to " + Quote(ec ? fs::path("?") : real) +
-                     ", outside the predictions folder " + Quote(root) +
-                     (link.empty() ? std::string() : " (through the symlink " + Quote(link) + ")") +
-                     "; " + Expected(input) + " inside it");
-  }
-  if (!fs::is_regular_file(real, ec)) {
-    throw InputError(where + ": not a regular file; " + Expected(input));
-  }
-
-  // dtype, shape, values
-  NpyArray a;
-  try {
-    a = ReadNpy(real);
-  } catch (const InputError& e) {
-    throw InputError(where + ": " + e.what() + "; " + Expected(input));
-  }
-  const std::vector<std::int64_t> want = {input.samples, input.frames, input.grid_y, input.grid_x,
-                                          2};
-  if (a.dtype != DType::kFloat32 || a.shape != want) {
-    throw InputError(where + ": got " + DTypeName(a.dtype) + " " + ShapeToString(a.shape) + ", " +
-                     Expected(input));
-  }
+  const ExternalFolder folder{dir, "predictions folder", "<dir>/<split>/<scene>/tracks.npy files"};
+  const NpyArray a = ReadExternalArray(folder, path, where, DType::kFloat32,
+                                       {input.samples, input.frames, input.grid_y, input.grid_x, 2},
+                                       Expected(input));
   const float* x = a.Data<float>();
-  for (std::int64_t i = 0; i < a.NumElements(); ++i) {
-    if (!std::isfinite(x[i])) {
-      std::int64_t rest = i;
-      std::vector<std::int64_t> index(want.size());
-      for (std::size_t d = want.size(); d-- > 0;) {
-        index[d] = rest % want[d];
-        rest /= want[d];
-      }
-      std::ostringstream value;
-      value << x[i];
-      throw InputError(where + ": non-finite value " + value.str() + " at " + ShapeToString(index) +
-                       "; " + Expected(input) + " with finite pixel coordinates");
-    }
-  }
-  return std::vector<float>(x, x + a.NumElements());
+  std::vector<float> out(x, x + a.NumElements());
+  ReadVideoMapping(dir, input.camera.width, input.camera.height).ToData(&out);
+  return out;
 }
 
 ExternalForecaster::ExternalForecaster(std::string name, const fs::path& dir)
@@ -138,8 +73,10 @@ MethodFactory ExternalMethod() {
     ExternalForecaster probe(name, dir);  // the folder must exist
     m.make = [name, dir] { return std::make_unique<ExternalForecaster>(name, dir); };
     m.cache_key_fields = [dir](const ForecastInput& input) {
-      return OrderedJson{
+      OrderedJson key{
           {"file", FileStamp(ExternalPredictionPath(dir, input.split, input.scene_id))}};
+      AddVideoMappingStamp(dir, &key);
+      return key;
     };
     m.check_input = [dir](const ForecastInput& input) { ReadExternalPrediction(dir, input); };
     return m;

@@ -14,5 +14,10 @@ ft_add_library(metrics
     kappa.cc
     lrtl.cc
     metric_suite.cc
+    point_tracks.cc
+    occlusion_accuracy.cc
+    points_within.cc
+    jaccard.cc
+    tapvid_metrics.cc
   PUBLIC_LIBS Eigen3::Eigen ft::core
   PRIVATE_LIBS Threads::Threads)

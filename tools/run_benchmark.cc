@@ -9,6 +9,9 @@
 //   run-benchmark score --gt GT.npy --pred PRED.npy [--objects OBJ.npy]
 //                       [--fvmd-accel reference|second-difference] --json OUT.json [--threads N]
 //                                      scores arrays of forecasts (docs/metrics.md)
+//   run-benchmark track-score --gt-tracks G --gt-visible GV --pred-tracks P --pred-visible PV
+//                             --json OUT [--size W,H] [--subset all|moving]
+//                                      TAP-Vid metrics of point-tracking arrays (docs/tapvid.md)
 // The leaderboard files are written here, once a run succeeded; the stale ones of an earlier
 // run are removed before it starts, so a failed run never leaves a leaderboard behind.
 // Exit codes (core/tool_main.h): 0 success, 2 bad input, 1 internal error.
@@ -21,6 +24,7 @@
 #include "benchmarks/default_benchmark.h"
 #include "benchmarks/forecaster_registry.h"
 #include "benchmarks/score_arrays.h"
+#include "benchmarks/track_score.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/shard.h"
@@ -119,6 +123,28 @@ int main(int argc, char** argv) {
   score->add_option("--threads", config.threads, "worker threads, 0 = all cores")
       ->capture_default_str();
 
+  // track-score: arrays of point tracks, the TAP-Vid metrics (docs/tapvid.md)
+  ft::benchmarks::TrackScoreConfig track;
+  CLI::App* track_score =
+      app.add_subcommand("track-score",
+                         "Score a point tracker's tracks against true ones (.npy arrays) with the "
+                         "TAP-Vid metrics and write them as JSON");
+  track_score->footer(ft::ExitCodeHelp());
+  track_score->add_option("--gt-tracks", track.gt_tracks, "true tracks, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  track_score->add_option("--gt-visible", track.gt_visible, "true visibility, uint8 [V, T, Gy, Gx]")
+      ->required();
+  track_score->add_option("--pred-tracks", track.pred_tracks, "tracked, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  track_score->add_option("--pred-visible", track.pred_visible, "tracked, uint8 [V, T, Gy, Gx]")
+      ->required();
+  track_score->add_option("--json", track.json, "output report (written atomically)")->required();
+  track_score->add_option("--size", track.size,
+                          "W,H: the frame size of the pixels (default 256,256; thresholds are in "
+                          "pixels of a 256 x 256 frame)");
+  track_score->add_option("--subset", track.subset, "all | moving (points that truly move)")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -133,6 +159,10 @@ int main(int argc, char** argv) {
       config.objects = objects;
       config.json = json;
       ft::benchmarks::RunScore(config);
+      return ft::kExitSuccess;
+    }
+    if (*track_score) {
+      ft::benchmarks::RunTrackScore(track);
       return ft::kExitSuccess;
     }
     if (list) {

@@ -1,6 +1,7 @@
 # Unit tests of ft::metrics, one file per metrics/<file>.cc, plus the NumPy cross-check.
 foreach(_test track_set frechet_distance fvmd_features fvmd pairwise_mse best_of_k
-              mse_min mse_mean mse_meant kappa lrtl metric_suite)
+              mse_min mse_mean mse_meant kappa lrtl metric_suite point_tracks occlusion_accuracy
+              points_within jaccard tapvid_metrics)
   ft_add_test(metrics_${_test}_test SOURCES ${_test}_test.cc LIBS ft::metrics)
 endforeach()
 
@@ -28,6 +29,13 @@ if(TARGET run-benchmark)
                      --workdir ${CMAKE_CURRENT_BINARY_DIR}/crosscheck)
     set_tests_properties(metrics_crosscheck_numpy PROPERTIES
                          LABELS python SKIP_RETURN_CODE 77 TIMEOUT 1200)
+    # the TAP-Vid point-tracking metrics against `run-benchmark track-score`
+    add_test(NAME metrics_crosscheck_tapvid
+             COMMAND ${_ft_python} ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_tapvid.py
+                     --run-benchmark $<TARGET_FILE:run-benchmark>
+                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_tapvid)
+    set_tests_properties(metrics_crosscheck_tapvid PROPERTIES
+                         LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
   else()
     message(STATUS "metrics: no python3 found, the NumPy cross-check is not registered")
   endif()

@@ -6,6 +6,8 @@ add_dependencies(generate_dataset_cli_test generate-dataset)
 if(TARGET run-benchmark)
   ft_add_test(run_benchmark_score_test LIBS ft::core ft::metrics)
   add_dependencies(run_benchmark_score_test run-benchmark)
+  ft_add_test(run_benchmark_track_score_test LIBS ft::core)
+  add_dependencies(run_benchmark_track_score_test run-benchmark)
 endif()
 
 # run-benchmark end to end: a tiny generated dataset, every method, the leaderboard files,

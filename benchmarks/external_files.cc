@@ -1,0 +1,109 @@
+#include "benchmarks/external_files.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace ft::benchmarks {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// Whether `path` lies inside `root` (both canonical).
+bool Inside(const fs::path& path, const fs::path& root) {
+  auto r = root.begin(), p = path.begin();
+  for (; r != root.end(); ++r, ++p) {
+    if (p == path.end() || *r != *p) return false;
+  }
+  return true;
+}
+
+// The first symlink on the way from `root` to `path` (lexically below root), or empty.
+fs::path FirstSymlink(const fs::path& root, const fs::path& relative) {
+  fs::path walk = root;
+  std::error_code ec;
+  for (const auto& part : relative) {
+    walk /= part;
+    if (fs::is_symlink(fs::symlink_status(walk, ec))) return walk;
+  }
+  return {};
+}
+
+std::string IndexString(std::int64_t flat, const std::vector<std::int64_t>& shape) {
+  std::vector<std::int64_t> index(shape.size());
+  for (std::size_t d = shape.size(); d-- > 0;) {
+    index[d] = flat % shape[d];
+    flat /= shape[d];
+  }
+  return ShapeToString(index);
+}
+
+}  // namespace
+
+NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
+                           const std::string& where, DType dtype,
+                           const std::vector<std::int64_t>& shape, const std::string& expected,
+                           bool binary) {
+  std::error_code ec;
+  const fs::path root = fs::canonical(folder.dir, ec);
+  if (ec) {
+    throw InputError(folder.kind + " " + Quote(folder.dir) + ": " + ec.message() + "; expected " +
+                     folder.layout);
+  }
+
+  // the file, and where it really is
+  if (!fs::exists(fs::symlink_status(path, ec)) || ec) {
+    throw InputError(where + ": missing; " + expected);
+  }
+  const fs::path real = fs::weakly_canonical(path, ec);
+  if (ec || !Inside(real, root)) {
+    const fs::path link = FirstSymlink(folder.dir, path.lexically_relative(folder.dir));
+    throw InputError(where + ": resolves to " + Quote(ec ? fs::path("?") : real) +
+                     ", outside the " + folder.kind + " " + Quote(root) +
+                     (link.empty() ? std::string() : " (through the symlink " + Quote(link) + ")") +
+                     "; " + expected + " inside it");
+  }
+  if (!fs::is_regular_file(real, ec)) {
+    throw InputError(where + ": not a regular file; " + expected);
+  }
+
+  // dtype, shape, values
+  NpyArray a;
+  try {
+    a = ReadNpy(real);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what() + "; " + expected);
+  }
+  if (a.dtype != dtype || a.shape != shape) {
+    throw InputError(where + ": got " + DTypeName(a.dtype) + " " + ShapeToString(a.shape) + ", " +
+                     expected);
+  }
+  if (dtype == DType::kFloat32) {
+    const float* x = a.Data<float>();
+    for (std::int64_t i = 0; i < a.NumElements(); ++i) {
+      if (!std::isfinite(x[i])) {
+        std::ostringstream value;
+        value << x[i];
+        throw InputError(where + ": non-finite value " + value.str() + " at " +
+                         IndexString(i, shape) + "; " + expected +
+                         " with finite pixel coordinates");
+      }
+    }
+  }
+  if (dtype == DType::kUInt8 && binary) {
+    const std::uint8_t* v = a.Data<std::uint8_t>();
+    for (std::int64_t i = 0; i < a.NumElements(); ++i) {
+      if (v[i] > 1) {
+        throw InputError(where + ": value " + std::to_string(v[i]) + " at " +
+                         IndexString(i, shape) + "; " + expected +
+                         " holding 1 (visible) or 0 (occluded)");
+      }
+    }
+  }
+  return a;
+}
+
+}  // namespace ft::benchmarks

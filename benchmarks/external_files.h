@@ -1,0 +1,33 @@
+#pragma once
+// Checked reads of the .npy files of a folder of the user's (external predictions, external
+// trackers; docs/benchmark.md, docs/tapvid.md): the file must exist, resolve inside the folder
+// (no `..` or symlink out of it), be a regular file and a readable .npy of the expected dtype
+// and shape, and a float32 array must hold only finite values. Every error is an
+// ft::InputError naming the file, then `expected` (e.g. "expected float32 [K, T, Gy, Gx, 2] =
+// [4, 24, 16, 16, 2]").
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/npy.h"
+
+namespace ft::benchmarks {
+
+// What a folder is, for its messages: `kind` ("predictions folder") and the layout it should
+// have ("<dir>/<split>/<scene>/tracks.npy files").
+struct ExternalFolder {
+  std::filesystem::path dir;
+  std::string kind;
+  std::string layout;
+};
+
+// Reads `path` (a path inside folder.dir) as `dtype` of shape `shape`. `where` names the file
+// in messages ("'p/eval-id/00001/tracks.npy' (scene eval-id/00001)"). A uint8 array must hold
+// 0 or 1 only when `binary` is set.
+NpyArray ReadExternalArray(const ExternalFolder& folder, const std::filesystem::path& path,
+                           const std::string& where, DType dtype,
+                           const std::vector<std::int64_t>& shape, const std::string& expected,
+                           bool binary = false);
+
+}  // namespace ft::benchmarks
