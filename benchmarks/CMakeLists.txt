@@ -3,6 +3,7 @@
 # (forecaster*.{h,cc} and one file per method, each with its registry entry), the data as the
 # benchmark reads it (eval_data.*), the prediction cache, the runner with its scoring and
 # provenance, and the embedded default. The leaderboard files are written by ft::reports.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video)  # the dis-flow tracker
 ft_add_library(benchmarks
   SOURCES
     score_arrays.cc
@@ -16,13 +17,20 @@ ft_add_library(benchmarks
     external_files.cc
     video_mapping.cc
     external_predictions.cc
+    external_tracker.cc
+    point_tracker.cc
+    static_tracker.cc
+    flow_tracker.cc
+    tracker_registry.cc
+    point_tracking.cc
     forecaster_registry.cc
     method_scoring.cc
     run_versions.cc
     benchmark_runner.cc
     default_benchmark.cc
   PUBLIC_LIBS ft::core ft::metrics ft::scenes ft::dataset
-  PRIVATE_LIBS ft::sim ft::engines ft::render ft::generator)
+  PRIVATE_LIBS ft::sim ft::engines ft::render ft::generator opencv_core opencv_imgproc
+               opencv_video)
 
 # compiled-in methods: the oracles follow the engines (core/config.h), the learned methods need
 # LibTorch

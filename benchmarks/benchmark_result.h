@@ -10,6 +10,7 @@
 #include "benchmarks/run_config.h"
 #include "core/json_io.h"
 #include "metrics/metric_suite.h"
+#include "metrics/tapvid_metrics.h"
 
 namespace ft::benchmarks {
 
@@ -36,6 +37,21 @@ struct MethodScore {
   int cached_scenes = 0;
 };
 
+// One point tracker on the true videos of one split (docs/tapvid.md): the TAP-Vid metrics,
+// each the mean over the videos (scene x true future), over all points and over the points
+// that truly move.
+struct TrackerScore {
+  std::string name;
+  std::string description;
+  bool external = false;
+  metrics::TapVidMetrics all;
+  metrics::TapVidMetrics moving;
+  int videos = 0;             // scored over all points
+  int videos_moving = 0;      // with at least one moving point (scored over moving points)
+  double moving_share = 0.0;  // moving points / all points, over the videos
+  double seconds = 0.0;       // tracking and scoring, summed over videos
+};
+
 struct SplitScore {
   std::string name;
   std::string engine;  // the data's engine
@@ -46,6 +62,10 @@ struct SplitScore {
   int grid_y = 0;
   int grid_x = 0;
   std::vector<MethodScore> methods;
+  // the point-tracking table: the trackers run, and "name: reason" for those that could not
+  // run on this split (a built-in tracker that needs frames the split did not keep)
+  std::vector<TrackerScore> trackers;
+  std::vector<std::string> trackers_not_run;
 };
 
 struct BenchmarkResult {

@@ -8,8 +8,10 @@
 #include "benchmarks/eval_data.h"
 #include "benchmarks/forecaster_registry.h"
 #include "benchmarks/method_scoring.h"
+#include "benchmarks/point_tracking.h"
 #include "benchmarks/prediction_cache.h"
 #include "benchmarks/run_versions.h"
+#include "benchmarks/tracker_registry.h"
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
@@ -237,6 +239,7 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
   // methods (resolved once, made per worker thread), then the data they read
   config.splits = EvalSplitNames(config, manifest);
   const std::vector<ResolvedMethod> methods = ResolveMethods(config, &result.skipped);
+  const std::vector<ResolvedTracker> trackers = ResolveTrackers(config.trackers, config.methods);
   config.methods.clear();
   for (const auto& m : methods) config.methods.push_back(m.spec);
   const bool frame1 = std::any_of(methods.begin(), methods.end(),
@@ -258,6 +261,7 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
         m.check_input(MakeInput(split, scene, config, m.inputs));
       }
     }
+    CheckTrackerInputs(split, trackers);
   }
 
   // the predictions not in the cache yet
@@ -280,6 +284,7 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
   suite.threads = ResolveThreads(config.threads);
   for (std::size_t s = 0; s < splits.size(); ++s) {
     result.splits.push_back(ScoreSplit(splits[s], methods, plan[s], suite));
+    ScoreTrackers(manifest, splits[s], trackers, suite.threads, &result.splits.back());
   }
   result.seconds = SecondsSince(t0);
   return result;

@@ -106,4 +106,22 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
   return a;
 }
 
+NamedFolder ParseNamedFolder(const std::string& prefix, const std::string& argument,
+                             const std::string& example) {
+  const std::size_t eq = argument.find('=');
+  NamedFolder out;
+  out.name = eq == std::string::npos ? "" : argument.substr(0, eq);
+  out.dir = eq == std::string::npos ? "" : argument.substr(eq + 1);
+  const bool name_ok =
+      !out.name.empty() && out.name.size() <= 64 &&
+      out.name.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
+  if (!name_ok || out.dir.empty()) {
+    throw InputError("method '" + prefix + argument + "': expected " + prefix +
+                     "<name>=<dir>, <name> of letters, digits, '.', '-' or '_' (e.g. " + prefix +
+                     example + ")");
+  }
+  return out;
+}
+
 }  // namespace ft::benchmarks

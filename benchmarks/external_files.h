@@ -30,4 +30,14 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const std::filesystem::
                            const std::vector<std::int64_t>& shape, const std::string& expected,
                            bool binary = false);
 
+// A spec's "<name>=<dir>" argument (after `prefix`, e.g. "external:"): <name> 1 to 64 letters,
+// digits, '.', '-' or '_', <dir> not empty; ft::InputError "method '<prefix><argument>':
+// expected <prefix><name>=<dir>, ... (e.g. <prefix><example>)" otherwise.
+struct NamedFolder {
+  std::string name;
+  std::filesystem::path dir;
+};
+NamedFolder ParseNamedFolder(const std::string& prefix, const std::string& argument,
+                             const std::string& example);
+
 }  // namespace ft::benchmarks

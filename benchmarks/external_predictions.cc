@@ -55,19 +55,9 @@ MethodFactory ExternalMethod() {
   MethodFactory f;
   f.takes_argument = true;
   f.resolve = [](const std::string& argument, const MethodContext&) {
-    // <name>=<dir>
-    const std::size_t eq = argument.find('=');
-    const std::string name = eq == std::string::npos ? "" : argument.substr(0, eq);
-    const fs::path dir = eq == std::string::npos ? "" : argument.substr(eq + 1);
-    const bool name_ok = !name.empty() && name.size() <= 64 &&
-                         name.find_first_not_of(
-                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
-                             std::string::npos;
-    if (!name_ok || dir.empty()) {
-      throw InputError("method 'external:" + argument +
-                       "': expected external:<name>=<dir>, <name> of letters, digits, '.', '-' "
-                       "or '_' (e.g. external:mine=preds/)");
-    }
+    const NamedFolder named = ParseNamedFolder(kExternalPrefix, argument, "mine=preds/");
+    const std::string name = named.name;
+    const fs::path dir = named.dir;
     ResolvedMethod m = NamedMethod(kExternalPrefix + name);
     m.spec = kExternalPrefix + argument;
     ExternalForecaster probe(name, dir);  // the folder must exist

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "benchmarks/external_predictions.h"
+#include "benchmarks/external_tracker.h"
 #include "benchmarks/nearest_neighbour.h"
 #include "benchmarks/oracle_resim.h"
 #include "benchmarks/static_forecaster.h"
@@ -17,6 +18,7 @@ namespace ft::benchmarks {
 namespace {
 
 constexpr const char* kExternalName = "external:<name>=<dir>";
+constexpr const char* kExternalTrackerName = "external-tracker:<name>=<dir>";
 
 }  // namespace
 
@@ -42,6 +44,8 @@ const Registry<MethodFactory>& Methods() {
   // clang-format off
   static const Registry<MethodFactory> registry("forecaster", {
     {kExternalName, "predictions read from <dir>/<split>/<scene>/tracks.npy", ExternalMethod()},
+    {kExternalTrackerName, "tracked-gt:<name>: a tracker's tracks of the true futures, read from "
+     "<dir>/<split>/<scene>/f<NNN>/", ExternalTrackerMethod()},
     {"nearest-neighbour", "retrieves training scenes by frame-0 similarity, transfers their motion",
      NearestNeighbourMethod()},
 #if FT_WITH_BULLET
@@ -65,10 +69,18 @@ const Registry<MethodFactory>& Methods() {
 
 ResolvedMethod ResolveMethod(const std::string& spec, const MethodContext& context) {
   const Registry<MethodFactory>& methods = Methods();
-  const bool external = spec.rfind(kExternalPrefix, 0) == 0;
-  const auto& entry = methods.Find(external ? kExternalName : spec);
-  ResolvedMethod m = entry.factory.resolve(
-      external ? spec.substr(std::string(kExternalPrefix).size()) : "", context);
+  // the specs with an argument: <prefix><argument>
+  for (const auto& [prefix, name] :
+       {std::pair<std::string, const char*>{kExternalPrefix, kExternalName},
+        {kExternalTrackerPrefix, kExternalTrackerName}}) {
+    if (spec.rfind(prefix, 0) != 0) continue;
+    const auto& entry = methods.Find(name);
+    ResolvedMethod m = entry.factory.resolve(spec.substr(prefix.size()), context);
+    m.description = entry.description;
+    return m;
+  }
+  const auto& entry = methods.Find(spec);
+  ResolvedMethod m = entry.factory.resolve("", context);
   m.description = entry.description;
   return m;
 }

@@ -11,8 +11,11 @@
 namespace ft::benchmarks {
 
 struct RunConfig {
-  std::filesystem::path data;                 // dataset root (dataset.json)
-  std::vector<std::string> methods;           // method specs (forecaster_registry.h)
+  std::filesystem::path data;        // dataset root (dataset.json)
+  std::vector<std::string> methods;  // method specs (forecaster_registry.h)
+  // built-in point trackers of the point-tracking table (tracker_registry.h); external
+  // trackers come from `methods` (external-tracker:<name>=<dir>)
+  std::vector<std::string> trackers = {"static", "dis-flow"};
   int samples = 64;                           // K, samples per scene
   std::vector<std::string> splits;            // empty: every split of the dataset but train_split
   std::filesystem::path out = "leaderboard";  // report folder (holds the prediction cache)

@@ -52,3 +52,24 @@ function(ft_add_bench name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/perf)
 endfunction()
+
+# ft_find_numpy_python(VAR): the first of Python3_EXECUTABLE and /usr/bin/python3 that can
+# import NumPy, else Python3_EXECUTABLE (the NumPy scripts then report themselves skipped), else
+# empty. For the cross-checks registered under the `python` label.
+function(ft_find_numpy_python var)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  set(_found "")
+  foreach(_candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+    if(_candidate AND EXISTS ${_candidate} AND NOT _found)
+      execute_process(COMMAND ${_candidate} -c "import numpy"
+                      RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(_found ${_candidate})
+      endif()
+    endif()
+  endforeach()
+  if(NOT _found AND Python3_EXECUTABLE)
+    set(_found ${Python3_EXECUTABLE})
+  endif()
+  set(${var} "${_found}" PARENT_SCOPE)
+endfunction()

@@ -47,22 +47,11 @@ TapVidMetrics ComputeTapVidVideo(const PointTrackPair& pair) {
   return m;
 }
 
-TapVidResult ComputeTapVid(const std::vector<PointTrackPair>& videos) {
-  TapVidResult r;
-  for (std::size_t v = 0; v < videos.size(); ++v) {
-    if (EvaluatedEntries(videos[v]) == 0) continue;  // nothing of this video in the subset
-    r.per_video.push_back(ComputeTapVidVideo(videos[v]));
-    r.scored.push_back(static_cast<int>(v));
-  }
-  if (r.per_video.empty()) {
-    throw std::invalid_argument("point tracks: no video has a point in the evaluated subset");
-  }
-
-  // each key's mean over the scored videos
-  const double n = static_cast<double>(r.per_video.size());
-  TapVidMetrics& mean = r.mean;
-  mean = TapVidMetrics{};
-  for (const TapVidMetrics& m : r.per_video) {
+TapVidMetrics MeanTapVid(const std::vector<TapVidMetrics>& per_video) {
+  if (per_video.empty()) throw std::invalid_argument("point tracks: no video to average");
+  const double n = static_cast<double>(per_video.size());
+  TapVidMetrics mean;
+  for (const TapVidMetrics& m : per_video) {
     mean.occlusion_accuracy += m.occlusion_accuracy;
     for (std::size_t i = 0; i < kTapVidThresholds.size(); ++i) {
       mean.pts_within[i] += m.pts_within[i];
@@ -78,6 +67,21 @@ TapVidResult ComputeTapVid(const std::vector<PointTrackPair>& videos) {
   }
   mean.average_jaccard /= n;
   mean.average_pts_within_thresh /= n;
+  return mean;
+}
+
+TapVidResult ComputeTapVid(const std::vector<PointTrackPair>& videos) {
+  TapVidResult r;
+  for (std::size_t v = 0; v < videos.size(); ++v) {
+    if (EvaluatedEntries(videos[v]) == 0) continue;  // nothing of this video in the subset
+    r.per_video.push_back(ComputeTapVidVideo(videos[v]));
+    r.scored.push_back(static_cast<int>(v));
+  }
+  if (r.per_video.empty()) {
+    throw std::invalid_argument("point tracks: no video has a point in the evaluated subset");
+  }
+
+  r.mean = MeanTapVid(r.per_video);
   return r;
 }
 

@@ -32,6 +32,9 @@ struct TapVidMetrics {
 // std::invalid_argument for a malformed pair.
 TapVidMetrics ComputeTapVidVideo(const PointTrackPair& pair);
 
+// Each key's mean over `per_video` (not empty).
+TapVidMetrics MeanTapVid(const std::vector<TapVidMetrics>& per_video);
+
 // The metrics of a set of videos.
 struct TapVidResult {
   TapVidMetrics mean;                    // per key, the mean over the scored videos

@@ -7,4 +7,5 @@ ft_add_library(reports
     report.cc
     leaderboard.cc
     leaderboard_html.cc
+    point_tracking_table.cc
   PUBLIC_LIBS ft::core ft::metrics ft::benchmarks ft::dataset)

@@ -1,5 +1,6 @@
 #include "reports/leaderboard.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "reports/point_tracking_table.h"
 
 namespace ft::reports {
 namespace fs = std::filesystem;
@@ -125,6 +127,7 @@ std::string LeaderboardMarkdown(const Report& report) {
          << FormatMetric(x.mse_mean) << " | " << FormatMetric(x.mse_meant) << " | "
          << FormatMetric(x.kappa) << " |\n";
     }
+    md << PointTrackingMarkdown(s);
   }
   md << "\n† privileged: reads the true scene (scene.json), so it is a reference, not a "
         "forecaster. (floor): oracle-resim with the data's own engine samples the true "
@@ -133,6 +136,15 @@ std::string LeaderboardMarkdown(const Report& report) {
         "MSE metrics in squared pixels at the data's resolution, LRTL in pixels, kappa (sample "
         "variance, squared pixels) is compared with the ground truth's (GT). Definitions: "
         "docs/metrics.md.\n";
+  const bool tracked = std::any_of(r.splits.begin(), r.splits.end(), [](const SplitScore& s) {
+    return std::any_of(s.methods.begin(), s.methods.end(),
+                       [](const MethodScore& m) { return m.name.rfind("tracked-gt:", 0) == 0; });
+  });
+  if (tracked) {
+    md << "\ntracked-gt:<name>: the true futures as the external tracker <name> tracked them on "
+          "their videos, scored as K samples: what measuring through that tracker costs, read "
+          "against the floor row (ground truth vs ground truth). docs/tapvid.md.\n";
+  }
   if (!r.skipped.empty()) {
     md << "\nNot run:\n";
     for (const std::string& s : r.skipped) md << "- " << s << "\n";
@@ -199,6 +211,7 @@ OrderedJson LeaderboardJson(const Report& report) {
                          {"scenes", scenes}});
     }
     sj["methods"] = methods;
+    sj["point_tracking"] = PointTrackingJson(s);
     splits.push_back(sj);
   }
   j["splits"] = splits;

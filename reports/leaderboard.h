@@ -40,6 +40,9 @@ std::string FormatMetric(double value);
 // LRTL, NaN when no object had enough grid points.
 double Lrtl(const metrics::MetricSuiteResult& m);
 
+// `s` with &, <, > and " escaped for HTML text and attributes.
+std::string HtmlEscape(const std::string& s);
+
 // Standard base64 (RFC 4648, with padding), for inline images.
 std::string Base64(const std::string& bytes);
 

@@ -8,17 +8,11 @@
 
 #include "core/progress.h"
 #include "reports/leaderboard.h"
+#include "reports/point_tracking_table.h"
 
 namespace ft::reports {
 
-namespace {
-
-using benchmarks::BenchmarkResult;
-using benchmarks::MethodScore;
-using benchmarks::RunConfig;
-using benchmarks::SplitScore;
-
-std::string Escape(const std::string& s) {
+std::string HtmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -40,6 +34,15 @@ std::string Escape(const std::string& s) {
   }
   return out;
 }
+
+namespace {
+
+using benchmarks::BenchmarkResult;
+using benchmarks::MethodScore;
+using benchmarks::RunConfig;
+using benchmarks::SplitScore;
+
+std::string Escape(const std::string& s) { return HtmlEscape(s); }
 
 // The time colour at s in [0, 1]: blue -> purple -> pink, as "#rrggbb".
 std::string TimeColour(double s) {
@@ -229,7 +232,7 @@ std::string LeaderboardHtml(const Report& report) {
     Table(split, h);
     h << "<div class=\"charts\">\n";
     for (const auto& col : kColumns) Chart(split, col, h);
-    h << "</div>\n";
+    h << "</div>\n" << PointTrackingHtml(split);
 
     const std::vector<ScenePicture>& pictures = report.pictures[s];
     if (!pictures.empty()) {

@@ -25,6 +25,7 @@ OrderedJson ConfigJson(const Report& report) {
   const benchmarks::RunConfig& c = report.result.config;
   return {{"data", c.data.string()},
           {"methods", c.methods},
+          {"trackers", c.trackers},
           {"samples", c.samples},
           {"splits", c.splits},
           {"out", c.out.string()},

@@ -10,7 +10,7 @@ PACKAGES=(
   build-essential cmake git pkg-config ca-certificates
   libeigen3-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libbullet-dev libode-dev
-  libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev
+  libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev libminizip-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy chromium clang-format

@@ -13,6 +13,7 @@
 #include "dataset/manifest.h"
 #include "generator/generator.h"
 #include "generator/preview.h"
+#include "generator/tapvid_export.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
 
@@ -67,6 +68,18 @@ int Run(int argc, char** argv) {
   CLI::App* merge = app.add_subcommand("merge", "join the shard manifests of a dataset root");
   std::string merge_dir;
   merge->add_option("dir", merge_dir, "dataset root")->required();
+  // generate-dataset export-tapvid DIR --split S --out OUT [--points all|moving|N]
+  CLI::App* tapvid = app.add_subcommand(
+      "export-tapvid", "write a split's true videos and tracks as TAP-Vid .npz files");
+  ft::generator::TapVidExportConfig tapvid_config;
+  tapvid->add_option("dataset", tapvid_config.dataset, "dataset root")->required();
+  tapvid->add_option("--split", tapvid_config.split, "a split kept with --frames all")->required();
+  tapvid->add_option("--out", tapvid_config.out, "output folder: <out>/<split>/<scene>/fNNN.npz")
+      ->required();
+  tapvid->add_option("--points", tapvid_config.points, "all | moving | N (a seeded sample)")
+      ->capture_default_str();
+  tapvid->add_option("--threads", tapvid_config.threads, "worker threads, 0 = all cores")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -90,6 +103,12 @@ int Run(int argc, char** argv) {
     const int n = ft::dataset::MergeShardManifests(merge_dir);
     std::printf("merged %d shard manifest(s) into %s\n", n,
                 ft::dataset::ManifestPath(merge_dir).c_str());
+    return 0;
+  }
+  if (tapvid->parsed()) {
+    const auto s = ft::generator::ExportTapVid(tapvid_config);
+    std::printf("wrote %d TAP-Vid file(s), %lld query points, to %s\n", s.files, s.points,
+                s.dir.c_str());
     return 0;
   }
   if (preview->parsed()) {

@@ -25,6 +25,7 @@
 #include "benchmarks/forecaster_registry.h"
 #include "benchmarks/score_arrays.h"
 #include "benchmarks/track_score.h"
+#include "benchmarks/tracker_registry.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/shard.h"
@@ -40,6 +41,10 @@ constexpr const char* kDefaultTitle = "futuretracks leaderboard (embedded defaul
 
 void PrintMethods() {
   for (const auto& e : ft::benchmarks::Methods().entries()) {
+    std::cout << e.name << "\t" << e.description << "\n";
+  }
+  std::cout << "\npoint trackers (--trackers):\n";
+  for (const auto& e : ft::benchmarks::Trackers().entries()) {
     std::cout << e.name << "\t" << e.description << "\n";
   }
 }
@@ -80,6 +85,11 @@ int main(int argc, char** argv) {
   app.add_option("--data", data,
                  "dataset root (holds dataset.json); without it: the embedded default");
   app.add_option("--methods", run.methods, "comma-separated methods (see --list)")->delimiter(',');
+  std::string trackers;
+  app.add_option("--trackers", trackers,
+                 "comma-separated built-in point trackers of the point-tracking table, or none "
+                 "(default: static,dis-flow; external ones: external-tracker:NAME=DIR in "
+                 "--methods)");
   app.add_option("--samples", run.samples, "samples K per scene")->capture_default_str();
   app.add_option("--splits", run.splits,
                  "comma-separated splits (default: all but the train split)")
@@ -171,8 +181,9 @@ int main(int argc, char** argv) {
     }
     if (data.empty()) {
       // the embedded default: only the output, cache and thread flags apply
-      for (const char* flag : {"--methods", "--samples", "--splits", "--train-split", "--shard",
-                               "--checkpoints", "--fvmd-accel", "--seed", "--pictures"}) {
+      for (const char* flag :
+           {"--methods", "--samples", "--splits", "--train-split", "--shard", "--checkpoints",
+            "--fvmd-accel", "--seed", "--pictures", "--trackers"}) {
         if (app.count(flag) > 0) {
           throw ft::InputError(std::string(flag) +
                                " needs --data (without --data run-benchmark runs "
@@ -195,6 +206,7 @@ int main(int argc, char** argv) {
     }
     run.data = data;
     if (!out.empty()) run.out = out;
+    if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
     if (!shard.empty()) {
       run.shard = ft::ParseShard(shard);
       const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);

@@ -7,3 +7,5 @@ ft_add_test(benchmarks_prediction_cache_test SOURCES prediction_cache_test.cc LI
 # the embedded default: eval-id + eval-ood + train data, both eval splits on the leaderboard
 ft_add_test(benchmarks_default_benchmark_test SOURCES default_benchmark_test.cc
             LIBS ft::benchmarks ft::reports ft::dataset ft::generator)
+# video.json: positions between a video of another size and the data's frame, both ways
+ft_add_test(benchmarks_video_mapping_test SOURCES video_mapping_test.cc LIBS ft::benchmarks)

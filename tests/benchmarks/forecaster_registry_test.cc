@@ -53,6 +53,7 @@ TEST(ForecasterRegistry, UnknownNameListsTheValidOnes) {
   // the list is sorted; the LibTorch methods appear in it when the build has LibTorch
   EXPECT_THAT([] { ResolveMethod("telepathy", {}); },
               ThrowsMessage<InputError>(HasSubstr("unknown forecaster 'telepathy' (valid: "
+                                                  "external-tracker:<name>=<dir>, "
                                                   "external:<name>=<dir>, ")));
   try {
     ResolveMethod("telepathy", {});

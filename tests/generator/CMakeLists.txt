@@ -2,3 +2,14 @@ ft_add_test(generator_test LIBS ft::generator ft::engines)
 ft_add_test(velocity_law_test LIBS ft::generator ft::engines)
 ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes)
 ft_add_test(preview_test LIBS ft::generator ft::engines)
+
+# export-tapvid read back with numpy.load and compared with the dataset (label: python)
+ft_find_numpy_python(_ft_export_python)
+if(_ft_export_python)
+  add_test(NAME generator_tapvid_export_numpy
+           COMMAND ${_ft_export_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_tapvid_export.py
+                   --generate-dataset $<TARGET_FILE:generate-dataset>
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/tapvid_export)
+  set_tests_properties(generator_tapvid_export_numpy PROPERTIES
+                       LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -8,20 +8,7 @@ endforeach()
 # Independent NumPy re-implementation compared with `run-benchmark score` (label: python).
 # Prefers an interpreter that has NumPy; the script exits 77 (skipped) when none has it.
 if(TARGET run-benchmark)
-  find_package(Python3 COMPONENTS Interpreter QUIET)
-  set(_ft_python "")
-  foreach(_candidate ${Python3_EXECUTABLE} /usr/bin/python3)
-    if(_candidate AND EXISTS ${_candidate} AND NOT _ft_python)
-      execute_process(COMMAND ${_candidate} -c "import numpy"
-                      RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
-      if(_rc EQUAL 0)
-        set(_ft_python ${_candidate})
-      endif()
-    endif()
-  endforeach()
-  if(NOT _ft_python AND Python3_EXECUTABLE)
-    set(_ft_python ${Python3_EXECUTABLE})  # no NumPy: the test reports itself skipped
-  endif()
+  ft_find_numpy_python(_ft_python)
   if(_ft_python)
     add_test(NAME metrics_crosscheck_numpy
              COMMAND ${_ft_python} ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_metrics.py

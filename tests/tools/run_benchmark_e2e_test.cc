@@ -244,7 +244,8 @@ TEST(RunBenchmarkCli, UnknownMethodListsTheValidOnes) {
       "run-benchmark", "--data " + Q(Data()) + " --methods static,telepathy --out " + Q(out));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("unknown forecaster 'telepathy'"));
-  EXPECT_THAT(r.output, HasSubstr("(valid: external:<name>=<dir>, "));
+  EXPECT_THAT(r.output,
+              HasSubstr("(valid: external-tracker:<name>=<dir>, external:<name>=<dir>, "));
   EXPECT_THAT(r.output, HasSubstr("nearest-neighbour, oracle-resim:bullet"));
   EXPECT_FALSE(fs::exists(out / "leaderboard.md"));
   fs::remove_all(out);
