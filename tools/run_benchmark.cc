@@ -9,6 +9,9 @@
 //   run-benchmark score --gt GT.npy --pred PRED.npy [--objects OBJ.npy]
 //                       [--fvmd-accel reference|second-difference] --json OUT.json [--threads N]
 //                                      scores arrays of forecasts (docs/metrics.md)
+//   run-benchmark track-score --gt-tracks G --gt-visible GV --pred-tracks P --pred-visible PV
+//                             --json OUT [--size W,H] [--subset all|moving]
+//                                      TAP-Vid metrics of point-tracking arrays (docs/tapvid.md)
 // The leaderboard files are written here, once a run succeeded; the stale ones of an earlier
 // run are removed before it starts, so a failed run never leaves a leaderboard behind.
 // Exit codes (core/tool_main.h): 0 success, 2 bad input, 1 internal error.
@@ -21,6 +24,8 @@
 #include "benchmarks/default_benchmark.h"
 #include "benchmarks/forecaster_registry.h"
 #include "benchmarks/score_arrays.h"
+#include "benchmarks/track_score.h"
+#include "benchmarks/tracker_registry.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/shard.h"
@@ -36,6 +41,10 @@ constexpr const char* kDefaultTitle = "futuretracks leaderboard (embedded defaul
 
 void PrintMethods() {
   for (const auto& e : ft::benchmarks::Methods().entries()) {
+    std::cout << e.name << "\t" << e.description << "\n";
+  }
+  std::cout << "\npoint trackers (--trackers):\n";
+  for (const auto& e : ft::benchmarks::Trackers().entries()) {
     std::cout << e.name << "\t" << e.description << "\n";
   }
 }
@@ -76,6 +85,11 @@ int main(int argc, char** argv) {
   app.add_option("--data", data,
                  "dataset root (holds dataset.json); without it: the embedded default");
   app.add_option("--methods", run.methods, "comma-separated methods (see --list)")->delimiter(',');
+  std::string trackers;
+  app.add_option("--trackers", trackers,
+                 "comma-separated built-in point trackers of the point-tracking table, or none "
+                 "(default: static,dis-flow; external ones: external-tracker:NAME=DIR in "
+                 "--methods)");
   app.add_option("--samples", run.samples, "samples K per scene")->capture_default_str();
   app.add_option("--splits", run.splits,
                  "comma-separated splits (default: all but the train split)")
@@ -119,6 +133,28 @@ int main(int argc, char** argv) {
   score->add_option("--threads", config.threads, "worker threads, 0 = all cores")
       ->capture_default_str();
 
+  // track-score: arrays of point tracks, the TAP-Vid metrics (docs/tapvid.md)
+  ft::benchmarks::TrackScoreConfig track;
+  CLI::App* track_score =
+      app.add_subcommand("track-score",
+                         "Score a point tracker's tracks against true ones (.npy arrays) with the "
+                         "TAP-Vid metrics and write them as JSON");
+  track_score->footer(ft::ExitCodeHelp());
+  track_score->add_option("--gt-tracks", track.gt_tracks, "true tracks, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  track_score->add_option("--gt-visible", track.gt_visible, "true visibility, uint8 [V, T, Gy, Gx]")
+      ->required();
+  track_score->add_option("--pred-tracks", track.pred_tracks, "tracked, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  track_score->add_option("--pred-visible", track.pred_visible, "tracked, uint8 [V, T, Gy, Gx]")
+      ->required();
+  track_score->add_option("--json", track.json, "output report (written atomically)")->required();
+  track_score->add_option("--size", track.size,
+                          "W,H: the frame size of the pixels (default 256,256; thresholds are in "
+                          "pixels of a 256 x 256 frame)");
+  track_score->add_option("--subset", track.subset, "all | moving (points that truly move)")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -135,14 +171,19 @@ int main(int argc, char** argv) {
       ft::benchmarks::RunScore(config);
       return ft::kExitSuccess;
     }
+    if (*track_score) {
+      ft::benchmarks::RunTrackScore(track);
+      return ft::kExitSuccess;
+    }
     if (list) {
       PrintMethods();
       return ft::kExitSuccess;
     }
     if (data.empty()) {
       // the embedded default: only the output, cache and thread flags apply
-      for (const char* flag : {"--methods", "--samples", "--splits", "--train-split", "--shard",
-                               "--checkpoints", "--fvmd-accel", "--seed", "--pictures"}) {
+      for (const char* flag :
+           {"--methods", "--samples", "--splits", "--train-split", "--shard", "--checkpoints",
+            "--fvmd-accel", "--seed", "--pictures", "--trackers"}) {
         if (app.count(flag) > 0) {
           throw ft::InputError(std::string(flag) +
                                " needs --data (without --data run-benchmark runs "
@@ -165,6 +206,7 @@ int main(int argc, char** argv) {
     }
     run.data = data;
     if (!out.empty()) run.out = out;
+    if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
     if (!shard.empty()) {
       run.shard = ft::ParseShard(shard);
       const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
