@@ -29,6 +29,9 @@ enable_testing()
 # libraries in data-flow order: scenes -> sim -> render -> dataset (the format) -> generator;
 # dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
 ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks reports tools)
+if(FT_WITH_PYTHON)
+  add_subdirectory(python)  # the Python package futuretracks (docs/python.md)
+endif()
 if(FT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

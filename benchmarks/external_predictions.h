@@ -26,6 +26,13 @@ std::filesystem::path ExternalPredictionPath(const std::filesystem::path& dir,
 std::vector<float> ReadExternalPrediction(const std::filesystem::path& dir,
                                           const ForecastInput& input);
 
+// Writes `tracks` (input.OutputFloats() floats, [K, T, Gy, Gx, 2] of input's sizes) as the
+// predictions for the scene `input` describes, atomically, creating the folders, after the
+// checks ReadExternalPrediction() applies (path inside `dir`, finite values); the same
+// ft::InputError messages.
+void WriteExternalPrediction(const std::filesystem::path& dir, const ForecastInput& input,
+                             const float* tracks);
+
 class ExternalForecaster final : public Forecaster {
  public:
   // `dir` must be an existing directory (ft::InputError otherwise).

@@ -11,11 +11,6 @@
 namespace ft::benchmarks {
 namespace {
 
-// "'path' (--flag)": how every message names its file.
-std::string Where(const std::filesystem::path& path, const char* flag) {
-  return "'" + path.string() + "' (" + flag + ")";
-}
-
 std::string IndexToString(std::int64_t flat, const std::vector<std::int64_t>& shape) {
   std::vector<std::int64_t> index(shape.size());
   for (std::size_t d = shape.size(); d-- > 0;) {
@@ -27,8 +22,8 @@ std::string IndexToString(std::int64_t flat, const std::vector<std::int64_t>& sh
 
 // Object ids as int32, from any of the accepted integer dtypes.
 template <typename T>
-std::vector<std::int32_t> ToObjectIds(const NpyArray& array, const std::string& where) {
-  const T* data = array.Data<T>();
+std::vector<std::int32_t> ToObjectIds(const ArrayView& array, const std::string& where) {
+  const T* data = static_cast<const T*>(array.data);
   std::vector<std::int32_t> ids(static_cast<std::size_t>(array.NumElements()));
   for (std::int64_t i = 0; i < array.NumElements(); ++i) {
     const std::int64_t v = static_cast<std::int64_t>(data[i]);
@@ -44,21 +39,33 @@ std::vector<std::int32_t> ToObjectIds(const NpyArray& array, const std::string& 
 
 }  // namespace
 
+std::int64_t ArrayView::NumElements() const {
+  std::int64_t n = 1;
+  for (std::int64_t d : shape) n *= d;
+  return n;
+}
+
+ArrayView ViewOf(const NpyArray& array) { return {array.dtype, array.shape, array.bytes.data()}; }
+
+std::string ScoreInputName(const std::filesystem::path& path, const char* flag) {
+  return "'" + path.string() + "' (" + flag + ")";
+}
+
 std::vector<metrics::SceneTracks> ScoreInputs::Scenes() const {
-  const auto view = [](const NpyArray& a, std::int64_t s) {
+  const auto view = [](const ArrayView& a, std::int64_t s) {
     metrics::TrackSetView v;
     v.num_samples = a.shape[1];
     v.num_frames = a.shape[2];
     v.grid_h = a.shape[3];
     v.grid_w = a.shape[4];
-    v.data = a.Data<float>() + s * v.NumFloats();
+    v.data = static_cast<const float*>(a.data) + s * v.NumFloats();
     return v;
   };
   std::vector<metrics::SceneTracks> scenes;
   for (std::int64_t s = 0; s < NumScenes(); ++s) {
     metrics::SceneTracks scene;
-    scene.pred = view(pred, s);
-    scene.gt = view(gt, s);
+    scene.pred = view(pred_view, s);
+    scene.gt = view(gt_view, s);
     if (!objects.empty()) scene.objects = objects.data() + s * scene.gt.NumPoints();
     scenes.push_back(scene);
   }
@@ -67,7 +74,10 @@ std::vector<metrics::SceneTracks> ScoreInputs::Scenes() const {
 
 void ValidateTrackArray(const NpyArray& array, const std::filesystem::path& path,
                         const char* flag) {
-  const std::string where = Where(path, flag);
+  ValidateTrackArray(ViewOf(array), ScoreInputName(path, flag));
+}
+
+void ValidateTrackArray(const ArrayView& array, const std::string& where) {
   const std::string got = std::string(DTypeName(array.dtype)) + " " + ShapeToString(array.shape);
   // dtype and rank
   if (array.dtype != DType::kFloat32 || array.shape.size() != 6 || array.shape[5] != 2) {
@@ -93,7 +103,7 @@ void ValidateTrackArray(const NpyArray& array, const std::filesystem::path& path
                      "needs 2 samples)");
   }
   // values
-  const float* data = array.Data<float>();
+  const float* data = static_cast<const float*>(array.data);
   for (std::int64_t i = 0; i < array.NumElements(); ++i) {
     if (!std::isfinite(data[i])) {
       std::ostringstream value;
@@ -104,55 +114,73 @@ void ValidateTrackArray(const NpyArray& array, const std::filesystem::path& path
   }
 }
 
-ScoreInputs LoadScoreInputs(const ScoreConfig& config) {
-  ScoreInputs in;
-  if (!metrics::ParseFvmdAccel(config.fvmd_accel, &in.accel)) {
-    throw InputError("--fvmd-accel: unknown variant '" + config.fvmd_accel +
+metrics::FvmdAccel CheckScoreOptions(const std::string& fvmd_accel, int threads) {
+  metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
+  if (!metrics::ParseFvmdAccel(fvmd_accel, &accel)) {
+    throw InputError("--fvmd-accel: unknown variant '" + fvmd_accel +
                      "', expected one of: reference, second-difference");
   }
-  if (config.threads < 0) {
+  if (threads < 0) {
     throw InputError("--threads: expected 0 (all cores) or a positive count, got " +
-                     std::to_string(config.threads));
+                     std::to_string(threads));
   }
+  return accel;
+}
 
-  // track arrays, each on its own, then against each other
-  in.gt = ReadNpy(config.gt);
-  ValidateTrackArray(in.gt, config.gt, "--gt");
-  in.pred = ReadNpy(config.pred);
-  ValidateTrackArray(in.pred, config.pred, "--pred");
-  const auto& g = in.gt.shape;
-  const auto& p = in.pred.shape;
+void CheckSameTrackGrid(const ArrayView& pred, const std::string& pred_name, const ArrayView& gt,
+                        const std::string& gt_name) {
+  const auto& g = gt.shape;
+  const auto& p = pred.shape;
   if (p[0] != g[0] || p[2] != g[2] || p[3] != g[3] || p[4] != g[4]) {
-    throw InputError(Where(config.pred, "--pred") + ": shape " + ShapeToString(p) +
-                     " does not match " + Where(config.gt, "--gt") + " shape " + ShapeToString(g) +
+    throw InputError(pred_name + ": shape " + ShapeToString(p) + " does not match " + gt_name +
+                     " shape " + ShapeToString(g) +
                      ", expected the same S, T, Gy, Gx (K may differ)");
   }
+}
+
+std::vector<std::int32_t> CheckedObjectIds(const ArrayView& obj, const std::string& where,
+                                           const ArrayView& gt) {
+  const auto& g = gt.shape;
+  const std::vector<std::int64_t> expected = {g[0], g[3], g[4]};
+  const std::string want = "an integer array (uint8, int32 or int64) of shape " +
+                           ShapeToString(expected) + " = [S, Gy, Gx]";
+  if (obj.shape != expected) {
+    throw InputError(where + ": expected " + want + ", got " + DTypeName(obj.dtype) + " " +
+                     ShapeToString(obj.shape));
+  }
+  switch (obj.dtype) {
+    case DType::kUInt8:
+      return ToObjectIds<std::uint8_t>(obj, where);
+    case DType::kInt32:
+      return ToObjectIds<std::int32_t>(obj, where);
+    case DType::kInt64:
+      return ToObjectIds<std::int64_t>(obj, where);
+    default:
+      throw InputError(where + ": expected " + want + ", got " + DTypeName(obj.dtype) + " " +
+                       ShapeToString(obj.shape));
+  }
+}
+
+ScoreInputs LoadScoreInputs(const ScoreConfig& config) {
+  ScoreInputs in;
+  in.accel = CheckScoreOptions(config.fvmd_accel, config.threads);
+
+  // track arrays, each on its own, then against each other
+  const std::string gt_name = ScoreInputName(config.gt, "--gt");
+  const std::string pred_name = ScoreInputName(config.pred, "--pred");
+  in.gt = ReadNpy(config.gt);
+  in.gt_view = ViewOf(in.gt);
+  ValidateTrackArray(in.gt_view, gt_name);
+  in.pred = ReadNpy(config.pred);
+  in.pred_view = ViewOf(in.pred);
+  ValidateTrackArray(in.pred_view, pred_name);
+  CheckSameTrackGrid(in.pred_view, pred_name, in.gt_view, gt_name);
 
   // object ids, integer [S, Gy, Gx]
   if (!config.objects.empty()) {
     const NpyArray obj = ReadNpy(config.objects);
-    const std::string where = Where(config.objects, "--objects");
-    const std::vector<std::int64_t> expected = {g[0], g[3], g[4]};
-    const std::string want = "an integer array (uint8, int32 or int64) of shape " +
-                             ShapeToString(expected) + " = [S, Gy, Gx]";
-    if (obj.shape != expected) {
-      throw InputError(where + ": expected " + want + ", got " + DTypeName(obj.dtype) + " " +
-                       ShapeToString(obj.shape));
-    }
-    switch (obj.dtype) {
-      case DType::kUInt8:
-        in.objects = ToObjectIds<std::uint8_t>(obj, where);
-        break;
-      case DType::kInt32:
-        in.objects = ToObjectIds<std::int32_t>(obj, where);
-        break;
-      case DType::kInt64:
-        in.objects = ToObjectIds<std::int64_t>(obj, where);
-        break;
-      default:
-        throw InputError(where + ": expected " + want + ", got " + DTypeName(obj.dtype) + " " +
-                         ShapeToString(obj.shape));
-    }
+    in.objects =
+        CheckedObjectIds(ViewOf(obj), ScoreInputName(config.objects, "--objects"), in.gt_view);
   }
   return in;
 }
@@ -191,11 +219,11 @@ OrderedJson ScoreReport(const metrics::MetricSuiteResult& result, const ScoreInp
   cfg["objects"] = config.objects.empty() ? OrderedJson() : OrderedJson(config.objects.string());
   cfg["fvmd_accel"] = metrics::FvmdAccelName(inputs.accel);
   cfg["threads"] = config.threads;
-  cfg["scenes"] = inputs.gt.shape[0];
-  cfg["gt_samples"] = inputs.gt.shape[1];
-  cfg["pred_samples"] = inputs.pred.shape[1];
-  cfg["frames"] = inputs.gt.shape[2];
-  cfg["grid"] = {inputs.gt.shape[3], inputs.gt.shape[4]};
+  cfg["scenes"] = inputs.gt_view.shape[0];
+  cfg["gt_samples"] = inputs.gt_view.shape[1];
+  cfg["pred_samples"] = inputs.pred_view.shape[1];
+  cfg["frames"] = inputs.gt_view.shape[2];
+  cfg["grid"] = {inputs.gt_view.shape[3], inputs.gt_view.shape[4]};
   if (result.lrtl.has_value()) cfg["lrtl_count"] = result.lrtl_count;
   cfg["version"] = kVersion;
   cfg["git_commit"] = kGitCommit;

@@ -27,22 +27,53 @@ struct ScoreConfig {
   int threads = 0;                       // --threads, 0: all cores
 };
 
-// Loaded, validated arrays. The track views in Scenes() point into `gt` and `pred`.
+// A non-owning view of one input array: the bytes of a loaded .npy file, or a caller's buffer
+// (C order, native little-endian).
+struct ArrayView {
+  DType dtype = DType::kFloat32;
+  std::vector<std::int64_t> shape;
+  const void* data = nullptr;
+
+  std::int64_t NumElements() const;
+};
+ArrayView ViewOf(const NpyArray& array);
+
+// Validated arrays. The track views in Scenes() point into `gt_view` and `pred_view`: the
+// arrays read from files (`gt`, `pred`), or a caller's buffers (then `gt`, `pred` are empty).
 struct ScoreInputs {
   NpyArray gt;
   NpyArray pred;
+  ArrayView gt_view;
+  ArrayView pred_view;
   std::vector<std::int32_t> objects;  // S * Gy * Gx ids, empty without --objects
   metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
 
-  std::int64_t NumScenes() const { return gt.shape[0]; }
-  // One SceneTracks per scene, views into this object (keep it alive and unmoved).
+  std::int64_t NumScenes() const { return gt_view.shape[0]; }
+  // One SceneTracks per scene, views into this object's arrays (keep them alive).
   std::vector<metrics::SceneTracks> Scenes() const;
 };
+
+// "'path' (--flag)": how the messages of `run-benchmark score` name an input file.
+std::string ScoreInputName(const std::filesystem::path& path, const char* flag);
+
+// The --fvmd-accel and --threads checks; returns the parsed variant. Throws ft::InputError.
+metrics::FvmdAccel CheckScoreOptions(const std::string& fvmd_accel, int threads);
 
 // Checks that `array`, read from `path` for flag `flag` ("--gt"), is float32
 // [S, K, T, Gy, Gx, 2] with S, K >= 1, T >= 16, Gy, Gx >= 4, K * (T - 15) >= 2 clips per
 // scene, and only finite values. Throws ft::InputError otherwise.
 void ValidateTrackArray(const NpyArray& array, const std::filesystem::path& path, const char* flag);
+// The same checks of a view; messages start with `name` (ScoreInputName(), or a caller's).
+void ValidateTrackArray(const ArrayView& array, const std::string& name);
+
+// Throws ft::InputError unless `pred` has the S, T, Gy, Gx of `gt` (K may differ).
+void CheckSameTrackGrid(const ArrayView& pred, const std::string& pred_name, const ArrayView& gt,
+                        const std::string& gt_name);
+
+// Object ids as int32 from an integer array (uint8, int32 or int64) of shape [S, Gy, Gx] of
+// `gt`; throws ft::InputError naming `name` for another dtype or shape or an id out of range.
+std::vector<std::int32_t> CheckedObjectIds(const ArrayView& objects, const std::string& name,
+                                           const ArrayView& gt);
 
 // Reads and validates every input of `config` (shapes against each other too); throws
 // ft::InputError / ft::IoError naming the offending file.

@@ -4,10 +4,11 @@
 #   OFF   leave it out
 # After this file, FT_WITH_<NAME> is a plain ON/OFF variable for the CMake code below, and the
 # generated header core/config.h defines FT_WITH_<NAME> as 1 or 0 for C++ (cmake/config.h.in).
-set(_ft_backends BULLET ODE TORCH)
+set(_ft_backends BULLET ODE TORCH PYTHON)
 set(_ft_doc_BULLET "Bullet physics backend (libbullet-dev, float64 build)")
 set(_ft_doc_ODE "ODE physics backend (libode-dev)")
 set(_ft_doc_TORCH "LibTorch forecaster: model/, train-forecaster, the learned methods (libtorch-dev)")
+set(_ft_doc_PYTHON "Python module futuretracks: python/ (pybind11-dev, python3-dev, python3-numpy)")
 foreach(_b ${_ft_backends})
   set(FT_WITH_${_b} AUTO CACHE STRING "${_ft_doc_${_b}}: AUTO, ON or OFF")
   set_property(CACHE FT_WITH_${_b} PROPERTY STRINGS AUTO ON OFF)
@@ -65,3 +66,20 @@ if(NOT FT_WITH_TORCH MATCHES "^([Oo][Ff][Ff]|NO|FALSE|0)$")
   find_package(Torch QUIET)
 endif()
 ft_resolve_backend(TORCH "${Torch_FOUND}")
+
+# Python (pybind11 over the system interpreter, whose packages scripts/setup.sh installs:
+# python3-numpy, python3-pytest, python3-torch; -DPython3_EXECUTABLE=... picks another)
+if(NOT FT_WITH_PYTHON MATCHES "^([Oo][Ff][Ff]|NO|FALSE|0)$")
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  ft_resolve_backend(PYTHON TRUE)
+else()
+  ft_resolve_backend(PYTHON FALSE)
+endif()

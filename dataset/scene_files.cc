@@ -74,45 +74,51 @@ Image8 SceneFiles::ReadFrameMask(int future, int frame) const {
   return ReadImageFile(FrameMaskPath(future, frame), 1);
 }
 
-NpyArray SceneFiles::ReadArray(const char* name, DType dtype,
-                               const std::vector<std::int64_t>& shape, const char* axes) const {
-  const fs::path path = Path(name);
-  NpyArray a = ReadNpy(path);
-  if (a.dtype != dtype || a.shape != shape) {
-    throw InputError(Quote(path) + ": expected " + DTypeName(dtype) + " " + ShapeToString(shape) +
-                     " = " + axes + " (from " + kManifestJson + "), got " + DTypeName(a.dtype) +
-                     " " + ShapeToString(a.shape));
+void SceneFiles::CheckArray(const std::string& name, const std::string& dtype,
+                            const std::vector<std::int64_t>& shape) const {
+  const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid, n = scene_.objects;
+  struct Want {
+    DType dtype;
+    std::vector<std::int64_t> shape;
+    const char* axes;
+  };
+  const Want want = name == kTracksNpy ? Want{DType::kFloat32, {f, t, g, g, 2}, "[F, T, Gy, Gx, 2]"}
+                    : name == kVisibleNpy      ? Want{DType::kUInt8, {f, t, g, g}, "[F, T, Gy, Gx]"}
+                    : name == kPosesNpy        ? Want{DType::kFloat32, {f, t, n, 7}, "[F, T, N, 7]"}
+                    : name == kQueryObjectsNpy ? Want{DType::kUInt8, {g, g}, "[Gy, Gx]"}
+                                               : Want{DType::kUInt8, {}, nullptr};
+  FT_CHECK_MSG(want.axes != nullptr, "not an array file of a scene: " << name);
+  if (dtype != DTypeName(want.dtype) || shape != want.shape) {
+    throw InputError(Quote(Path(name)) + ": expected " + DTypeName(want.dtype) + " " +
+                     ShapeToString(want.shape) + " = " + want.axes + " (from " + kManifestJson +
+                     "), got " + dtype + " " + ShapeToString(shape));
   }
-  return a;
 }
 
-NpyArray SceneFiles::ReadTracks() const {
-  const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid;
-  NpyArray a = ReadArray(kTracksNpy, DType::kFloat32, {f, t, g, g, 2}, "[F, T, Gy, Gx, 2]");
-  const float* x = a.Data<float>();
-  for (std::int64_t i = 0; i < a.NumElements(); ++i) {
+void SceneFiles::CheckTracksFinite(const float* x, std::int64_t count) const {
+  for (std::int64_t i = 0; i < count; ++i) {
     if (!std::isfinite(x[i])) {
       throw InputError(Quote(Path(kTracksNpy)) + ": non-finite value at flat index " +
                        std::to_string(i));
     }
   }
+}
+
+NpyArray SceneFiles::ReadArray(const char* name) const {
+  NpyArray a = ReadNpy(Path(name));
+  CheckArray(name, DTypeName(a.dtype), a.shape);
   return a;
 }
 
-NpyArray SceneFiles::ReadVisible() const {
-  const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid;
-  return ReadArray(kVisibleNpy, DType::kUInt8, {f, t, g, g}, "[F, T, Gy, Gx]");
+NpyArray SceneFiles::ReadTracks() const {
+  NpyArray a = ReadArray(kTracksNpy);
+  CheckTracksFinite(a.Data<float>(), a.NumElements());
+  return a;
 }
 
-NpyArray SceneFiles::ReadQueryObjects() const {
-  const std::int64_t g = split_.grid;
-  return ReadArray(kQueryObjectsNpy, DType::kUInt8, {g, g}, "[Gy, Gx]");
-}
-
-NpyArray SceneFiles::ReadPoses() const {
-  const std::int64_t f = split_.futures, t = split_.frames, n = scene_.objects;
-  return ReadArray(kPosesNpy, DType::kFloat32, {f, t, n, 7}, "[F, T, N, 7]");
-}
+NpyArray SceneFiles::ReadVisible() const { return ReadArray(kVisibleNpy); }
+NpyArray SceneFiles::ReadQueryObjects() const { return ReadArray(kQueryObjectsNpy); }
+NpyArray SceneFiles::ReadPoses() const { return ReadArray(kPosesNpy); }
 
 std::vector<SceneFiles> SplitScenes(const Manifest& manifest, const std::string& name) {
   const SplitEntry& split = manifest.Split(name);

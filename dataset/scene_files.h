@@ -44,6 +44,15 @@ class SceneFiles {
   // poses.npy: float32 [F, T, N, 7].
   NpyArray ReadPoses() const;
 
+  // The checks the Read*() of an array file apply, for readers that map the file themselves:
+  // CheckArray() throws the ft::InputError ReadTracks() etc. throw unless `dtype` and `shape`
+  // (of the file `name`: kTracksNpy, kVisibleNpy, kQueryObjectsNpy or kPosesNpy) are the
+  // manifest's; CheckTracksFinite() that of ReadTracks() for a non-finite value.
+  // `dtype` is DTypeName()'s name ("float32"), or any other name, which never matches.
+  void CheckArray(const std::string& name, const std::string& dtype,
+                  const std::vector<std::int64_t>& shape) const;
+  void CheckTracksFinite(const float* data, std::int64_t count) const;
+
   // Whether frame `frame` of future `future` was kept (frames/fFFF/rgb_TTTTT.png exists).
   bool HasFrame(int future, int frame) const;
   // frames/fFFF/rgb_TTTTT.png (RGB) and mask_TTTTT.png (ids), width x height.
@@ -52,8 +61,7 @@ class SceneFiles {
 
  private:
   Image8 ReadImageFile(const std::filesystem::path& relative, int channels) const;
-  NpyArray ReadArray(const char* name, DType dtype, const std::vector<std::int64_t>& shape,
-                     const char* axes) const;
+  NpyArray ReadArray(const char* name) const;
 
   SplitEntry split_;  // scenes left empty
   SceneEntry scene_;

@@ -89,8 +89,9 @@ OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
 
 }  // namespace
 
-SceneRecord SceneWorker::Generate(int index) {
-  SceneRecord record;
+SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
+  SceneArrays out;
+  SceneRecord& record = out.record;
   record.index = index;
   record.id = dataset::SceneId(index);
   record.seed = SceneSeed(config_.seed, config_.split, static_cast<std::uint64_t>(index));
@@ -101,26 +102,26 @@ SceneRecord SceneWorker::Generate(int index) {
   record.placement_attempt = scene.placement_attempt;
   renderer_->BeginScene(scene);
 
-  StagingDir staging(dataset::SceneStagingDir(config_.out, config_.split, record.id));
-  const fs::path& dir = staging.path();
   const int frames = scene.timing.frames, n = record.objects, futures = config_.futures;
-  const int w = scene.camera.width, h = scene.camera.height, g = config_.grid;
-  PngWriteOptions png;
-  png.compression_level = 1;
+  const int g = config_.grid;
+  out.futures = futures;
+  out.frames = frames;
+  out.objects = n;
+  out.grid = g;
+  out.width = scene.camera.width;
+  out.height = scene.camera.height;
 
-  // per future: roll out, render, keep tracks; frames go to disk as they are made
-  std::vector<float> poses, tracks;
-  std::vector<std::uint8_t> visible;
-  poses.reserve(static_cast<std::size_t>(futures) * frames * n * 7);
-  tracks.reserve(static_cast<std::size_t>(futures) * frames * g * g * 2);
-  visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
+  // per future: roll out, render, keep tracks; frames go to the sink as they are made
+  out.poses.reserve(static_cast<std::size_t>(futures) * frames * n * 7);
+  out.tracks.reserve(static_cast<std::size_t>(futures) * frames * g * g * 2);
+  out.visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
   OrderedJson future_records = OrderedJson::array();
   render::RenderedRollout rendered;
   for (int f = 0; f < futures; ++f) {
     const sim::FutureRollout r =
         sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{}, config_.max_future_attempts);
     for (int k = 0; k < sim::kRolloutFaultCount; ++k) record.rejections[k] += r.rejections[k];
-    for (double v : r.trajectory.data()) poses.push_back(static_cast<float>(v));
+    for (double v : r.trajectory.data()) out.poses.push_back(static_cast<float>(v));
     future_records.push_back(FutureJson(f, r));
 
     const bool all_frames = config_.frames == FramesKept::kAll;
@@ -128,31 +129,55 @@ SceneRecord SceneWorker::Generate(int index) {
                                   : f == 0   ? render::RgbFrames::kFirst
                                              : render::RgbFrames::kNone;
     renderer_->RenderRollout(r.trajectory, rgb, &rendered);
-    tracks.insert(tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
-    visible.insert(visible.end(), rendered.tracks.visible.begin(), rendered.tracks.visible.end());
+    out.tracks.insert(out.tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
+    out.visible.insert(out.visible.end(), rendered.tracks.visible.begin(),
+                       rendered.tracks.visible.end());
     if (f == 0) {
       // frame 0 is shared by every future: the conditioning image and its mask
-      WritePng(dir / dataset::kImagePng, rendered.frames[0].rgb.data(), w, h, 3, png);
-      WritePng(dir / dataset::kMaskPng, rendered.frames[0].ids.data(), w, h, 1, png);
-      WriteNpy(dir / dataset::kQueryObjectsNpy, {g, g}, rendered.tracks.query_objects);
+      out.image = rendered.frames[0].rgb;
+      out.mask = rendered.frames[0].ids;
+      out.query_objects = rendered.tracks.query_objects;
     }
-    if (all_frames) {
-      fs::create_directories(dir / dataset::FutureFramesDir(f));
-      for (int t = 0; t < frames; ++t) {
-        WritePng(dir / dataset::FrameRgbPath(f, t), rendered.frames[t].rgb.data(), w, h, 3, png);
-        WritePng(dir / dataset::FrameMaskPath(f, t), rendered.frames[t].ids.data(), w, h, 1, png);
-      }
-    }
+    if (sink) sink(f, rendered);
   }
+  out.scene_json = scenes::ToJson(scene);
+  out.scene_json["futures"] = future_records;
+  return out;
+}
 
-  // arrays and the scene description, then the directory is renamed into place
-  OrderedJson scene_json = scenes::ToJson(scene);
-  scene_json["futures"] = future_records;
-  WriteJsonFile(dir / dataset::kSceneJson, scene_json);
+SceneRecord SceneWorker::Generate(int index) {
+  StagingDir staging(dataset::SceneStagingDir(config_.out, config_.split, dataset::SceneId(index)));
+  const fs::path& dir = staging.path();
+  PngWriteOptions png;
+  png.compression_level = 1;
+
+  // every frame's PNGs go to disk as they are made (frames "all")
+  const bool all_frames = config_.frames == FramesKept::kAll;
+  SceneArrays s = Compute(index, [&](int f, const render::RenderedRollout& rendered) {
+    if (!all_frames) return;
+    fs::create_directories(dir / dataset::FutureFramesDir(f));
+    for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
+      const render::Frame& frame = rendered.frames[t];
+      WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), rendered.width, rendered.height,
+               3, png);
+      WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), rendered.width,
+               rendered.height, 1, png);
+    }
+  });
+
+  // frame 0, the arrays and the scene description, then the directory is renamed into place
+  const int w = s.width, h = s.height, g = s.grid;
+  WritePng(dir / dataset::kImagePng, s.image.data(), w, h, 3, png);
+  WritePng(dir / dataset::kMaskPng, s.mask.data(), w, h, 1, png);
+  WriteNpy(dir / dataset::kQueryObjectsNpy, {g, g}, s.query_objects);
+  WriteJsonFile(dir / dataset::kSceneJson, s.scene_json);
   WriteNpy(dir / dataset::kPosesNpy,
-           {futures, frames, n, std::int64_t{scenes::Trajectory::kPoseSize}}, poses);
-  WriteNpy(dir / dataset::kTracksNpy, DType::kFloat32, {futures, frames, g, g, 2}, tracks.data());
-  WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {futures, frames, g, g}, visible.data());
+           {s.futures, s.frames, s.objects, std::int64_t{scenes::Trajectory::kPoseSize}}, s.poses);
+  WriteNpy(dir / dataset::kTracksNpy, DType::kFloat32, {s.futures, s.frames, g, g, 2},
+           s.tracks.data());
+  WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {s.futures, s.frames, g, g},
+           s.visible.data());
+  SceneRecord record = std::move(s.record);
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     record.files[fs::relative(entry.path(), dir).generic_string()] = Sha256File(entry.path());

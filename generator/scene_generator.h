@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,7 +19,8 @@
 
 namespace ft::render {
 class RolloutRenderer;
-}
+struct RenderedRollout;
+}  // namespace ft::render
 
 namespace ft::generator {
 
@@ -33,6 +35,24 @@ struct SceneRecord {
   std::map<std::string, std::string> files;  // path relative to the scene dir -> sha256
 };
 
+// One scene as Generate() writes it, in memory: the arrays of the files (docs/format.md) and
+// scene.json. record.files is left empty.
+struct SceneArrays {
+  SceneRecord record;
+  OrderedJson scene_json;  // scene.json
+  int futures = 0, frames = 0, objects = 0, grid = 0, width = 0, height = 0;
+  std::vector<std::uint8_t> image;          // image.png: [H, W, 3]
+  std::vector<std::uint8_t> mask;           // mask.png: [H, W]
+  std::vector<std::uint8_t> query_objects;  // [G, G]
+  std::vector<float> poses;                 // [F, T, N, 7]
+  std::vector<float> tracks;                // [F, T, G, G, 2]
+  std::vector<std::uint8_t> visible;        // [F, T, G, G]
+};
+
+// Receives each future's rendered frames as they are made (they are not kept): future index,
+// then the rollout (frames[t].rgb for the frames config.frames keeps, frames[t].ids for all).
+using FutureFramesSink = std::function<void(int, const render::RenderedRollout&)>;
+
 // Per-thread state: one engine and one renderer (with its own OSMesa context, current on
 // the thread that created the worker) reused across scenes. Create and use a worker on one
 // thread only.
@@ -45,6 +65,9 @@ class SceneWorker {
 
   // Generates scene `index` into <out>/<split>/<id>/ and returns its record.
   SceneRecord Generate(int index);
+  // Generates scene `index` in memory, handing each future's frames to `sink` (may be empty);
+  // the bytes Generate() writes. config.out is not used.
+  SceneArrays Compute(int index, const FutureFramesSink& sink);
 
   const sim::Engine& engine() const { return *engine_; }
   // The OpenGL renderer string, for manifests.

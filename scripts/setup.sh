@@ -14,6 +14,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy chromium clang-format
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch python3-pil python3-venv
   slurm-wlm munge
 )
 
