@@ -20,6 +20,7 @@ def test_score_predictions(tiny_dataset, tmp_path):
     out = run("score_predictions.py", "--data", tiny_dataset, "--split", "eval-id",
               "--preds", tmp_path / "preds", "--out", tmp_path / "report")
     assert "python" in out and "run-benchmark" in out and "fvmd" in out
+    assert "identical: yes" in out  # the same numbers both ways
 
 
 def test_train_regression_torch():
