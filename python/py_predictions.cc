@@ -24,11 +24,6 @@ std::string WritePredictions(const py::object& root_arg, const std::string& spli
         "got '" +
         scene_id + "'");
   }
-  if (split.empty() || split.size() > 64 ||
-      split.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
-    throw InputError("split: expected a name of lower-case letters, digits, '-' and '_', got '" +
-                     split + "'");
-  }
   const std::string path = benchmarks::ExternalPredictionPath(root, split, scene_id).string();
   py::array a = py::array::ensure(tracks);
   DType dtype;

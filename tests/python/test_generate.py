@@ -84,3 +84,10 @@ def test_bad_arguments_raise():
             ft.generate_scene(1, 0, **{"resolution": 64, "grid": 8, **kwargs})
     with pytest.raises(ValueError, match="scene_index"):
         ft.generate_scene(1, 100000)
+
+
+def test_the_gil_is_released_while_generating():
+    from test_score import ticks_while
+
+    ticks = ticks_while(lambda: [make(i, "train", 2, "first") for i in range(3)])
+    assert ticks > 20, ticks

@@ -36,8 +36,8 @@ def test_bad_predictions_raise_naming_the_file(tmp_path):
             ft.write_predictions(tmp_path / "p", "eval-id", "00000", tracks)
         assert target in str(e.value) and __import__("re").search(match, str(e.value))
         assert not os.path.exists(target)
-    for split, scene, match in [("Eval", "00000", "split"), ("eval-id", "3", "scene_id"),
-                                ("eval-id", "../../x", "scene_id")]:
+    for split, scene, match in [("../x", "00000", "outside the predictions folder"),
+                                ("eval-id", "3", "scene_id"), ("eval-id", "../../x", "scene_id")]:
         with pytest.raises(ValueError, match=match):
             ft.write_predictions(tmp_path / "p", split, scene, good)
     # a symlinked folder leading out of the predictions folder

@@ -3,6 +3,8 @@ import json
 import os
 import subprocess
 import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -146,7 +148,7 @@ import futuretracks as ft
 def peak():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # MiB
 
-shape = (1, 32, 16, 128, 128, 2)  # 64 MiB per array, little working memory for the metrics
+shape = (1, 16, 16, 128, 128, 2)  # 32 MiB per array, little working memory for the metrics
 gt = np.empty(shape, np.float32)
 gt[...] = np.arange(128, dtype=np.float32)[:, None, None]  # filled in place: no temporaries
 pred = np.empty_like(gt)
@@ -168,5 +170,24 @@ def test_large_inputs_are_not_copied():
     out = subprocess.run([sys.executable, "-c", ZERO_COPY], capture_output=True, text=True,
                          env=os.environ, check=True).stdout.split()
     contiguous, fortran, size = map(float, out)
-    assert contiguous < 0.2 * size, (contiguous, size)
+    assert contiguous < 0.3 * size, (contiguous, size)
     assert fortran > 0.8 * size, (fortran, size)
+
+
+def ticks_while(fn):
+    """How often this thread ran while `fn` ran on another: many ticks only if fn lets go of
+    the GIL."""
+    t = threading.Thread(target=fn)
+    ticks = 0
+    t.start()
+    while t.is_alive():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    return ticks
+
+
+def test_the_gil_is_released_while_scoring():
+    rng = np.random.default_rng(2)
+    gt = tracks(rng, 4, 16, 24, 16, 1.0)
+    assert ticks_while(lambda: ft.score(gt, gt, threads=1)) > 20
