@@ -2,9 +2,9 @@
 
     PYTHONPATH=build/python python3 examples/score_predictions.py [--data DIR --split eval-id]
 
-Without --data a small eval set is generated first (generate-dataset, into --out). The
-"forecaster" here is the simplest one: every point stays where it is, plus a little noise
-per sample. Its predictions are scored by futuretracks.score() on arrays in memory, and by
+Without --data a small eval set is generated first (generate-dataset, into --out, by default
+.cache/futuretracks/score-example). The "forecaster" here is the simplest one: every point
+stays where it is, plus a little noise per sample. Its predictions are scored by futuretracks.score() on arrays in memory, and by
 run-benchmark reading them back as the method external:python=PREDS; the numbers agree.
 """
 import argparse
@@ -25,7 +25,8 @@ p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTex
 p.add_argument("--data", help="a dataset root (default: generate a small one into --out)")
 p.add_argument("--split", default="eval-id")
 p.add_argument("--samples", type=int, default=8, help="predicted samples K per scene")
-p.add_argument("--out", default="score-example", help="where the data, predictions and report go")
+p.add_argument("--out", default=".cache/futuretracks/score-example",
+               help="where the data, predictions and report go")
 p.add_argument("--preds", help="predictions folder (default: OUT/preds)")
 args = p.parse_args()
 out = Path(args.out)
