@@ -3,7 +3,8 @@
 #   ON    build it, and fail at configure time when the package is missing
 #   OFF   leave it out
 # After this file, FT_WITH_<NAME> is a plain ON/OFF variable for the CMake code below, and the
-# generated header core/config.h defines FT_WITH_<NAME> as 1 or 0 for C++ (cmake/config.h.in).
+# generated header core/config.h defines FT_WITH_<NAME> as 1 or 0 for C++ (cmake/config.h.in;
+# BULLET, ODE and TORCH: no C++ code depends on PYTHON, which only adds the folder python/).
 set(_ft_backends BULLET ODE TORCH PYTHON)
 set(_ft_doc_BULLET "Bullet physics backend (libbullet-dev, float64 build)")
 set(_ft_doc_ODE "ODE physics backend (libode-dev)")

@@ -4,18 +4,20 @@
 
 1. generate: tracks-only scenes per second on one core: futuretracks.generate_scene(...,
    frames="none") in this process, one thread, against `generate-dataset --frames none
-   --threads 1` on the same scenes, both its wall rate and its rate per scene once started
-   ((N - 1) / (t(N) - t(1)), without process start, OSMesa context and manifest); the ratio
-   python / CLI per scene is the figure (the target is >= 0.8).
+   --threads 1` on the same scenes, per CPU second (one core's work: both run on one thread)
+   and per wall second; the command also once started, (N - 1) / (cpu(N) - cpu(1)), without
+   process start, OSMesa context and manifest. The ratio python / CLI per core once started is
+   the figure (the target is >= 0.8); CPU time keeps it steady when other jobs share the cores.
 2. score: the metric suite on a split of the paper's size (16 scenes, 64 predicted and 64 true
    futures, 32 x 32 grid, T = 24, objects included): futuretracks.score() on the arrays in
-   memory, against `run-benchmark score` on the same arrays as .npy files (its wall time,
-   reading them included); ratio python / CLI (the target is <= 1.05). Also score() with the
-   arrays loaded by np.load inside the timing, for the same work as the command.
+   memory, against `run-benchmark score` on the same arrays as .npy files (reading them
+   included), wall and CPU time; ratio python / CLI in wall time (the target is <= 1.05).
+   Also score() with the arrays loaded by np.load inside the timing, the command's work.
 Medians over --repeats runs, the two sides alternating.
 """
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -32,9 +34,18 @@ BIN = Path(os.environ.get("FT_BIN_DIR", ROOT / "build" / "bin"))
 
 
 def timed(fn):
-    t0 = time.perf_counter()
+    """(wall seconds, CPU seconds of this process and of the children it waited for) of fn()."""
+    def cpu():
+        me, kids = (resource.getrusage(w) for w in (resource.RUSAGE_SELF,
+                                                    resource.RUSAGE_CHILDREN))
+        return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+    w0, c0 = time.perf_counter(), cpu()
     fn()
-    return time.perf_counter() - t0
+    return time.perf_counter() - w0, cpu() - c0
+
+
+def medians(runs):
+    return tuple(statistics.median(r[i] for r in runs) for i in range(2))
 
 
 def bench_generate(scenes, repeats, tmp):
@@ -57,19 +68,20 @@ def bench_generate(scenes, repeats, tmp):
         py.append(timed(python))
         sh.append(cli(scenes))
         one.append(cli(1))
-    py_rate = scenes / statistics.median(py)
-    cli_rate = scenes / statistics.median(sh)
+    (py_wall, py_cpu), (sh_wall, sh_cpu), (one_wall, one_cpu) = map(medians, (py, sh, one))
+    print(f"generate, tracks only: movi-a, 256 x 256, grid 32, T = 24, 1 future, scenes "
+          f"0..{scenes - 1}, one thread (medians of {repeats}):")
+    print("                                      scenes/s wall   scenes/s per CPU second")
+    print(f"  python generate_scene              {scenes / py_wall:10.2f}   {scenes / py_cpu:10.2f}")
+    print(f"  generate-dataset --frames none     {scenes / sh_wall:10.2f}   {scenes / sh_cpu:10.2f}")
     # the command's cost per scene without its fixed start-up (process, OSMesa context,
     # manifest): what its scenes cost once the run is under way
-    cli_marginal = (scenes - 1) / (statistics.median(sh) - statistics.median(one))
-    print(f"generate, tracks only: movi-a, 256 x 256, grid 32, T = 24, 1 future, scenes "
-          f"0..{scenes - 1}, one thread:")
-    print(f"  python generate_scene                   {py_rate:8.2f} scenes/s")
-    print(f"  generate-dataset --frames none (wall)   {cli_rate:8.2f} scenes/s")
-    print(f"  generate-dataset, per scene after start {cli_marginal:8.2f} scenes/s  "
-          f"(({scenes} - 1) / (t({scenes}) - t(1)))")
-    print(f"  ratio python / CLI per scene            {py_rate / cli_marginal:8.3f}  "
-          f"(target >= 0.8; against the wall rate {py_rate / cli_rate:.3f})")
+    marginal = (scenes - 1) / (sh_cpu - one_cpu)
+    print(f"  generate-dataset, once started     {'':10}   {marginal:10.2f}   "
+          f"(({scenes} - 1) / (cpu({scenes}) - cpu(1)))")
+    print(f"  ratio python / CLI per core, once started  {scenes / py_cpu / marginal:6.3f}  "
+          f"(target >= 0.8); whole runs, per CPU second {sh_cpu / py_cpu:.3f}, wall "
+          f"{sh_wall / py_wall:.3f}")
 
 
 def paper_split(seed=0):
@@ -103,14 +115,15 @@ def bench_score(repeats, tmp):
         py.append(timed(lambda: ft.score(gt, pred, objects)))
         sh.append(timed(cli))
         py_load.append(timed(loaded))
-    a, b, c = (statistics.median(x) for x in (py, sh, py_load))
+    (a, a_cpu), (b, b_cpu), (c, c_cpu) = map(medians, (py, sh, py_load))
     print("score, paper-size split (16 scenes x 64 x 64 samples, 32 x 32, T = 24, objects), "
-          "all cores:")
-    print(f"  python score(), arrays in memory   {a:7.3f} s  (median of {repeats})")
-    print(f"  python np.load + score()           {c:7.3f} s  (median of {repeats})")
-    print(f"  run-benchmark score (wall)         {b:7.3f} s  (median of {repeats})")
-    print(f"  ratio python / CLI                 {a / b:7.3f}  (target <= 1.05); "
-          f"with np.load {c / b:.3f}")
+          f"all cores (medians of {repeats}):")
+    print("                                     wall s    CPU s")
+    print(f"  python score(), arrays in memory  {a:7.3f}  {a_cpu:7.3f}")
+    print(f"  python np.load + score()          {c:7.3f}  {c_cpu:7.3f}")
+    print(f"  run-benchmark score               {b:7.3f}  {b_cpu:7.3f}")
+    print(f"  ratio python / CLI, wall {a / b:.3f} (target <= 1.05), CPU {a_cpu / b_cpu:.3f}; "
+          f"with np.load, wall {c / b:.3f}, CPU {c_cpu / b_cpu:.3f}")
 
 
 def main():
