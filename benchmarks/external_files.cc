@@ -43,21 +43,19 @@ std::string IndexString(std::int64_t flat, const std::vector<std::int64_t>& shap
 
 }  // namespace
 
-NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
-                           const std::string& where, DType dtype,
-                           const std::vector<std::int64_t>& shape, const std::string& expected,
-                           bool binary) {
+fs::path CanonicalFolder(const ExternalFolder& folder) {
   std::error_code ec;
   const fs::path root = fs::canonical(folder.dir, ec);
   if (ec) {
     throw InputError(folder.kind + " " + Quote(folder.dir) + ": " + ec.message() + "; expected " +
                      folder.layout);
   }
+  return root;
+}
 
-  // the file, and where it really is
-  if (!fs::exists(fs::symlink_status(path, ec)) || ec) {
-    throw InputError(where + ": missing; " + expected);
-  }
+fs::path ResolveInside(const ExternalFolder& folder, const fs::path& root, const fs::path& path,
+                       const std::string& where, const std::string& expected) {
+  std::error_code ec;
   const fs::path real = fs::weakly_canonical(path, ec);
   if (ec || !Inside(real, root)) {
     const fs::path link = FirstSymlink(folder.dir, path.lexically_relative(folder.dir));
@@ -66,6 +64,35 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
                      (link.empty() ? std::string() : " (through the symlink " + Quote(link) + ")") +
                      "; " + expected + " inside it");
   }
+  return real;
+}
+
+void CheckFiniteFloats(const float* x, const std::vector<std::int64_t>& shape,
+                       const std::string& where, const std::string& expected) {
+  std::int64_t n = 1;
+  for (std::int64_t d : shape) n *= d;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i])) {
+      std::ostringstream value;
+      value << x[i];
+      throw InputError(where + ": non-finite value " + value.str() + " at " +
+                       IndexString(i, shape) + "; " + expected + " with finite pixel coordinates");
+    }
+  }
+}
+
+NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
+                           const std::string& where, DType dtype,
+                           const std::vector<std::int64_t>& shape, const std::string& expected,
+                           bool binary) {
+  const fs::path root = CanonicalFolder(folder);
+
+  // the file, and where it really is
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec)) || ec) {
+    throw InputError(where + ": missing; " + expected);
+  }
+  const fs::path real = ResolveInside(folder, root, path, where, expected);
   if (!fs::is_regular_file(real, ec)) {
     throw InputError(where + ": not a regular file; " + expected);
   }
@@ -81,18 +108,7 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
     throw InputError(where + ": got " + DTypeName(a.dtype) + " " + ShapeToString(a.shape) + ", " +
                      expected);
   }
-  if (dtype == DType::kFloat32) {
-    const float* x = a.Data<float>();
-    for (std::int64_t i = 0; i < a.NumElements(); ++i) {
-      if (!std::isfinite(x[i])) {
-        std::ostringstream value;
-        value << x[i];
-        throw InputError(where + ": non-finite value " + value.str() + " at " +
-                         IndexString(i, shape) + "; " + expected +
-                         " with finite pixel coordinates");
-      }
-    }
-  }
+  if (dtype == DType::kFloat32) CheckFiniteFloats(a.Data<float>(), shape, where, expected);
   if (dtype == DType::kUInt8 && binary) {
     const std::uint8_t* v = a.Data<std::uint8_t>();
     for (std::int64_t i = 0; i < a.NumElements(); ++i) {

@@ -30,6 +30,17 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const std::filesystem::
                            const std::vector<std::int64_t>& shape, const std::string& expected,
                            bool binary = false);
 
+// The pieces of ReadExternalArray, also used by the writer of such folders:
+// the canonical folder (ft::InputError if it cannot be resolved); where `path` (inside
+// folder.dir) really is, refused when that is outside `root`; and a check that `shape`'s
+// floats at `x` are all finite.
+std::filesystem::path CanonicalFolder(const ExternalFolder& folder);
+std::filesystem::path ResolveInside(const ExternalFolder& folder, const std::filesystem::path& root,
+                                    const std::filesystem::path& path, const std::string& where,
+                                    const std::string& expected);
+void CheckFiniteFloats(const float* x, const std::vector<std::int64_t>& shape,
+                       const std::string& where, const std::string& expected);
+
 // A spec's "<name>=<dir>" argument (after `prefix`, e.g. "external:"): <name> 1 to 64 letters,
 // digits, '.', '-' or '_', <dir> not empty; ft::InputError "method '<prefix><argument>':
 // expected <prefix><name>=<dir>, ... (e.g. <prefix><example>)" otherwise.

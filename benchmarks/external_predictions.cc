@@ -38,6 +38,26 @@ std::vector<float> ReadExternalPrediction(const fs::path& dir, const ForecastInp
   return out;
 }
 
+void WriteExternalPrediction(const fs::path& dir, const ForecastInput& input, const float* tracks) {
+  const fs::path path = ExternalPredictionPath(dir, input.split, input.scene_id);
+  const std::string where = Quote(path) + " (scene " + input.split + "/" + input.scene_id + ")";
+  const ExternalFolder folder{dir, "predictions folder", "<dir>/<split>/<scene>/tracks.npy files"};
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path root = CanonicalFolder(folder);
+  const fs::path real = ResolveInside(folder, root, path, where, Expected(input));
+  if (fs::exists(real, ec) && !fs::is_regular_file(real, ec)) {
+    throw InputError(where + ": not a regular file; " + Expected(input));
+  }
+  const std::vector<std::int64_t> shape{input.samples, input.frames, input.grid_y, input.grid_x, 2};
+  CheckFiniteFloats(tracks, shape, where, Expected(input));
+  fs::create_directories(real.parent_path(), ec);
+  if (ec) {
+    throw IoError(where + ": cannot create '" + real.parent_path().string() + "': " + ec.message());
+  }
+  WriteNpy(real, DType::kFloat32, shape, tracks);
+}
+
 ExternalForecaster::ExternalForecaster(std::string name, const fs::path& dir)
     : name_(std::move(name)), dir_(dir) {
   std::error_code ec;
