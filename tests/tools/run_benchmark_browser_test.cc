@@ -66,7 +66,10 @@ TEST(RunBenchmarkBrowser, RenderedReportHasTheTableChartsAndPictures) {
   ASSERT_EQ(dump.code, 0) << ft::ReadFile(dir / "dom.err");
   const std::string dom = ft::ReadFile(dom_file);
   EXPECT_THAT(dom, HasSubstr("<table class=\"leaderboard\" data-split=\"eval-id\">"));
-  EXPECT_EQ(Count(dom, "<tr class="), 4u);  // one row per method
+  // one row per method, and the point-tracking table's row of the built-in static tracker
+  EXPECT_EQ(Count(dom, "<tr class="), 4u + 1u);
+  EXPECT_THAT(dom, HasSubstr("<table class=\"tracking\" data-split=\"eval-id\">"));
+  EXPECT_THAT(dom, HasSubstr("<tr class=\"method\"><td class=\"name\">static</td>"));
   EXPECT_THAT(dom,
               HasSubstr("<tr class=\"privileged floor\"><td class=\"name\">oracle-resim:bullet"));
   EXPECT_EQ(Count(dom, "<svg class=\"chart\""), 8u);           // one chart per metric
