@@ -18,7 +18,8 @@ import numpy as np
 import futuretracks as ft
 
 HERE = Path(__file__).resolve().parent
-BIN = Path(os.environ.get("FT_BIN_DIR", HERE.parent / "build" / "bin"))
+# the programs of the build the package comes from (<build>/python/futuretracks -> <build>/bin)
+BIN = Path(os.environ.get("FT_BIN_DIR", Path(ft.__file__).resolve().parents[2] / "bin"))
 METRICS = ["fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean", "mse_meant", "lrtl", "kappa"]
 
 p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
