@@ -12,7 +12,7 @@ add_custom_target(ft_version
   VERBATIM)
 ft_add_library(core
   SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc png.cc rng.cc progress.cc
-          checksum.cc parallel_for.cc tool_main.cc data_dir.cc shard.cc
+          checksum.cc parallel_for.cc tool_main.cc data_dir.cc shard.cc regular_file.cc
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto PNG::PNG)
 # the generated headers: core/version.h (this file) and core/config.h (the top-level file)

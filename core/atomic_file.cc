@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 
 namespace ft {
 namespace fs = std::filesystem;
@@ -59,12 +60,18 @@ void WriteFileAtomic(const fs::path& path, std::string_view contents) {
 }
 
 std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open '" + path.string() + "': " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read '" + path.string() + "'");
-  return ss.str();
+  RegularFile file(path);
+  std::string bytes(file.size(), '\0');
+  std::size_t have = 0;
+  // read to the end: the file may have grown since it was opened
+  for (;;) {
+    if (have == bytes.size()) bytes.resize(bytes.size() + (1 << 16));
+    const std::size_t n = file.Read(bytes.data() + have, bytes.size() - have);
+    if (n == 0) break;
+    have += n;
+  }
+  bytes.resize(have);
+  return bytes;
 }
 
 void CommitDirectory(const fs::path& staged, const fs::path& final_path) {

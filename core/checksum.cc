@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 
 namespace ft {
 namespace {
@@ -50,15 +51,10 @@ std::string Sha256Hex(std::string_view bytes) {
 }
 
 std::string Sha256File(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("ft::Sha256File(): cannot open '" + path.string() + "'");
+  RegularFile file(path);
   Sha256 h;
   std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    h.Update(buf.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw IoError("ft::Sha256File(): cannot read '" + path.string() + "'");
+  while (const std::size_t n = file.Read(buf.data(), buf.size())) h.Update(buf.data(), n);
   return h.HexDigest();
 }
 
