@@ -56,4 +56,14 @@ fs::path FrameMaskPath(int future, int frame) {
   return FutureFramesDir(future) / Format("mask_%05d.png", frame);
 }
 
+fs::path FutureDepthPath(int future) { return FutureFramesDir(future) / "depth.npy"; }
+
+fs::path FutureForwardFlowPath(int future) { return FutureFramesDir(future) / "forward_flow.npy"; }
+
+fs::path FutureBackwardFlowPath(int future) {
+  return FutureFramesDir(future) / "backward_flow.npy";
+}
+
+fs::path FutureEventsPath(int future) { return FutureFramesDir(future) / "events.json"; }
+
 }  // namespace ft::dataset

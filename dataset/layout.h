@@ -11,6 +11,8 @@
 //   .../<scene>/scene.json, image.png, mask.png, poses.npy, tracks.npy, visible.npy,
 //               query_objects.npy
 //   .../<scene>/frames/fFFF/rgb_TTTTT.png, mask_TTTTT.png   (frames kept "all")
+//   .../<scene>/frames/fFFF/depth.npy, forward_flow.npy, backward_flow.npy, events.json
+//                                                           (outputs depth, flow, events)
 #include <filesystem>
 #include <string>
 
@@ -55,5 +57,11 @@ std::filesystem::path SceneRecordPath(const std::filesystem::path& root, const s
 std::filesystem::path FutureFramesDir(int future);
 std::filesystem::path FrameRgbPath(int future, int frame);
 std::filesystem::path FrameMaskPath(int future, int frame);
+// Per-future files of the optional outputs, relative to a scene directory:
+// frames/fFFF/depth.npy, forward_flow.npy, backward_flow.npy and events.json.
+std::filesystem::path FutureDepthPath(int future);
+std::filesystem::path FutureForwardFlowPath(int future);
+std::filesystem::path FutureBackwardFlowPath(int future);
+std::filesystem::path FutureEventsPath(int future);
 
 }  // namespace ft::dataset

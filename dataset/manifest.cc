@@ -72,6 +72,14 @@ SceneEntry ParseScene(const OrderedJson& s, const fs::path& path, const std::str
   return e;
 }
 
+}  // namespace
+
+bool SplitEntry::has_output(const std::string& name) const {
+  return std::find(outputs.begin(), outputs.end(), name) != outputs.end();
+}
+
+namespace {
+
 SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const fs::path& path) {
   const std::string where = "splits['" + name + "']";
   SplitEntry s;
@@ -81,6 +89,19 @@ SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const f
   s.engine_json = ObjectField(entry, "engine", path, where);
   s.preset = StringField(s.config, "preset", path, where + ".config");
   s.frames_kept = StringField(s.config, "frames", path, where + ".config");
+  if (s.config.contains("outputs")) {
+    const OrderedJson& outputs = Field(
+        s.config, "outputs",
+        [](const OrderedJson& j) {
+          if (!j.is_array()) return false;
+          for (const auto& name : j) {
+            if (!name.is_string()) return false;
+          }
+          return true;
+        },
+        "an array of output names", path, where + ".config");
+    s.outputs = outputs.get<std::vector<std::string>>();
+  }
   s.futures = IntField(s.config, "futures", path, where + ".config", 1);
   s.grid = IntField(s.config, "grid", path, where + ".config", 1);
   s.engine = StringField(s.engine_json, "name", path, where + ".engine");

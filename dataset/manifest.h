@@ -37,18 +37,22 @@ struct SplitEntry {
   std::string engine;          // engine.name ("bullet")
   std::string engine_version;  // engine.version
   std::string frames_kept;     // config.frames: "all" | "first" | "none"
-  int futures = 0;             // F, config.futures
-  int frames = 0;              // T, preset.timing.frames (frame 0 included)
-  int grid = 0;                // Gy = Gx, config.grid
-  int width = 0;               // preset.camera.width, px
-  int height = 0;              // preset.camera.height, px
-  OrderedJson config;          // the split's entries as written, for identity checks
+  // config.outputs: of rgb, mask, depth, flow, events; {rgb, mask} when the field is absent
+  std::vector<std::string> outputs = {"rgb", "mask"};
+  int futures = 0;     // F, config.futures
+  int frames = 0;      // T, preset.timing.frames (frame 0 included)
+  int grid = 0;        // Gy = Gx, config.grid
+  int width = 0;       // preset.camera.width, px
+  int height = 0;      // preset.camera.height, px
+  OrderedJson config;  // the split's entries as written, for identity checks
   OrderedJson preset_config;
   OrderedJson engine_json;
   std::vector<SceneEntry> scenes;  // in index order
 
   // Whether every frame's PNGs were kept (frames/fFFF/..., frames_kept == "all").
   bool has_frames() const { return frames_kept == "all"; }
+  // Whether config.outputs lists `name` ("depth", "flow", "events", ...).
+  bool has_output(const std::string& name) const;
 };
 
 class Manifest {

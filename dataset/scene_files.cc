@@ -22,6 +22,7 @@ SceneFiles::SceneFiles(const fs::path& root, const SplitEntry& split, const Scen
   split_.engine = split.engine;
   split_.engine_version = split.engine_version;
   split_.frames_kept = split.frames_kept;
+  split_.outputs = split.outputs;
   split_.futures = split.futures;
   split_.frames = split.frames;
   split_.grid = split.grid;
@@ -36,8 +37,18 @@ void SceneFiles::CheckExists() const {
   }
 }
 
-OrderedJson SceneFiles::ReadSceneJson() const {
-  const fs::path path = Path(kSceneJson);
+OrderedJson SceneFiles::ReadSceneJson() const { return ReadJsonObject(kSceneJson); }
+
+OrderedJson SceneFiles::ReadEvents(int future) const {
+  OrderedJson j = ReadJsonObject(FutureEventsPath(future));
+  if (!j.contains("collisions") || !j["collisions"].is_array()) {
+    throw InputError(Quote(Path(FutureEventsPath(future))) + ": expected a \"collisions\" array");
+  }
+  return j;
+}
+
+OrderedJson SceneFiles::ReadJsonObject(const fs::path& relative) const {
+  const fs::path path = Path(relative);
   OrderedJson j;
   try {
     j = OrderedJson::parse(ReadFile(path));
@@ -74,7 +85,7 @@ Image8 SceneFiles::ReadFrameMask(int future, int frame) const {
   return ReadImageFile(FrameMaskPath(future, frame), 1);
 }
 
-NpyArray SceneFiles::ReadArray(const char* name, DType dtype,
+NpyArray SceneFiles::ReadArray(const fs::path& name, DType dtype,
                                const std::vector<std::int64_t>& shape, const char* axes) const {
   const fs::path path = Path(name);
   NpyArray a = ReadNpy(path);
@@ -112,6 +123,21 @@ NpyArray SceneFiles::ReadQueryObjects() const {
 NpyArray SceneFiles::ReadPoses() const {
   const std::int64_t f = split_.futures, t = split_.frames, n = scene_.objects;
   return ReadArray(kPosesNpy, DType::kFloat32, {f, t, n, 7}, "[F, T, N, 7]");
+}
+
+NpyArray SceneFiles::ReadDepth(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadArray(FutureDepthPath(future), DType::kFloat32, {t, h, w}, "[T, H, W]");
+}
+
+NpyArray SceneFiles::ReadForwardFlow(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadArray(FutureForwardFlowPath(future), DType::kFloat32, {t, h, w, 2}, "[T, H, W, 2]");
+}
+
+NpyArray SceneFiles::ReadBackwardFlow(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadArray(FutureBackwardFlowPath(future), DType::kFloat32, {t, h, w, 2}, "[T, H, W, 2]");
 }
 
 std::vector<SceneFiles> SplitScenes(const Manifest& manifest, const std::string& name) {

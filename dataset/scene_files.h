@@ -50,10 +50,21 @@ class SceneFiles {
   Image8 ReadFrameRgb(int future, int frame) const;
   Image8 ReadFrameMask(int future, int frame) const;
 
+  // The optional outputs of future `future` (split().has_output("depth"), ...):
+  // frames/fFFF/depth.npy, float32 [T, H, W] (m, +inf where nothing is hit);
+  NpyArray ReadDepth(int future) const;
+  // frames/fFFF/forward_flow.npy and backward_flow.npy, float32 [T, H, W, 2] ((x, y) px);
+  NpyArray ReadForwardFlow(int future) const;
+  NpyArray ReadBackwardFlow(int future) const;
+  // frames/fFFF/events.json as written (an object with a "collisions" array).
+  OrderedJson ReadEvents(int future) const;
+  const SplitEntry& split() const { return split_; }
+
  private:
   Image8 ReadImageFile(const std::filesystem::path& relative, int channels) const;
-  NpyArray ReadArray(const char* name, DType dtype, const std::vector<std::int64_t>& shape,
-                     const char* axes) const;
+  OrderedJson ReadJsonObject(const std::filesystem::path& relative) const;
+  NpyArray ReadArray(const std::filesystem::path& name, DType dtype,
+                     const std::vector<std::int64_t>& shape, const char* axes) const;
 
   SplitEntry split_;  // scenes left empty
   SceneEntry scene_;

@@ -2,6 +2,6 @@
 # engine, render frames and exact tracks, write the files of the dataset format.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 ft_add_library(generator
-  SOURCES generate_config.cc scene_generator.cc resume.cc generator.cc preview.cc
+  SOURCES generate_config.cc outputs.cc future_outputs.cc scene_generator.cc resume.cc generator.cc preview.cc preview_overlays.cc
   PUBLIC_LIBS ft::dataset ft::scenes ft::sim
   PRIVATE_LIBS ft::engines ft::render opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

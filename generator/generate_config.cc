@@ -80,14 +80,16 @@ void ApplyToPreset(const GenerateConfig& c, scenes::PresetConfig* preset) {
 }
 
 OrderedJson OutputDefiningJson(const GenerateConfig& c) {
-  return {{"split", c.split},
-          {"preset", c.preset},
-          {"futures", c.futures},
-          {"engine", c.engine},
-          {"seed", c.seed},
-          {"frames", FramesKeptName(c.frames)},
-          {"max_future_attempts", c.max_future_attempts},
-          {"grid", c.grid}};
+  OrderedJson j = {{"split", c.split},
+                   {"preset", c.preset},
+                   {"futures", c.futures},
+                   {"engine", c.engine},
+                   {"seed", c.seed},
+                   {"frames", FramesKeptName(c.frames)},
+                   {"max_future_attempts", c.max_future_attempts},
+                   {"grid", c.grid}};
+  if (!c.outputs.IsDefault()) j["outputs"] = OutputNames(c.outputs);
+  return j;
 }
 
 }  // namespace ft::generator

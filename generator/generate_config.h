@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/json_io.h"
+#include "generator/outputs.h"
 #include "scenes/preset.h"
 
 namespace ft::generator {
@@ -28,6 +29,7 @@ struct GenerateConfig {
   std::string engine = "bullet";
   std::uint64_t seed = 0;  // dataset seed
   FramesKept frames = FramesKept::kFirst;
+  Outputs outputs;                // --outputs: rgb,mask (the kept frames' PNGs) by default
   int threads = 1;                // worker threads (never changes the output)
   int shard_index = 0;            // this process generates scenes i with i % shard_count
   int shard_count = 1;            //   == shard_index
@@ -56,7 +58,9 @@ void Validate(const GenerateConfig& config);
 // that the grid divides the resulting resolution; throws ft::InputError naming the flag.
 void ApplyToPreset(const GenerateConfig& config, scenes::PresetConfig* preset);
 
-// The fields that determine the output (threads and shards do not), for the manifest.
+// The fields that determine the output (threads and shards do not), for the manifest. The
+// outputs list is recorded only when it is not the default rgb,mask, so a default dataset's
+// manifest has the same bytes as before the list existed.
 OrderedJson OutputDefiningJson(const GenerateConfig& config);
 
 }  // namespace ft::generator

@@ -11,6 +11,7 @@
 #include "core/npy.h"
 #include "dataset/layout.h"
 #include "dataset/scene_files.h"
+#include "generator/preview_overlays.h"
 
 namespace ft::generator {
 namespace fs = std::filesystem;
@@ -70,6 +71,39 @@ dataset::SceneFiles OpenScene(const fs::path& scene_dir) {
                    id + "' in split '" + split + "'");
 }
 
+// An MP4 written under a temporary name and renamed into place by Commit().
+class Mp4 {
+ public:
+  Mp4(const fs::path& path, double fps, cv::Size size)
+      : path_(path), tmp_(TemporarySibling(path).replace_extension(".mp4")) {
+    writer_.open(tmp_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
+    if (!writer_.isOpened()) {
+      throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" + path_.string() +
+                    "'");
+    }
+  }
+  ~Mp4() {
+    if (!committed_) {
+      writer_.release();
+      std::error_code ec;
+      fs::remove(tmp_, ec);
+    }
+  }
+  void write(const cv::Mat& frame) { writer_.write(frame); }
+  void Commit() {
+    writer_.release();
+    std::error_code ec;
+    fs::rename(tmp_, path_, ec);
+    if (ec) throw IoError("generator::WritePreview(): cannot rename into '" + path_.string() + "'");
+    committed_ = true;
+  }
+
+ private:
+  fs::path path_, tmp_;
+  cv::VideoWriter writer_;
+  bool committed_ = false;
+};
+
 TrackArrays LoadTracks(const dataset::SceneFiles& scene) {
   TrackArrays a;
   a.xy = scene.ReadTracks();
@@ -125,15 +159,12 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   WriteFileAtomic(files.trajectories, png.data(), png.size());
 
   // the video: each frame with the tracks' recent history (last 6 frames) and current points
+  // with events, each collision is marked for three frames from the frame it happened in
+  const bool events = scene.split().has_output("events");
+  const OrderedJson collisions = events ? scene.ReadEvents(f) : OrderedJson();
   std::snprintf(name, sizeof name, "preview_f%03d.mp4", f);
   files.video = out_dir / name;
-  const fs::path tmp = TemporarySibling(files.video).replace_extension(".mp4");
-  cv::VideoWriter video(tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
-                        frame0.size());
-  if (!video.isOpened()) {
-    throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" +
-                  files.video.string() + "'");
-  }
+  Mp4 video(files.video, o.fps, frame0.size());
   for (int t = 0; t < T; ++t) {
     cv::Mat img = scene.HasFrame(f, t) ? ToBgr(scene.ReadFrameRgb(f, t)) : image.clone();
     cv::resize(img, img, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
@@ -151,13 +182,27 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
         }
       }
     }
+    if (events) MarkCollisions(collisions, t, o.scale, &img);
     video.write(img);
   }
-  video.release();
-  fs::rename(tmp, files.video, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw IoError("generator::WritePreview(): cannot rename into '" + files.video.string() + "'");
+  video.Commit();
+
+  // with flow, the forward flow of every frame as colour (one scale for the whole video)
+  if (scene.split().has_output("flow")) {
+    const NpyArray flow = scene.ReadForwardFlow(f);
+    const int w = image.cols, h = image.rows;
+    const std::size_t per_frame = static_cast<std::size_t>(w) * h * 2;
+    const double max = MaxFlowMagnitude(flow.Data<float>(), flow.NumElements() / 2);
+    std::snprintf(name, sizeof name, "flow_f%03d.mp4", f);
+    files.flow = out_dir / name;
+    Mp4 flow_video(files.flow, o.fps, frame0.size());
+    for (int t = 0; t < T; ++t) {
+      cv::Mat img = FlowToBgr(flow.Data<float>() + t * per_frame, w, h, max);
+      cv::resize(img, img, cv::Size(), o.scale, o.scale, cv::INTER_NEAREST);
+      if (events) MarkCollisions(collisions, t, o.scale, &img);
+      flow_video.write(img);
+    }
+    flow_video.Commit();
   }
   return files;
 }

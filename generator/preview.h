@@ -16,11 +16,14 @@ struct PreviewOptions {
 struct PreviewFiles {
   std::filesystem::path video;         // <out>/preview_f<future>.mp4
   std::filesystem::path trajectories;  // <out>/trajectories_f<future>.png
+  std::filesystem::path flow;          // <out>/flow_f<future>.mp4, when the split has flow
 };
 
 // Reads the scene folder ROOT/<split>/<scene> of a dataset through its manifest (image.png,
 // tracks.npy, visible.npy and the future's frames when they were kept; without them the video
 // shows the tracks over frame 0) and writes the previews into `out_dir` (created if missing).
+// When the split has the events output the video marks each collision; with the flow output
+// a second video shows the forward flow as colour (preview_overlays.h).
 // Throws ft::InputError naming the file when SCENE_DIR is not a scene of a dataset or the
 // future does not exist.
 PreviewFiles WritePreview(const std::filesystem::path& scene_dir,

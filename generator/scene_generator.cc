@@ -11,6 +11,7 @@
 #include "core/png.h"
 #include "core/rng.h"
 #include "dataset/layout.h"
+#include "generator/future_outputs.h"
 #include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
@@ -116,17 +117,18 @@ SceneRecord SceneWorker::Generate(int index) {
   visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
   OrderedJson future_records = OrderedJson::array();
   render::RenderedRollout rendered;
+  const Outputs& outputs = config_.outputs;
   for (int f = 0; f < futures; ++f) {
-    const sim::FutureRollout r =
-        sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{}, config_.max_future_attempts);
+    const sim::FutureRollout r = sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{},
+                                                    config_.max_future_attempts, 0, outputs.events);
     for (int k = 0; k < sim::kRolloutFaultCount; ++k) record.rejections[k] += r.rejections[k];
     for (double v : r.trajectory.data()) poses.push_back(static_cast<float>(v));
     future_records.push_back(FutureJson(f, r));
 
     const bool all_frames = config_.frames == FramesKept::kAll;
-    const render::RgbFrames rgb = all_frames ? render::RgbFrames::kAll
-                                  : f == 0   ? render::RgbFrames::kFirst
-                                             : render::RgbFrames::kNone;
+    const render::RgbFrames rgb = all_frames && outputs.rgb ? render::RgbFrames::kAll
+                                  : f == 0                  ? render::RgbFrames::kFirst
+                                                            : render::RgbFrames::kNone;
     renderer_->RenderRollout(r.trajectory, rgb, &rendered);
     tracks.insert(tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
     visible.insert(visible.end(), rendered.tracks.visible.begin(), rendered.tracks.visible.end());
@@ -136,13 +138,17 @@ SceneRecord SceneWorker::Generate(int index) {
       WritePng(dir / dataset::kMaskPng, rendered.frames[0].ids.data(), w, h, 1, png);
       WriteNpy(dir / dataset::kQueryObjectsNpy, {g, g}, rendered.tracks.query_objects);
     }
-    if (all_frames) {
+    if (all_frames && (outputs.rgb || outputs.mask)) {
       fs::create_directories(dir / dataset::FutureFramesDir(f));
       for (int t = 0; t < frames; ++t) {
-        WritePng(dir / dataset::FrameRgbPath(f, t), rendered.frames[t].rgb.data(), w, h, 3, png);
-        WritePng(dir / dataset::FrameMaskPath(f, t), rendered.frames[t].ids.data(), w, h, 1, png);
+        const render::Frame& frame = rendered.frames[t];
+        if (outputs.rgb)
+          WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), w, h, 3, png);
+        if (outputs.mask)
+          WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), w, h, 1, png);
       }
     }
+    WriteFutureOutputs(dir, f, outputs, renderer_->camera(), r.trajectory, rendered, r.events);
   }
 
   // arrays and the scene description, then the directory is renamed into place

@@ -6,7 +6,7 @@ find_path(FT_GL_COREARB_DIR GL/glcorearb.h REQUIRED)
 ft_add_library(render
   SOURCES camera.cc mesh.cc pose.cc ray_cast.cc osmesa_context.cc shaders.cc gl_objects.cc
           renderer.cc renderer_geometry.cc renderer_shadow.cc renderer_rgb.cc renderer_labels.cc
-          tracks.cc rollout_renderer.cc
+          tracks.cc rollout_renderer.cc depth_flow.cc
   PUBLIC_LIBS ft::scenes ft::core Eigen3::Eigen
   PRIVATE_LIBS Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(ft_render PRIVATE ${FT_GL_COREARB_DIR})

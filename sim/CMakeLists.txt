@@ -2,7 +2,7 @@
 # ft::engines is the registry of the backends compiled into this build (core/config.h says
 # which: FT_WITH_BULLET, FT_WITH_ODE).
 ft_add_library(sim
-  SOURCES engine.cc rollout_check.cc future_rollout.cc
+  SOURCES engine.cc contact_events.cc rollout_check.cc future_rollout.cc
   PUBLIC_LIBS ft::scenes ft::core Eigen3::Eigen)
 ft_add_library(engines SOURCES engine_registry.cc PUBLIC_LIBS ft::sim ft::core)
 if(FT_WITH_BULLET)

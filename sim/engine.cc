@@ -7,7 +7,7 @@ namespace ft::sim {
 
 scenes::Trajectory Engine::Simulate(const scenes::SceneSpec& scene,
                                     const scenes::InitialVelocities& velocities,
-                                    RolloutDiagnostics* diagnostics) {
+                                    RolloutDiagnostics* diagnostics, ContactLog* contacts) {
   if (velocities.size() != scene.objects.size()) {
     throw InputError("sim::Engine::Simulate(): " + std::to_string(velocities.size()) +
                      " initial velocities for " + std::to_string(scene.objects.size()) +
@@ -18,7 +18,9 @@ scenes::Trajectory Engine::Simulate(const scenes::SceneSpec& scene,
   RolloutDiagnostics* diag = diagnostics != nullptr ? diagnostics : &local;
   *diag = RolloutDiagnostics{};
   scenes::Trajectory out(scene.timing.frames, static_cast<int>(scene.objects.size()));
-  DoSimulate(scene, velocities, &out, diag);
+  if (contacts != nullptr) contacts->Begin(scene);
+  DoSimulate(scene, velocities, &out, diag, contacts);
+  if (contacts != nullptr) contacts->Finish();
   return out;
 }
 

@@ -18,6 +18,7 @@
 
 #include "scenes/scene_spec.h"
 #include "scenes/trajectory.h"
+#include "sim/contact_events.h"
 
 namespace ft::sim {
 
@@ -35,9 +36,13 @@ class Engine {
   // Rolls out `scene` from its initial placement with initial linear velocities `velocities`
   // (one per object, m/s). Returns scene.timing.frames poses per object.
   // Throws ft::InputError if velocities.size() != scene.objects.size() or timing is invalid.
+  // With `contacts`, the engine's contact points of every step go into it (Begin() and
+  // Finish() are called here), for the rollout's collision events; recording them never
+  // changes the trajectory.
   scenes::Trajectory Simulate(const scenes::SceneSpec& scene,
                               const scenes::InitialVelocities& velocities,
-                              RolloutDiagnostics* diagnostics = nullptr);
+                              RolloutDiagnostics* diagnostics = nullptr,
+                              ContactLog* contacts = nullptr);
 
   // Registry name ("bullet", "ode") and the linked library's version string.
   virtual std::string name() const = 0;
@@ -47,10 +52,11 @@ class Engine {
   Engine() = default;
 
  private:
-  // Backend hook: `out` is already sized (frames x objects); fill every frame.
+  // Backend hook: `out` is already sized (frames x objects); fill every frame. When
+  // `contacts` is not null, report each step's contact points (ContactLog::RecordStep).
   virtual void DoSimulate(const scenes::SceneSpec& scene,
                           const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
-                          RolloutDiagnostics* diagnostics) = 0;
+                          RolloutDiagnostics* diagnostics, ContactLog* contacts) = 0;
 };
 
 }  // namespace ft::sim

@@ -25,7 +25,7 @@ int Run(int argc, char** argv) {
   ft::generator::GenerateConfig c;
   std::optional<int> scenes, futures;
   std::optional<std::string> frames, preset;
-  std::string shard;
+  std::string shard, outputs = "rgb,mask";
   bool list = false;
   app.add_option("--out", c.out, "dataset root directory (created if missing)");
   app.add_option("--split", c.split, "split name: train, eval-id, eval-ood or your own")
@@ -39,6 +39,10 @@ int Run(int argc, char** argv) {
   app.add_option("--seed", c.seed, "dataset seed")->capture_default_str();
   app.add_option("--frames", frames,
                  "frames kept on disk: all|first|none (default: train first, eval-* all)");
+  app.add_option("--outputs", outputs,
+                 "per-future outputs: rgb,mask,depth,flow,events or all (rgb, mask: the kept "
+                 "frames' PNGs)")
+      ->capture_default_str();
   app.add_option("--threads", c.threads, "worker threads (output is identical for any count)")
       ->capture_default_str();
   app.add_option("--resolution", c.resolution, "image width = height in px (default 256)");
@@ -101,6 +105,7 @@ int Run(int argc, char** argv) {
     const auto files = ft::generator::WritePreview(
         preview_scene, preview_out.empty() ? preview_scene : preview_out, preview_options);
     std::printf("wrote %s\nwrote %s\n", files.video.c_str(), files.trajectories.c_str());
+    if (!files.flow.empty()) std::printf("wrote %s\n", files.flow.c_str());
     return 0;
   }
   if (list) {
@@ -117,6 +122,7 @@ int Run(int argc, char** argv) {
   c.futures = futures.value_or(d.futures);
   c.frames = frames ? ft::generator::FramesKeptFromName(*frames) : d.frames;
   c.preset = preset.value_or(d.preset);
+  c.outputs = ft::generator::ParseOutputs(outputs);
   if (!shard.empty()) {
     const ft::Shard sh = ft::ParseShard(shard);
     c.shard_index = sh.index;

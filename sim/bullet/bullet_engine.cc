@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "scenes/object_geometry.h"
+#include "sim/bullet/bullet_contacts.h"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "compile with BT_USE_DOUBLE_PRECISION to match Debian's float64 Bullet");
@@ -101,7 +102,7 @@ std::string BulletEngine::version() const {
 
 void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
                               const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
-                              RolloutDiagnostics* diagnostics) {
+                              RolloutDiagnostics* diagnostics, ContactLog* contacts) {
   World w;
   w.world.setGravity(ToBt(scene.gravity));
   // Contact solver settings (see tests/sim/conformance_test.cc for what they buy):
@@ -120,7 +121,8 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
   btTransform identity;
   identity.setIdentity();
   w.AddBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, btVector3(0, 0, 0),
-            identity, scene.floor.friction, scene.floor.restitution);
+            identity, scene.floor.friction, scene.floor.restitution)
+      ->setUserIndex(0);  // instance ids, for contact reports
 
   // the objects, with exact mass and inertia from the scene spec
   std::vector<btRigidBody*> bodies;
@@ -135,6 +137,7 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
                                   o.material.restitution);
     body->setLinearVelocity(ToBt(velocities[i]));
     body->setAngularVelocity(btVector3(0, 0, 0));
+    body->setUserIndex(static_cast<int>(i) + 1);
     bodies.push_back(body);
   }
 
@@ -151,11 +154,13 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
   // frame 0 is the initial state; each later frame follows `substeps` fixed steps
   const double dt = scene.timing.StepSeconds();
   record(0);
+  int step = 0;
   for (int t = 1; t < scene.timing.frames; ++t) {
-    for (int s = 0; s < scene.timing.substeps; ++s) {
+    for (int s = 0; s < scene.timing.substeps; ++s, ++step) {
       // maxSubSteps = 0: exactly one internal step of length dt, no interpolation
       w.world.stepSimulation(dt, 0, dt);
       diagnostics->max_penetration = std::max(diagnostics->max_penetration, w.MaxPenetration());
+      if (contacts != nullptr) ReportContacts(w.dispatcher, step, contacts);
     }
     record(t);
   }

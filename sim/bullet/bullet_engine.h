@@ -15,7 +15,8 @@ class BulletEngine final : public Engine {
 
  private:
   void DoSimulate(const scenes::SceneSpec& scene, const scenes::InitialVelocities& velocities,
-                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics) override;
+                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics,
+                  ContactLog* contacts) override;
 };
 
 }  // namespace ft::sim::bullet

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "scenes/object_geometry.h"
 #include "scenes/shape.h"
+#include "sim/ode/ode_contacts.h"
 
 #ifndef FT_ODE_VERSION
 #define FT_ODE_VERSION "unknown"
@@ -163,6 +164,7 @@ struct OdeObject {
   double friction = 0.0;
   double restitution = 0.0;
   dGeomID mesh = nullptr;
+  int id = 0;  // instance id, 0 = the floor
 };
 
 // The data of an ODE convex geom (dCreateConvex keeps pointers to it): the hull's facet
@@ -312,7 +314,7 @@ std::string OdeEngine::version() const { return std::string("ODE ") + FT_ODE_VER
 
 void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
                            const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
-                           RolloutDiagnostics* diagnostics) {
+                           RolloutDiagnostics* diagnostics, ContactLog* contacts) {
   PrepareOdeForThisThread();
   const int n = static_cast<int>(scene.objects.size());
   bool any_cube = false;
@@ -347,6 +349,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
   for (int i = 0; i < n; ++i) {
     const scenes::ObjectSpec& o = scene.objects[i];
     OdeObject& obj = objects[i];
+    obj.id = i + 1;
     obj.body = dBodyCreate(w.world);
     dMass mass;
     const Eigen::Vector3d inertia = scenes::ObjectPrincipalInertia(o);
@@ -382,6 +385,10 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
   double max_depth = 0.0;
   std::array<dContactGeom, ContactParams::kMaxContactsPerPair> found;
   std::vector<std::array<dReal, 6>> aabbs(n);
+  std::unique_ptr<OdeContactRecorder> recorder;
+  if (contacts != nullptr) {
+    recorder = std::make_unique<OdeContactRecorder>(n, ContactParams::kMaxContactsPerPair);
+  }
 
   // contact joints for one pair (b may be the floor, which has no body); friction and
   // restitution combine by product
@@ -403,6 +410,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
       if (SlipDirection(g, b1, b2, contact.fdir1)) contact.surface.mode |= dContactFDir1;
       dJointID joint = dJointCreateContact(w.world, w.contacts, &contact);
       dJointAttach(joint, b1, b2);
+      if (recorder) dJointSetFeedback(joint, recorder->Add(a.id, b.id, g));
     }
   };
 
@@ -410,8 +418,8 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
   // object pairs (i, j), i < j, whose bounding boxes overlap), so the contact joints, and
   // with them the solver's result, depend on the scene only.
   const dReal dt = scene.timing.StepSeconds();
-  for (int frame = 1; frame < scene.timing.frames; ++frame) {
-    for (int sub = 0; sub < scene.timing.substeps; ++sub) {
+  for (int frame = 1, step = 0; frame < scene.timing.frames; ++frame) {
+    for (int sub = 0; sub < scene.timing.substeps; ++sub, ++step) {
       for (int i = 0; i < n; ++i) {
         add_contacts(objects[i], floor);
         dGeomGetAABB(objects[i].geom, aabbs[i].data());
@@ -424,6 +432,7 @@ void OdeEngine::DoSimulate(const scenes::SceneSpec& scene,
       if (dWorldStep(w.world, dt) == 0) {
         throw Error("sim::ode::OdeEngine::Simulate(): dWorldStep() ran out of memory");
       }
+      if (recorder) recorder->Report(step, dt, contacts);
       dJointGroupEmpty(w.contacts);
     }
     // record: body origin = centre of mass; ODE's quaternion is (w, x, y, z)

@@ -30,7 +30,8 @@ class OdeEngine : public Engine {
 
  private:
   void DoSimulate(const scenes::SceneSpec& scene, const scenes::InitialVelocities& velocities,
-                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics) override;
+                  scenes::Trajectory* out, RolloutDiagnostics* diagnostics,
+                  ContactLog* contacts) override;
 };
 
 }  // namespace ft::sim::ode

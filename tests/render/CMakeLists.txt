@@ -12,3 +12,5 @@ ft_add_test(render_rollout_renderer_test SOURCES rollout_renderer_test.cc
 # the consistency criteria of render_test_util.h on real Bullet/ODE rollouts
 ft_add_test(render_consistency_test SOURCES consistency_test.cc
             LIBS ft::render ft::engines ft::sim LABELS slow)
+# depth and flow against exact ray casts and tracks, on Bullet and ODE rollouts
+ft_add_test(render_depth_flow_test SOURCES depth_flow_test.cc LIBS ft::render ft::engines ft::sim)

@@ -38,42 +38,9 @@ std::vector<std::string> EngineNames() {
   return {names.begin(), names.end()};
 }
 
-const scenes::MaterialSpec& Material(const std::string& name) {
-  static const scenes::PresetConfig kPreset = scenes::PresetByName("movi-a");
-  for (const auto& m : kPreset.materials) {
-    if (m.name == name) return m;
-  }
-  throw InputError("no material " + name);
-}
-
-scenes::ObjectSpec MakeObject(Shape shape, double scale, const std::string& material,
-                              const Eigen::Vector3d& position,
-                              const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
-  scenes::ObjectSpec o;
-  o.shape = shape;
-  o.scale = scale;
-  o.material = Material(material);
-  o.mass = scenes::UnitVolume(shape) * o.material.density * scale * scale * scale;
-  o.position = position;
-  o.rotation = rotation;
-  return o;
-}
-
-// A scene of `objects` on the default movi-a floor under gravity (0, 0, -10), sampled at `fps`
-// with `substeps` steps per frame for `seconds` (frames cover t = 0 .. seconds).
-scenes::SceneSpec MakeScene(std::vector<scenes::ObjectSpec> objects, double seconds,
-                            double fps = 60.0, int substeps = 4) {
-  scenes::SceneSpec s;
-  s.objects = std::move(objects);
-  s.timing.fps = fps;
-  s.timing.substeps = substeps;
-  s.timing.frames = static_cast<int>(std::lround(seconds * fps)) + 1;
-  return s;
-}
-
-scenes::InitialVelocities AtRest(const scenes::SceneSpec& s) {
-  return scenes::InitialVelocities(s.objects.size(), Eigen::Vector3d::Zero());
-}
+using testing::AtRest;
+using testing::MakeObject;
+using testing::MakeScene;
 
 double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b);

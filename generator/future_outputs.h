@@ -1,0 +1,33 @@
+#pragma once
+// The optional per-future files of `--outputs` (docs/format.md): frames/fFFF/depth.npy,
+// forward_flow.npy, backward_flow.npy and events.json.
+#include <filesystem>
+#include <vector>
+
+#include "core/json_io.h"
+#include "generator/outputs.h"
+#include "scenes/trajectory.h"
+#include "sim/contact_events.h"
+
+namespace ft::render {
+class Camera;
+struct RenderedRollout;
+}  // namespace ft::render
+
+namespace ft::generator {
+
+// events.json of one future: {"collisions": [...]}, each event's frame, time, instances,
+// position, image_position (`camera`'s projection, px; null behind the camera), normal and
+// impulse.
+OrderedJson EventsJson(const std::vector<sim::CollisionEvent>& events,
+                       const render::Camera& camera);
+
+// Writes the depth, flow and events files `outputs` selects for future `future` into the
+// scene directory `dir` (frames/fFFF/ is created when needed), from its rendered label
+// buffers, its trajectory and its events.
+void WriteFutureOutputs(const std::filesystem::path& dir, int future, const Outputs& outputs,
+                        const render::Camera& camera, const scenes::Trajectory& trajectory,
+                        const render::RenderedRollout& rendered,
+                        const std::vector<sim::CollisionEvent>& events);
+
+}  // namespace ft::generator

@@ -1,0 +1,22 @@
+#pragma once
+// Drawing helpers of the previews (generator/preview.h) for the optional outputs: optical flow
+// as colour, and collision events as marks.
+#include <opencv2/core.hpp>
+
+#include "core/json_io.h"
+
+namespace ft::generator {
+
+// One frame of flow (float32 [H, W, 2], (dx, dy) px) as a BGR image: hue is the direction,
+// saturation the magnitude relative to `max_magnitude` (px; saturated above), white where the
+// flow is zero, black where it is not finite.
+cv::Mat FlowToBgr(const float* flow, int width, int height, double max_magnitude);
+
+// The largest finite flow magnitude (px) over `count` (dx, dy) pairs, at least 1.
+double MaxFlowMagnitude(const float* flow, std::size_t count);
+
+// Marks the collisions of `events` (events.json) that happened at frame `frame` or the two
+// frames before it: a ring at each event's image position (times `scale`), fading with age.
+void MarkCollisions(const OrderedJson& events, int frame, double scale, cv::Mat* image);
+
+}  // namespace ft::generator

@@ -1,0 +1,135 @@
+#include "render/depth_flow.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "render/ray_cast.h"
+
+namespace ft::render {
+namespace {
+
+void CheckLabels(const LabelView& labels, const char* fn) {
+  if (labels.ids == nullptr || labels.depth == nullptr) {
+    throw InputError(std::string("render::") + fn + ": the label view has no id or depth buffer");
+  }
+}
+
+// The camera-frame direction ((u - cx) / fx, (v - cy) / fy, 1) of pixel (i, j)'s centre: its
+// multiple by the camera z is the surface point in the camera frame.
+Eigen::Vector3d PixelDirection(const Camera& camera, int i, int j) {
+  return {(i + 0.5 - camera.cx()) / camera.fx(), (j + 0.5 - camera.cy()) / camera.fy(), 1.0};
+}
+
+}  // namespace
+
+void DistanceDepth(const Camera& camera, const LabelView& labels, float* out) {
+  CheckLabels(labels, "DistanceDepth()");
+  const int w = camera.width(), h = camera.height();
+  const Eigen::Matrix3d& r = camera.world_from_camera();
+  const double cz = camera.position().z();
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t p = static_cast<std::size_t>(j) * w + i;
+      const float z = labels.depth[p];
+      if (!(z > 0.0f)) {
+        out[p] = std::numeric_limits<float>::infinity();
+        continue;
+      }
+      const Eigen::Vector3d d = PixelDirection(camera, i, j);
+      double distance = z * d.norm();
+      if (labels.ids[p] == kFloorId) {
+        // the floor plane z = 0, exactly: camera centre + s * (R d / |d|)
+        const double dz = (r * d).z() / d.norm();
+        if (dz < 0.0) distance = -cz / dz;
+      }
+      out[p] = static_cast<float>(distance);
+    }
+  }
+}
+
+void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int from, int to,
+                 const LabelView& labels, float* out) {
+  CheckLabels(labels, "SurfaceFlow()");
+  if (from < 0 || to < 0 || from >= trajectory.frames() || to >= trajectory.frames()) {
+    throw InputError("render::SurfaceFlow(): frames " + std::to_string(from) + " -> " +
+                     std::to_string(to) + " of a " + std::to_string(trajectory.frames()) +
+                     "-frame trajectory");
+  }
+  // per object, the camera-frame rigid motion from frame `from` to frame `to`:
+  // c' = A c + b with A = Rcw R_to R_from^T Rwc, b = Rcw (R_to R_from^T (C - p_from) + p_to - C)
+  const int n = trajectory.objects();
+  const Eigen::Matrix3d& rwc = camera.world_from_camera();
+  const Eigen::Matrix3d rcw = rwc.transpose();
+  const Eigen::Vector3d& c = camera.position();
+  std::vector<Eigen::Matrix3d> a(n);
+  std::vector<Eigen::Vector3d> b(n);
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Matrix3d r0 = trajectory.Rotation(from, k).normalized().toRotationMatrix();
+    const Eigen::Matrix3d r1 = trajectory.Rotation(to, k).normalized().toRotationMatrix();
+    const Eigen::Matrix3d motion = r1 * r0.transpose();
+    a[k] = rcw * motion * rwc;
+    b[k] = rcw * (motion * (c - trajectory.Position(from, k)) + trajectory.Position(to, k) - c);
+  }
+  const int w = camera.width(), h = camera.height();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t p = static_cast<std::size_t>(j) * w + i;
+      float* f = out + 2 * p;
+      const int id = labels.ids[p];
+      const float z = labels.depth[p];
+      if (id == kFloorId || !(z > 0.0f) || from == to) {
+        f[0] = f[1] = 0.0f;
+        continue;
+      }
+      if (id > n) {
+        throw InputError("render::SurfaceFlow(): pixel (" + std::to_string(i) + ", " +
+                         std::to_string(j) + ") has id " + std::to_string(id) + " of a " +
+                         std::to_string(n) + "-object trajectory");
+      }
+      const Eigen::Vector3d moved = a[id - 1] * (z * PixelDirection(camera, i, j)) + b[id - 1];
+      double dx = nan, dy = nan;
+      if (moved.z() > 0.0) {
+        dx = camera.fx() * moved.x() / moved.z() + camera.cx() - (i + 0.5);
+        dy = camera.fy() * moved.y() / moved.z() + camera.cy() - (j + 0.5);
+      }
+      f[0] = static_cast<float>(dx);
+      f[1] = static_cast<float>(dy);
+    }
+  }
+}
+
+void ComputeDepthFlow(const Camera& camera, const scenes::Trajectory& trajectory,
+                      const std::vector<LabelView>& labels, bool depth, bool flow, DepthFlow* out) {
+  FT_CHECK(out != nullptr);
+  const int frames = trajectory.frames();
+  if (static_cast<int>(labels.size()) != frames) {
+    throw InputError("render::ComputeDepthFlow(): " + std::to_string(labels.size()) +
+                     " label frames for a " + std::to_string(frames) + "-frame trajectory");
+  }
+  const std::size_t pixels = static_cast<std::size_t>(camera.width()) * camera.height();
+  out->depth.clear();
+  out->forward_flow.clear();
+  out->backward_flow.clear();
+  if (depth) {
+    out->depth.resize(frames * pixels);
+    for (int t = 0; t < frames; ++t) DistanceDepth(camera, labels[t], &out->depth[t * pixels]);
+  }
+  if (flow) {
+    out->forward_flow.assign(frames * pixels * 2, 0.0f);
+    out->backward_flow.assign(frames * pixels * 2, 0.0f);
+    for (int t = 0; t < frames; ++t) {
+      if (t + 1 < frames) {
+        SurfaceFlow(camera, trajectory, t, t + 1, labels[t], &out->forward_flow[t * pixels * 2]);
+      }
+      if (t > 0) {
+        SurfaceFlow(camera, trajectory, t, t - 1, labels[t], &out->backward_flow[t * pixels * 2]);
+      }
+    }
+  }
+}
+
+}  // namespace ft::render
