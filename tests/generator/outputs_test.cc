@@ -69,7 +69,7 @@ class OutputsDatasetTest : public ::testing::TestWithParam<std::string> {
     c.frames = FramesKept::kAll;
     c.resolution = 64;
     c.grid = 16;
-    c.frames_per_future = 6;
+    c.frames_per_future = 12;
     return c;
   }
 };
@@ -107,7 +107,7 @@ TEST_P(OutputsDatasetTest, AllOutputsAreWrittenChecksummedAndLeaveTheRestUnchang
       // forward flow is zero at the last frame, backward flow at frame 0
       const std::int64_t per_frame = 64 * 64 * 2;
       for (std::int64_t k = 0; k < per_frame; ++k) {
-        ASSERT_EQ(forward.Data<float>()[5 * per_frame + k], 0.0f);
+        ASSERT_EQ(forward.Data<float>()[11 * per_frame + k], 0.0f);
         ASSERT_EQ(backward.Data<float>()[k], 0.0f);
       }
       const OrderedJson events = scene.ReadEvents(f);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -57,7 +58,8 @@ class DepthFlowTest : public ::testing::TestWithParam<std::string> {
 // For every frame pair (t, t + 1) and (t + 1, t): query points cast exactly at the first
 // frame and tracked to the second; where a point is visible in both, the flow at its pixel is
 // its track displacement (1e-3 px) and the depth there its exact distance from the camera
-// centre (1e-4 m). Floor pixels have zero flow, and the pixels that show nothing infinite depth.
+// centre, to 1e-4 relative (the label pass's float32 camera z). Floor pixels have zero flow, and
+// the pixels that show nothing infinite depth.
 TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
   if (!sim::Engines().Contains(GetParam())) GTEST_SKIP() << GetParam() << " not compiled in";
   const auto engine = sim::MakeEngine(GetParam());
@@ -114,7 +116,7 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
                                            trajectory.Position(t, object - 1))
                          : points.local[q];
           const double distance = (world - camera.position()).norm();
-          const double depth_error = std::abs(df.depth[t * pixels + p] - distance);
+          const double depth_error = std::abs(df.depth[t * pixels + p] - distance) / distance;
           worst_depth = std::max(worst_depth, depth_error);
           ASSERT_LT(depth_error, 1e-4) << "frame " << t << " query " << q;
           ++checked_depth;
@@ -131,7 +133,7 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
     }
   }
   std::printf(
-      "[depth_flow] %s: %ld object flows (worst %.2e px), %ld depths (worst %.2e m), "
+      "[depth_flow] %s: %ld object flows (worst %.2e px), %ld depths (worst %.2e relative), "
       "%ld floor pixels\n",
       GetParam().c_str(), checked_flow, worst_flow, checked_depth, worst_depth, floor_pixels);
   EXPECT_GT(checked_flow, 500);
@@ -141,10 +143,29 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
 INSTANTIATE_TEST_SUITE_P(Engines, DepthFlowTest, ::testing::Values("bullet", "ode"),
                          [](const auto& info) { return info.param; });
 
+// The homography through four point correspondences src[k] -> dst[k] (x, y px), applied to q.
+Eigen::Vector2d HomographyThrough(const Eigen::Vector2d src[4], const Eigen::Vector2d dst[4],
+                                  const Eigen::Vector2d& q) {
+  // h = (h11, h12, h13, h21, h22, h23, h31, h32), h33 = 1
+  Eigen::Matrix<double, 8, 8> a;
+  Eigen::Matrix<double, 8, 1> b;
+  for (int k = 0; k < 4; ++k) {
+    const double x = src[k].x(), y = src[k].y(), u = dst[k].x(), v = dst[k].y();
+    a.row(2 * k) << x, y, 1, 0, 0, 0, -u * x, -u * y;
+    a.row(2 * k + 1) << 0, 0, 0, x, y, 1, -v * x, -v * y;
+    b(2 * k) = u;
+    b(2 * k + 1) = v;
+  }
+  const Eigen::Matrix<double, 8, 1> h = a.fullPivLu().solve(b);
+  const double w = h(6) * q.x() + h(7) * q.y() + 1;
+  return {(h(0) * q.x() + h(1) * q.y() + h(2)) / w, (h(3) * q.x() + h(4) * q.y() + h(5)) / w};
+}
+
 // Forward then backward: a pixel of a cube face at frame t, moved by its forward flow, lands at
-// q in frame t + 1; the backward flow of frame t + 1, interpolated bilinearly at q between
-// four pixels of the same face, brings it back to the pixel centre (1e-3 px). Cubes only, so
-// that faces are planar; synthetic motion (translation and rotation).
+// q in frame t + 1; the backward flow of frame t + 1 brings it back to the pixel centre
+// (1e-3 px). On a planar face the backward map is a homography, which the backward flow of the
+// four pixel centres around q (all on the same face) determines exactly; it is applied at q.
+// Cubes only, so that faces are planar; synthetic motion (translation, rotation, a fall).
 TEST_F(DepthFlowTest, ForwardThenBackwardReturnsToTheStart) {
   scenes::SceneSpec scene = SmallScene(9);
   for (auto& o : scene.objects) o.shape = scenes::Shape::kCube;
@@ -187,20 +208,18 @@ TEST_F(DepthFlowTest, ForwardThenBackwardReturnsToTheStart) {
                 j0 = static_cast<int>(std::floor(qy - 0.5));
       if (i0 < 0 || j0 < 0 || i0 + 1 >= kSize || j0 + 1 >= kSize) continue;
       bool same = true;
-      double back[2] = {0, 0};
-      const double ax = qx - 0.5 - i0, ay = qy - 0.5 - j0;
-      for (int dj = 0; dj < 2 && same; ++dj) {
-        for (int di = 0; di < 2 && same; ++di) {
-          const std::size_t r = static_cast<std::size_t>(j0 + dj) * kSize + i0 + di;
-          same = out.frames[t + 1].ids[r] == id && face(t + 1, id, r) == f0;
-          const double weight = (di ? ax : 1 - ax) * (dj ? ay : 1 - ay);
-          back[0] += weight * df.backward_flow[((t + 1) * pixels + r) * 2];
-          back[1] += weight * df.backward_flow[((t + 1) * pixels + r) * 2 + 1];
-        }
+      Eigen::Vector2d src[4], dst[4];
+      for (int k = 0; k < 4 && same; ++k) {
+        const int i = i0 + k % 2, j = j0 + k / 2;
+        const std::size_t r = static_cast<std::size_t>(j) * kSize + i;
+        same = out.frames[t + 1].ids[r] == id && face(t + 1, id, r) == f0;
+        const float* back = &df.backward_flow[((t + 1) * pixels + r) * 2];
+        src[k] = {i + 0.5, j + 0.5};
+        dst[k] = src[k] + Eigen::Vector2d(back[0], back[1]);
       }
       if (!same) continue;
-      const double error =
-          std::hypot(qx + back[0] - (p % kSize + 0.5), qy + back[1] - (p / kSize + 0.5));
+      const Eigen::Vector2d start(p % kSize + 0.5, p / kSize + 0.5);
+      const double error = (HomographyThrough(src, dst, {qx, qy}) - start).norm();
       worst = std::max(worst, error);
       ++checked;
       ASSERT_LT(error, 1e-3) << "frame " << t << " pixel " << p;
