@@ -22,13 +22,20 @@ fs::path TemporarySibling(const fs::path& path) {
 }
 
 void WriteFileAtomic(const fs::path& path, const void* data, std::size_t size) {
+  WriteFileAtomic(path, {std::string_view(static_cast<const char*>(data), size)});
+}
+
+void WriteFileAtomic(const fs::path& path, std::initializer_list<std::string_view> parts) {
   const fs::path tmp = TemporarySibling(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
     throw IoError("ft::WriteFileAtomic(): cannot create '" + path.string() +
                   "': " + std::strerror(errno));
   }
-  const bool ok = std::fwrite(data, 1, size, f) == size;
+  bool ok = true;
+  for (const std::string_view part : parts) {
+    ok = ok && std::fwrite(part.data(), 1, part.size(), f) == part.size();
+  }
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
     std::remove(tmp.c_str());

@@ -4,6 +4,7 @@
 // half-written file under its final name.
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,9 @@ namespace ft {
 // Throws ft::IoError naming the file on failure; the temporary is removed.
 void WriteFileAtomic(const std::filesystem::path& path, const void* data, std::size_t size);
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
+// The same for the concatenation of `parts`, written one after the other without a copy.
+void WriteFileAtomic(const std::filesystem::path& path,
+                     std::initializer_list<std::string_view> parts);
 
 // Reads a whole file. Throws ft::IoError naming the file if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);

@@ -245,7 +245,11 @@ std::string ShapeToString(const std::vector<std::int64_t>& shape) {
   return os.str();
 }
 
-std::string EncodeNpy(DType dtype, const std::vector<std::int64_t>& shape, const void* data) {
+namespace {
+
+// The .npy header of an array (magic, version, length, dictionary, padding) and, in
+// `payload`, the byte size of its data.
+std::string NpyHeader(DType dtype, const std::vector<std::int64_t>& shape, std::size_t* payload) {
   FT_CHECK_MSG(HostIsLittleEndian(), "big-endian hosts are not supported");
   std::ostringstream dict;
   dict << "{'descr': '" << DTypeDescr(dtype) << "', 'fortran_order': False, 'shape': (";
@@ -264,21 +268,31 @@ std::string EncodeNpy(DType dtype, const std::vector<std::int64_t>& shape, const
   FT_CHECK(header.size() <= 65535);
 
   std::string out;
-  const std::size_t payload = static_cast<std::size_t>(n) * DTypeSize(dtype);
-  out.reserve(10 + header.size() + payload);
+  *payload = static_cast<std::size_t>(n) * DTypeSize(dtype);
   out.append(kMagic, 6);
   out.push_back('\x01');
   out.push_back('\x00');
   out.push_back(static_cast<char>(header.size() & 0xff));
   out.push_back(static_cast<char>(header.size() >> 8));
   out += header;
+  return out;
+}
+
+}  // namespace
+
+std::string EncodeNpy(DType dtype, const std::vector<std::int64_t>& shape, const void* data) {
+  std::size_t payload = 0;
+  std::string out = NpyHeader(dtype, shape, &payload);
   out.append(static_cast<const char*>(data), payload);
   return out;
 }
 
 void WriteNpy(const std::filesystem::path& path, DType dtype,
               const std::vector<std::int64_t>& shape, const void* data) {
-  WriteFileAtomic(path, EncodeNpy(dtype, shape, data));
+  // header and data are written one after the other: no copy of the (large) data
+  std::size_t payload = 0;
+  const std::string header = NpyHeader(dtype, shape, &payload);
+  WriteFileAtomic(path, {header, std::string_view(static_cast<const char*>(data), payload)});
 }
 
 void WriteNpy(const std::filesystem::path& path, const std::vector<std::int64_t>& shape,

@@ -12,6 +12,7 @@
 #include "core/rng.h"
 #include "dataset/layout.h"
 #include "generator/future_outputs.h"
+#include "render/depth_flow.h"
 #include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
@@ -44,6 +45,7 @@ SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfi
   render::RolloutRendererOptions options;
   options.tracks.grid_x = options.tracks.grid_y = config.grid;
   renderer_ = std::make_unique<render::RolloutRenderer>(options);
+  depth_flow_ = std::make_unique<render::DepthFlow>();
 }
 
 SceneWorker::~SceneWorker() = default;
@@ -148,7 +150,8 @@ SceneRecord SceneWorker::Generate(int index) {
           WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), w, h, 1, png);
       }
     }
-    WriteFutureOutputs(dir, f, outputs, renderer_->camera(), r.trajectory, rendered, r.events);
+    WriteFutureOutputs(dir, f, outputs, renderer_->camera(), r.trajectory, rendered, r.events,
+                       depth_flow_.get());
   }
 
   // arrays and the scene description, then the directory is renamed into place

@@ -18,7 +18,8 @@
 
 namespace ft::render {
 class RolloutRenderer;
-}
+struct DepthFlow;
+}  // namespace ft::render
 
 namespace ft::generator {
 
@@ -56,6 +57,7 @@ class SceneWorker {
   const std::vector<scenes::ShapeOption>& pool_;
   std::unique_ptr<sim::Engine> engine_;
   std::unique_ptr<render::RolloutRenderer> renderer_;
+  std::unique_ptr<render::DepthFlow> depth_flow_;  // reused buffers of the optional outputs
 };
 
 // The manifest's entry of a finished scene (dataset::MergeIntoManifest).

@@ -1,6 +1,7 @@
 #include "render/depth_flow.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -110,24 +111,23 @@ void ComputeDepthFlow(const Camera& camera, const scenes::Trajectory& trajectory
     throw InputError("render::ComputeDepthFlow(): " + std::to_string(labels.size()) +
                      " label frames for a " + std::to_string(frames) + "-frame trajectory");
   }
+  // the buffers are resized, not cleared, so that a reused DepthFlow keeps its memory (every
+  // value is written below)
   const std::size_t pixels = static_cast<std::size_t>(camera.width()) * camera.height();
-  out->depth.clear();
-  out->forward_flow.clear();
-  out->backward_flow.clear();
+  out->depth.resize(depth ? frames * pixels : 0);
+  out->forward_flow.resize(flow ? frames * pixels * 2 : 0);
+  out->backward_flow.resize(flow ? frames * pixels * 2 : 0);
   if (depth) {
-    out->depth.resize(frames * pixels);
     for (int t = 0; t < frames; ++t) DistanceDepth(camera, labels[t], &out->depth[t * pixels]);
   }
   if (flow) {
-    out->forward_flow.assign(frames * pixels * 2, 0.0f);
-    out->backward_flow.assign(frames * pixels * 2, 0.0f);
+    float* forward = out->forward_flow.data();
+    float* backward = out->backward_flow.data();
     for (int t = 0; t < frames; ++t) {
-      if (t + 1 < frames) {
-        SurfaceFlow(camera, trajectory, t, t + 1, labels[t], &out->forward_flow[t * pixels * 2]);
-      }
-      if (t > 0) {
-        SurfaceFlow(camera, trajectory, t, t - 1, labels[t], &out->backward_flow[t * pixels * 2]);
-      }
+      // from = to gives the zeros of the last forward and the first backward frame
+      SurfaceFlow(camera, trajectory, t, std::min(t + 1, frames - 1), labels[t],
+                  forward + t * pixels * 2);
+      SurfaceFlow(camera, trajectory, t, std::max(t - 1, 0), labels[t], backward + t * pixels * 2);
     }
   }
 }

@@ -37,7 +37,7 @@ void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int
 // The per-future arrays: depth [T, H, W], forward and backward flow [T, H, W, 2], the
 // forward flow at t mapping frame t to t + 1 (zeros at T - 1), the backward flow at t mapping
 // t to t - 1 (zeros at frame 0). `labels[t]` are frame t's buffers. An array is left empty
-// when not asked for.
+// when not asked for. A DepthFlow may be reused: its memory is kept.
 struct DepthFlow {
   std::vector<float> depth;
   std::vector<float> forward_flow;
