@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
@@ -119,6 +120,44 @@ TEST_P(OutputsDatasetTest, AllOutputsAreWrittenChecksummedAndLeaveTheRestUnchang
       }
     }
   }
+}
+
+// Shards merged are byte-identical to one run; verify sees a changed flow file; a rerun keeps
+// complete scenes and regenerates the one whose events.json was removed, to the same bytes.
+TEST_P(OutputsDatasetTest, ShardsMergeVerifyAndResumeCoverTheNewFiles) {
+  TempDir one("outputs_one"), sharded("outputs_sharded");
+  GenerateConfig c = Config(one.path(), GetParam());
+  c.outputs = ParseOutputs("depth,flow,events");
+  GenerateDataset(c);
+  for (int i = 0; i < 2; ++i) {
+    GenerateConfig s = c;
+    s.out = sharded.path();
+    s.shard_index = i;
+    s.shard_count = 2;
+    GenerateDataset(s);
+  }
+  dataset::MergeShardManifests(sharded.path());
+  EXPECT_EQ(ReadTree(sharded.path()), ReadTree(one.path()));
+
+  const fs::path scene = one.path() / "eval-id" / "00001";
+  const auto before = ReadTree(one.path());
+  {
+    std::FILE* f = std::fopen((scene / dataset::FutureForwardFlowPath(1)).c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    std::fseek(f, 200, SEEK_SET);
+    std::fputc(0x7f, f);
+    std::fclose(f);
+  }
+  long files = 0;
+  const auto problems = dataset::VerifyDataset(one.path(), &files);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_THAT(problems[0], HasSubstr("forward_flow.npy"));
+
+  fs::remove(scene / dataset::FutureEventsPath(0));
+  const GenerateSummary rerun = GenerateDataset(c);
+  EXPECT_EQ(rerun.scenes_kept, 1);
+  EXPECT_EQ(rerun.scenes_written, 1);
+  EXPECT_EQ(ReadTree(one.path()), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, OutputsDatasetTest, ::testing::Values("bullet", "ode"));

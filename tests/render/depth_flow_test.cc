@@ -52,6 +52,13 @@ class DepthFlowTest : public ::testing::TestWithParam<std::string> {
     delete renderer_;
     renderer_ = nullptr;
   }
+  // The label buffers of `trajectory` (of the current scene), its depth and flow.
+  static void Render(const scenes::Trajectory& trajectory, RenderedRollout* out, DepthFlow* df) {
+    renderer_->RenderRollout(trajectory, RgbFrames::kNone, out);
+    std::vector<LabelView> labels;
+    for (const Frame& f : out->frames) labels.push_back(f.labels());
+    ComputeDepthFlow(renderer_->camera(), trajectory, labels, true, true, df);
+  }
   static inline RolloutRenderer* renderer_ = nullptr;
 };
 
@@ -71,11 +78,8 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
     const sim::FutureRollout rollout = sim::RollOutFuture(*engine, scene, 1);
     const scenes::Trajectory& trajectory = rollout.trajectory;
     RenderedRollout out;
-    renderer_->RenderRollout(trajectory, RgbFrames::kNone, &out);
-    std::vector<LabelView> labels;
-    for (const Frame& f : out.frames) labels.push_back(f.labels());
     DepthFlow df;
-    ComputeDepthFlow(renderer_->camera(), trajectory, labels, true, true, &df);
+    Render(trajectory, &out, &df);
     const Camera& camera = renderer_->camera();
     const std::size_t pixels = kSize * kSize;
     const int frames = trajectory.frames();
@@ -172,11 +176,8 @@ TEST_F(DepthFlowTest, ForwardThenBackwardReturnsToTheStart) {
   renderer_->BeginScene(scene);
   const scenes::Trajectory trajectory = testing::SyntheticTrajectory(scene, 8);
   RenderedRollout out;
-  renderer_->RenderRollout(trajectory, RgbFrames::kNone, &out);
-  std::vector<LabelView> labels;
-  for (const Frame& f : out.frames) labels.push_back(f.labels());
   DepthFlow df;
-  ComputeDepthFlow(renderer_->camera(), trajectory, labels, false, true, &df);
+  Render(trajectory, &out, &df);
   const Camera& camera = renderer_->camera();
   const std::size_t pixels = kSize * kSize;
 
