@@ -20,6 +20,10 @@ TEST(LayoutTest, PathsFollowTheFormat) {
   EXPECT_EQ(FutureFramesDir(7), "frames/f007");
   EXPECT_EQ(FrameRgbPath(0, 1), "frames/f000/rgb_00001.png");
   EXPECT_EQ(FrameMaskPath(12, 23), "frames/f012/mask_00023.png");
+  EXPECT_EQ(FutureDepthPath(7), "frames/f007/depth.npy");
+  EXPECT_EQ(FutureForwardFlowPath(7), "frames/f007/forward_flow.npy");
+  EXPECT_EQ(FutureBackwardFlowPath(7), "frames/f007/backward_flow.npy");
+  EXPECT_EQ(FutureEventsPath(7), "frames/f007/events.json");
 }
 
 TEST(LayoutTest, ShardManifestNames) {

@@ -56,6 +56,9 @@ TEST_F(SceneFilesTest, ManifestEntriesAreTyped) {
   EXPECT_EQ(s.width, 64);
   EXPECT_EQ(s.height, 64);
   EXPECT_TRUE(s.has_frames());
+  EXPECT_EQ(s.outputs, (std::vector<std::string>{"rgb", "mask"})) << "absent: the default";
+  EXPECT_TRUE(s.has_output("mask"));
+  EXPECT_FALSE(s.has_output("flow"));
   ASSERT_EQ(s.scenes.size(), 2u);
   EXPECT_EQ(s.scenes[1].index, 1);
   EXPECT_EQ(s.scenes[1].id, "00001");
@@ -137,6 +140,10 @@ TEST_F(SceneFilesTest, MalformedManifestsNameTheField) {
           {"config": {"preset": "movi-a", "frames": "all", "futures": -1, "grid": 8},
            "preset": {}, "engine": {}, "scenes": []}}})",
        "splits['a'].config.futures = -1 is out of range"},
+      {R"({"format": "futuretracks-dataset", "format_version": 1, "splits": {"a":
+          {"config": {"preset": "movi-a", "frames": "all", "outputs": "depth", "futures": 1,
+           "grid": 8}, "preset": {}, "engine": {}, "scenes": []}}})",
+       "splits['a'].config.outputs must be an array of output names"},
   };
   const fs::path dir = root().parent_path() / (root().filename().string() + "_manifests");
   fs::create_directories(dir);
