@@ -29,6 +29,10 @@ std::atomic<WriteFaultHook> g_write_fault_hook{nullptr};
 void SetWriteFaultHook(WriteFaultHook hook) { g_write_fault_hook.store(hook); }
 
 void WriteFileAtomic(const fs::path& path, const void* data, std::size_t size) {
+  WriteFileAtomic(path, {std::string_view(static_cast<const char*>(data), size)});
+}
+
+void WriteFileAtomic(const fs::path& path, std::initializer_list<std::string_view> parts) {
   const WriteFaultHook hook = g_write_fault_hook.load();
   const int injected = hook != nullptr ? hook(path) : 0;
   const fs::path tmp = TemporarySibling(path);
@@ -37,11 +41,16 @@ void WriteFileAtomic(const fs::path& path, const void* data, std::size_t size) {
     throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   }
   int err = 0;
-  if (injected != 0) {
-    std::fwrite(data, 1, size / 2, f);  // a write that fails partway
-    err = injected;
-  } else if (std::fwrite(data, 1, size, f) != size) {
-    err = errno;
+  for (const std::string_view part : parts) {
+    if (injected != 0) {
+      std::fwrite(part.data(), 1, part.size() / 2, f);  // a write that fails partway
+      err = injected;
+      break;
+    }
+    if (std::fwrite(part.data(), 1, part.size(), f) != part.size()) {
+      err = errno;
+      break;
+    }
   }
   if (std::fclose(f) != 0 && err == 0) err = errno;
   if (err != 0) {

@@ -22,6 +22,7 @@ SceneFiles::SceneFiles(const fs::path& root, const SplitEntry& split, const Scen
   split_.engine = split.engine;
   split_.engine_version = split.engine_version;
   split_.frames_kept = split.frames_kept;
+  split_.outputs = split.outputs;
   split_.futures = split.futures;
   split_.frames = split.frames;
   split_.grid = split.grid;
@@ -36,8 +37,18 @@ void SceneFiles::CheckExists() const {
   }
 }
 
-OrderedJson SceneFiles::ReadSceneJson() const {
-  const fs::path path = Path(kSceneJson);
+OrderedJson SceneFiles::ReadSceneJson() const { return ReadJsonObject(kSceneJson); }
+
+OrderedJson SceneFiles::ReadEvents(int future) const {
+  OrderedJson j = ReadJsonObject(FutureEventsPath(future));
+  if (!j.contains("collisions") || !j["collisions"].is_array()) {
+    throw InputError(Quote(Path(FutureEventsPath(future))) + ": expected a \"collisions\" array");
+  }
+  return j;
+}
+
+OrderedJson SceneFiles::ReadJsonObject(const fs::path& relative) const {
+  const fs::path path = Path(relative);
   OrderedJson j;
   try {
     j = OrderedJson::parse(ReadFile(path));
@@ -119,6 +130,36 @@ NpyArray SceneFiles::ReadTracks() const {
 NpyArray SceneFiles::ReadVisible() const { return ReadArray(kVisibleNpy); }
 NpyArray SceneFiles::ReadQueryObjects() const { return ReadArray(kQueryObjectsNpy); }
 NpyArray SceneFiles::ReadPoses() const { return ReadArray(kPosesNpy); }
+
+NpyArray SceneFiles::ReadShapedArray(const fs::path& name, DType dtype,
+                                     const std::vector<std::int64_t>& shape,
+                                     const char* axes) const {
+  const fs::path path = Path(name);
+  NpyArray a = ReadNpy(path);
+  if (a.dtype != dtype || a.shape != shape) {
+    throw InputError(Quote(path) + ": expected " + DTypeName(dtype) + " " + ShapeToString(shape) +
+                     " = " + axes + " (from " + kManifestJson + "), got " + DTypeName(a.dtype) +
+                     " " + ShapeToString(a.shape));
+  }
+  return a;
+}
+
+NpyArray SceneFiles::ReadDepth(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadShapedArray(FutureDepthPath(future), DType::kFloat32, {t, h, w}, "[T, H, W]");
+}
+
+NpyArray SceneFiles::ReadForwardFlow(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadShapedArray(FutureForwardFlowPath(future), DType::kFloat32, {t, h, w, 2},
+                         "[T, H, W, 2]");
+}
+
+NpyArray SceneFiles::ReadBackwardFlow(int future) const {
+  const std::int64_t t = split_.frames, h = split_.height, w = split_.width;
+  return ReadShapedArray(FutureBackwardFlowPath(future), DType::kFloat32, {t, h, w, 2},
+                         "[T, H, W, 2]");
+}
 
 std::vector<SceneFiles> SplitScenes(const Manifest& manifest, const std::string& name) {
   const SplitEntry& split = manifest.Split(name);

@@ -11,6 +11,8 @@
 #include "core/png.h"
 #include "core/rng.h"
 #include "dataset/layout.h"
+#include "generator/future_outputs.h"
+#include "render/depth_flow.h"
 #include "render/rollout_renderer.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_sampler.h"
@@ -43,6 +45,7 @@ SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfi
   render::RolloutRendererOptions options;
   options.tracks.grid_x = options.tracks.grid_y = config.grid;
   renderer_ = std::make_unique<render::RolloutRenderer>(options);
+  depth_flow_ = std::make_unique<render::DepthFlow>();
 }
 
 SceneWorker::~SceneWorker() = default;
@@ -117,17 +120,18 @@ SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
   out.visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
   OrderedJson future_records = OrderedJson::array();
   render::RenderedRollout rendered;
+  const Outputs& outputs = config_.outputs;
   for (int f = 0; f < futures; ++f) {
-    const sim::FutureRollout r =
-        sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{}, config_.max_future_attempts);
+    const sim::FutureRollout r = sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{},
+                                                    config_.max_future_attempts, 0, outputs.events);
     for (int k = 0; k < sim::kRolloutFaultCount; ++k) record.rejections[k] += r.rejections[k];
     for (double v : r.trajectory.data()) out.poses.push_back(static_cast<float>(v));
     future_records.push_back(FutureJson(f, r));
 
     const bool all_frames = config_.frames == FramesKept::kAll;
-    const render::RgbFrames rgb = all_frames ? render::RgbFrames::kAll
-                                  : f == 0   ? render::RgbFrames::kFirst
-                                             : render::RgbFrames::kNone;
+    const render::RgbFrames rgb = all_frames && outputs.rgb ? render::RgbFrames::kAll
+                                  : f == 0                  ? render::RgbFrames::kFirst
+                                                            : render::RgbFrames::kNone;
     renderer_->RenderRollout(r.trajectory, rgb, &rendered);
     out.tracks.insert(out.tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
     out.visible.insert(out.visible.end(), rendered.tracks.visible.begin(),
@@ -138,7 +142,7 @@ SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
       out.mask = rendered.frames[0].ids;
       out.query_objects = rendered.tracks.query_objects;
     }
-    if (sink) sink(f, rendered);
+    if (sink) sink(f, r, rendered);
   }
   out.scene_json = scenes::ToJson(scene);
   out.scene_json["futures"] = future_records;
@@ -151,19 +155,28 @@ SceneRecord SceneWorker::Generate(int index) {
   PngWriteOptions png;
   png.compression_level = 1;
 
-  // every frame's PNGs go to disk as they are made (frames "all")
+  // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made
   const bool all_frames = config_.frames == FramesKept::kAll;
-  SceneArrays s = Compute(index, [&](int f, const render::RenderedRollout& rendered) {
-    if (!all_frames) return;
-    fs::create_directories(dir / dataset::FutureFramesDir(f));
-    for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
-      const render::Frame& frame = rendered.frames[t];
-      WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), rendered.width, rendered.height,
-               3, png);
-      WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), rendered.width,
-               rendered.height, 1, png);
-    }
-  });
+  const Outputs& outputs = config_.outputs;
+  SceneArrays s = Compute(
+      index, [&](int f, const sim::FutureRollout& r, const render::RenderedRollout& rendered) {
+        if (all_frames && (outputs.rgb || outputs.mask)) {
+          fs::create_directories(dir / dataset::FutureFramesDir(f));
+          for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
+            const render::Frame& frame = rendered.frames[t];
+            if (outputs.rgb) {
+              WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), rendered.width,
+                       rendered.height, 3, png);
+            }
+            if (outputs.mask) {
+              WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), rendered.width,
+                       rendered.height, 1, png);
+            }
+          }
+        }
+        WriteFutureOutputs(dir, f, outputs, renderer_->camera(), r.trajectory, rendered, r.events,
+                           depth_flow_.get());
+      });
 
   // frame 0, the arrays and the scene description, then the directory is renamed into place
   const int w = s.width, h = s.height, g = s.grid;

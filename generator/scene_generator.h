@@ -15,10 +15,12 @@
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
 #include "sim/engine.h"
+#include "sim/future_rollout.h"
 #include "sim/rollout_check.h"
 
 namespace ft::render {
 class RolloutRenderer;
+struct DepthFlow;
 struct RenderedRollout;
 }  // namespace ft::render
 
@@ -49,9 +51,11 @@ struct SceneArrays {
   std::vector<std::uint8_t> visible;        // [F, T, G, G]
 };
 
-// Receives each future's rendered frames as they are made (they are not kept): future index,
-// then the rollout (frames[t].rgb for the frames config.frames keeps, frames[t].ids for all).
-using FutureFramesSink = std::function<void(int, const render::RenderedRollout&)>;
+// Receives each future as it is made (its frames are not kept): the future index, its rollout
+// (trajectory, collision events when config.outputs asks for them), then its renders
+// (frames[t].rgb for the frames config.frames keeps, frames[t].ids for all).
+using FutureFramesSink =
+    std::function<void(int, const sim::FutureRollout&, const render::RenderedRollout&)>;
 
 // Per-thread state: one engine and one renderer (with its own OSMesa context, current on
 // the thread that created the worker) reused across scenes. Create and use a worker on one
@@ -79,6 +83,7 @@ class SceneWorker {
   const std::vector<scenes::ShapeOption>& pool_;
   std::unique_ptr<sim::Engine> engine_;
   std::unique_ptr<render::RolloutRenderer> renderer_;
+  std::unique_ptr<render::DepthFlow> depth_flow_;  // reused buffers of the optional outputs
 };
 
 // The manifest's entry of a finished scene (dataset::MergeIntoManifest).

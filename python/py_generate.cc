@@ -80,13 +80,14 @@ py::dict GenerateScene(std::uint64_t seed, int scene_index, const std::string& s
     }
     generator::Validate(config);
     ThreadWorker& w = WorkerFor(config);
-    s = w.worker->Compute(scene_index, [&](int, const render::RenderedRollout& r) {
-      if (!all) return;
-      for (const render::Frame& frame : r.frames) {
-        rgb.insert(rgb.end(), frame.rgb.begin(), frame.rgb.end());
-        ids.insert(ids.end(), frame.ids.begin(), frame.ids.end());
-      }
-    });
+    s = w.worker->Compute(scene_index,
+                          [&](int, const sim::FutureRollout&, const render::RenderedRollout& r) {
+                            if (!all) return;
+                            for (const render::Frame& frame : r.frames) {
+                              rgb.insert(rgb.end(), frame.rgb.begin(), frame.rgb.end());
+                              ids.insert(ids.end(), frame.ids.begin(), frame.ids.end());
+                            }
+                          });
   }
   const py::ssize_t f = s->futures, t = s->frames, n = s->objects, g = s->grid;
   const py::ssize_t h = s->height, wd = s->width;

@@ -14,3 +14,7 @@ if(_ft_export_python)
   set_tests_properties(generator_tapvid_export_numpy PROPERTIES
                        LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+ft_add_test(outputs_test LIBS ft::generator ft::engines ft::dataset)
+# the preview helpers take OpenCV images
+find_package(OpenCV REQUIRED COMPONENTS core)
+ft_add_test(preview_overlays_test LIBS ft::generator ft::engines opencv_core)
