@@ -32,15 +32,6 @@ fs::path FirstSymlink(const fs::path& root, const fs::path& relative) {
   return {};
 }
 
-std::string IndexString(std::int64_t flat, const std::vector<std::int64_t>& shape) {
-  std::vector<std::int64_t> index(shape.size());
-  for (std::size_t d = shape.size(); d-- > 0;) {
-    index[d] = flat % shape[d];
-    flat /= shape[d];
-  }
-  return ShapeToString(index);
-}
-
 }  // namespace
 
 fs::path CanonicalFolder(const ExternalFolder& folder) {
@@ -76,7 +67,8 @@ void CheckFiniteFloats(const float* x, const std::vector<std::int64_t>& shape,
       std::ostringstream value;
       value << x[i];
       throw InputError(where + ": non-finite value " + value.str() + " at " +
-                       IndexString(i, shape) + "; " + expected + " with finite pixel coordinates");
+                       FlatIndexToString(i, shape) + "; " + expected +
+                       " with finite pixel coordinates");
     }
   }
 }
@@ -114,7 +106,7 @@ NpyArray ReadExternalArray(const ExternalFolder& folder, const fs::path& path,
     for (std::int64_t i = 0; i < a.NumElements(); ++i) {
       if (v[i] > 1) {
         throw InputError(where + ": value " + std::to_string(v[i]) + " at " +
-                         IndexString(i, shape) + "; " + expected +
+                         FlatIndexToString(i, shape) + "; " + expected +
                          " holding 1 (visible) or 0 (occluded)");
       }
     }

@@ -11,15 +11,6 @@
 namespace ft::benchmarks {
 namespace {
 
-std::string IndexToString(std::int64_t flat, const std::vector<std::int64_t>& shape) {
-  std::vector<std::int64_t> index(shape.size());
-  for (std::size_t d = shape.size(); d-- > 0;) {
-    index[d] = flat % shape[d];
-    flat /= shape[d];
-  }
-  return ShapeToString(index);
-}
-
 // Object ids as int32, from any of the accepted integer dtypes.
 template <typename T>
 std::vector<std::int32_t> ToObjectIds(const ArrayView& array, const std::string& where) {
@@ -29,7 +20,7 @@ std::vector<std::int32_t> ToObjectIds(const ArrayView& array, const std::string&
     const std::int64_t v = static_cast<std::int64_t>(data[i]);
     if (v < 0 || v > std::numeric_limits<std::int32_t>::max()) {
       throw InputError(where + ": object id " + std::to_string(v) + " at " +
-                       IndexToString(i, array.shape) +
+                       FlatIndexToString(i, array.shape) +
                        " is out of range (expected 0 = floor or a positive id)");
     }
     ids[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(v);
@@ -109,7 +100,7 @@ void ValidateTrackArray(const ArrayView& array, const std::string& where) {
       std::ostringstream value;
       value << data[i];
       throw InputError(where + ": non-finite value " + value.str() + " at " +
-                       IndexToString(i, array.shape) + ", expected finite pixel coordinates");
+                       FlatIndexToString(i, array.shape) + ", expected finite pixel coordinates");
     }
   }
 }

@@ -386,4 +386,13 @@ NpyArray ReadNpy(const std::filesystem::path& path, const NpyReadLimits& limits)
   return DecodeNpy(ReadFile(path), path.string(), limits);
 }
 
+std::string FlatIndexToString(std::int64_t flat, const std::vector<std::int64_t>& shape) {
+  std::vector<std::int64_t> index(shape.size());
+  for (std::size_t d = shape.size(); d-- > 0;) {
+    index[d] = flat % shape[d];
+    flat /= shape[d];
+  }
+  return ShapeToString(index);
+}
+
 }  // namespace ft

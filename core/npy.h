@@ -63,5 +63,7 @@ NpyArray ReadNpy(const std::filesystem::path& path, const NpyReadLimits& limits 
 
 // Shape as "[2, 3, 4]".
 std::string ShapeToString(const std::vector<std::int64_t>& shape);
+// The C-order index of element `flat` of an array of `shape`, as "[0, 2, 1]".
+std::string FlatIndexToString(std::int64_t flat, const std::vector<std::int64_t>& shape);
 
 }  // namespace ft
