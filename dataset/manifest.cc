@@ -120,12 +120,7 @@ SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const f
 }
 
 OrderedJson ReadManifestJson(const fs::path& path) {
-  OrderedJson m;
-  try {
-    m = OrderedJson::parse(ReadFile(path));
-  } catch (const OrderedJson::parse_error& e) {
-    throw InputError("'" + path.string() + "' is not valid JSON: " + e.what());
-  }
+  OrderedJson m = ParseOrderedJson(ReadFile(path), path.string());
   if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" || !m.contains("splits") ||
       !m["splits"].is_object()) {
     throw InputError("'" + path.string() +

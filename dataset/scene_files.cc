@@ -49,12 +49,7 @@ OrderedJson SceneFiles::ReadEvents(int future) const {
 
 OrderedJson SceneFiles::ReadJsonObject(const fs::path& relative) const {
   const fs::path path = Path(relative);
-  OrderedJson j;
-  try {
-    j = OrderedJson::parse(ReadFile(path));
-  } catch (const OrderedJson::parse_error& e) {
-    throw InputError(Quote(path) + " is not valid JSON: " + e.what());
-  }
+  const OrderedJson j = ParseOrderedJson(ReadFile(path), path.string());
   if (!j.is_object()) throw InputError(Quote(path) + ": expected a JSON object");
   return j;
 }

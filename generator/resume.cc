@@ -31,7 +31,7 @@ std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {
     const fs::path record = dataset::SceneRecordPath(out_, split_, id);
     if (!fs::is_regular_file(record)) return std::nullopt;
     try {
-      const OrderedJson r = OrderedJson::parse(ReadFile(record));
+      const OrderedJson r = ParseOrderedJson(ReadFile(record), record.string());
       if (r.value("identity", OrderedJson()) != IdentityJson()) return std::nullopt;
       entry = r.at("entry");
     } catch (const std::exception&) {
