@@ -6,9 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -65,6 +67,31 @@ inline bool RunKilledAfter(const std::string& tool, const std::vector<std::strin
   ::waitpid(pid, &status, 0);
   if (WIFSIGNALED(status)) return true;
   *ended_after = delay;
+  return false;
+}
+
+// The arguments joined by spaces, for RunBuiltTool.
+inline std::string JoinArgs(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += (s.empty() ? "" : " ") + a;
+  return s;
+}
+
+// Kills a run of `FT_BIN_DIR/<tool> <args...>` at moment `m` of `moments` spread over
+// `*run_length`, at (2m + 1) / (2 moments) of it, after `prepare()` (e.g. a fresh output
+// folder). A run that ends before its moment (the machine got faster than the estimate)
+// shortens `*run_length` to how long it ran, and the moment is tried again, up to 4 times.
+// Returns whether a running process was killed; `*delay` is the moment last tried.
+inline bool KillAtMoment(const std::string& tool, const std::vector<std::string>& args, int m,
+                         int moments, std::chrono::milliseconds* run_length,
+                         const std::function<void()>& prepare, std::chrono::milliseconds* delay) {
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    prepare();
+    *delay = std::chrono::milliseconds(run_length->count() * (2 * m + 1) / (2 * moments));
+    std::chrono::milliseconds ended_after{0};
+    if (RunKilledAfter(tool, args, *delay, &ended_after)) return true;
+    *run_length = std::min(*run_length, ended_after);
+  }
   return false;
 }
 

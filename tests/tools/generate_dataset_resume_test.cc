@@ -25,17 +25,6 @@ std::vector<std::string> Args(const fs::path& out) {
           "3",     "--frames",   "all",     "--seed",  "21",       "--threads", "2"};
 }
 
-std::string Joined(const std::vector<std::string>& args) {
-  std::string s;
-  for (const auto& a : args) s += (s.empty() ? "" : " ") + a;
-  return s;
-}
-
-bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay,
-                std::chrono::milliseconds* ended_after) {
-  return ft::testing::RunKilledAfter("generate-dataset", args, delay, ended_after);
-}
-
 double Seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -45,14 +34,14 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   const fs::path reference = dir.path() / "reference";
   auto t0 = Clock::now();
   const ft::testing::ToolResult ref =
-      ft::testing::RunBuiltTool("generate-dataset", Joined(Args(reference)));
+      ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(Args(reference)));
   const double full = Seconds(t0);
   ASSERT_EQ(ref.code, 0) << ref.output;
   const auto expected = ft::test_support::ReadTree(reference);
 
   // a finished command run again keeps every scene
   const ft::testing::ToolResult again =
-      ft::testing::RunBuiltTool("generate-dataset", Joined(Args(reference)));
+      ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(Args(reference)));
   EXPECT_EQ(again.code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("all 6 scene(s) of split 'eval-id'"));
   EXPECT_THAT(again.output, HasSubstr("nothing generated"));
@@ -67,18 +56,13 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   for (int m = 0; m < kMoments; ++m) {
     const fs::path out = dir.path() / ("killed_" + std::to_string(m));
     std::chrono::milliseconds delay{0};
-    bool was_killed = false;
-    for (int attempt = 0; attempt < 4 && !was_killed; ++attempt) {
-      fs::remove_all(out);
-      delay = std::chrono::milliseconds(run_length.count() * (2 * m + 1) / (2 * kMoments));
-      std::chrono::milliseconds ended_after{0};
-      was_killed = RunAndKill(Args(out), delay, &ended_after);
-      if (!was_killed) run_length = std::min(run_length, ended_after);
-    }
+    const bool was_killed = ft::testing::KillAtMoment(
+        "generate-dataset", Args(out), m, kMoments, &run_length, [&] { fs::remove_all(out); },
+        &delay);
     killed += was_killed ? 1 : 0;
     t0 = Clock::now();
     const ft::testing::ToolResult rerun =
-        ft::testing::RunBuiltTool("generate-dataset", Joined(Args(out)));
+        ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(Args(out)));
     const double rerun_seconds = Seconds(t0);
     ASSERT_EQ(rerun.code, 0) << rerun.output;
     EXPECT_TRUE(ft::test_support::ReadTree(out) == expected)
@@ -96,7 +80,7 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   for (int i = 0; i < 3; ++i) {
     std::vector<std::string> args = Args(shards);
     args.insert(args.end(), {"--shard", std::to_string(i) + "/3"});
-    ASSERT_EQ(ft::testing::RunBuiltTool("generate-dataset", Joined(args)).code, 0);
+    ASSERT_EQ(ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(args)).code, 0);
   }
   const auto merge_args = [](const fs::path& root) {
     return std::vector<std::string>{"merge", root.string()};
@@ -104,13 +88,15 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   const fs::path merged = dir.path() / "merged";
   fs::copy(shards, merged, fs::copy_options::recursive);
   t0 = Clock::now();
-  ASSERT_EQ(ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(merged))).code, 0);
+  ASSERT_EQ(
+      ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(merge_args(merged))).code,
+      0);
   const double merge_seconds = Seconds(t0);
   EXPECT_TRUE(ft::test_support::ReadTree(merged) == expected);
   // a merge with nothing left to do: the program's start-up, before the merge's own work
   t0 = Clock::now();
   const ft::testing::ToolResult noop =
-      ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(merged)));
+      ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(merge_args(merged)));
   const double startup_seconds = Seconds(t0);
   EXPECT_EQ(noop.code, 0) << noop.output;
   EXPECT_THAT(noop.output, HasSubstr("nothing to merge"));
@@ -124,13 +110,13 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
     const double at = startup_seconds * 0.8 +
                       (merge_seconds - startup_seconds * 0.8) * (2 * m + 1) / (2 * kMergeMoments);
     std::chrono::milliseconds ended_after{0};
-    merges_killed +=
-        RunAndKill(merge_args(out), std::chrono::milliseconds(static_cast<int>(1000.0 * at)),
-                   &ended_after)
-            ? 1
-            : 0;
+    merges_killed += ft::testing::RunKilledAfter(
+                         "generate-dataset", merge_args(out),
+                         std::chrono::milliseconds(static_cast<int>(1000.0 * at)), &ended_after)
+                         ? 1
+                         : 0;
     const ft::testing::ToolResult rerun =
-        ft::testing::RunBuiltTool("generate-dataset", Joined(merge_args(out)));
+        ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(merge_args(out)));
     ASSERT_EQ(rerun.code, 0) << rerun.output;
     EXPECT_TRUE(ft::test_support::ReadTree(out) == expected) << "merge killed after " << at << " s";
     fs::remove_all(out);

@@ -28,12 +28,6 @@ std::vector<std::string> BenchArgs(const fs::path& data, const fs::path& out) {
           "--threads", "1",           "--out",     out.string()};
 }
 
-std::string Joined(const std::vector<std::string>& args) {
-  std::string s;
-  for (const auto& a : args) s += (s.empty() ? "" : " ") + a;
-  return s;
-}
-
 // "(C predictions computed, R reused)" of a scoring run
 std::pair<int, int> ComputedReused(const std::string& output) {
   const std::size_t at = output.find(" predictions computed, ");
@@ -54,7 +48,7 @@ TEST(RunBenchmarkResumeTest, KilledRunsReuseFinishedPredictions) {
             0);
   const fs::path reference = dir.path() / "reference";
   const auto t0 = Clock::now();
-  const auto ref = RunBuiltTool("run-benchmark", Joined(BenchArgs(data, reference)));
+  const auto ref = RunBuiltTool("run-benchmark", ft::testing::JoinArgs(BenchArgs(data, reference)));
   const auto full = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0);
   ASSERT_EQ(ref.code, 0) << ref.output;
   const auto [total, none] = ComputedReused(ref.output);
@@ -67,25 +61,19 @@ TEST(RunBenchmarkResumeTest, KilledRunsReuseFinishedPredictions) {
   int killed = 0, reused_somewhere = 0;
   for (int m = 0; m < kMoments; ++m) {
     const fs::path out = dir.path() / ("killed_" + std::to_string(m));
-    bool was_killed = false;
-    for (int attempt = 0; attempt < 4 && !was_killed; ++attempt) {
-      fs::remove_all(out);
-      const auto delay =
-          std::chrono::milliseconds(run_length.count() * (2 * m + 1) / (2 * kMoments));
-      std::chrono::milliseconds ended_after{0};
-      was_killed =
-          ft::testing::RunKilledAfter("run-benchmark", BenchArgs(data, out), delay, &ended_after);
-      if (!was_killed) run_length = std::min(run_length, ended_after);
-    }
+    std::chrono::milliseconds delay{0};
+    const bool was_killed = ft::testing::KillAtMoment(
+        "run-benchmark", BenchArgs(data, out), m, kMoments, &run_length,
+        [&] { fs::remove_all(out); }, &delay);
     killed += was_killed ? 1 : 0;
-    const auto rerun = RunBuiltTool("run-benchmark", Joined(BenchArgs(data, out)));
+    const auto rerun = RunBuiltTool("run-benchmark", ft::testing::JoinArgs(BenchArgs(data, out)));
     ASSERT_EQ(rerun.code, 0) << rerun.output;
     const auto [computed, reused] = ComputedReused(rerun.output);
     EXPECT_EQ(computed + reused, total) << rerun.output;
     reused_somewhere += reused > 0 ? 1 : 0;
     EXPECT_EQ(ft::ReadFile(out / "leaderboard.csv"), expected) << "moment " << m;
     // a finished run, run again, computes nothing
-    const auto again = RunBuiltTool("run-benchmark", Joined(BenchArgs(data, out)));
+    const auto again = RunBuiltTool("run-benchmark", ft::testing::JoinArgs(BenchArgs(data, out)));
     EXPECT_THAT(again.output, HasSubstr("(0 predictions computed, 12 reused)"));
     std::printf("moment %d: rerun computed %d, reused %d\n", m, computed, reused);
     fs::remove_all(out);
