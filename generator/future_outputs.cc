@@ -27,18 +27,21 @@ OrderedJson EventsJson(const std::vector<sim::CollisionEvent>& events,
 }
 
 void WriteFutureOutputs(const fs::path& dir, int future, const Outputs& outputs,
-                        const render::Camera& camera, const scenes::Trajectory& trajectory,
+                        const render::RolloutRenderer& renderer,
+                        const scenes::Trajectory& trajectory,
                         const render::RenderedRollout& rendered,
                         const std::vector<sim::CollisionEvent>& events,
                         render::DepthFlow* scratch) {
   if (!outputs.depth && !outputs.flow && !outputs.events) return;
+  const render::Camera& camera = renderer.camera();
   fs::create_directories(dir / dataset::FutureFramesDir(future));
   if (outputs.depth || outputs.flow) {
     std::vector<render::LabelView> labels;
     labels.reserve(rendered.frames.size());
     for (const render::Frame& frame : rendered.frames) labels.push_back(frame.labels());
     render::DepthFlow& arrays = *scratch;
-    render::ComputeDepthFlow(camera, trajectory, labels, outputs.depth, outputs.flow, &arrays);
+    render::ComputeDepthFlow(camera, renderer.scene(), renderer.meshes(), trajectory, labels,
+                             outputs.depth, outputs.flow, &arrays);
     const std::int64_t t = trajectory.frames(), h = camera.height(), w = camera.width();
     if (outputs.depth) {
       WriteNpy(dir / dataset::FutureDepthPath(future), DType::kFloat32, {t, h, w},

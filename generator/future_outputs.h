@@ -12,6 +12,7 @@
 namespace ft::render {
 class Camera;
 struct RenderedRollout;
+class RolloutRenderer;
 struct DepthFlow;
 }  // namespace ft::render
 
@@ -25,10 +26,12 @@ OrderedJson EventsJson(const std::vector<sim::CollisionEvent>& events,
 
 // Writes the depth, flow and events files `outputs` selects for future `future` into the
 // scene directory `dir` (frames/fFFF/ is created when needed), from its rendered label
-// buffers, its trajectory and its events. `scratch` holds the arrays (reused from future to
-// future: large arrays allocated afresh cost more than computing them).
+// buffers (of `renderer`'s current scene and camera), its trajectory and its events. `scratch`
+// holds the arrays (reused from future to future: large arrays allocated afresh cost more than
+// computing them).
 void WriteFutureOutputs(const std::filesystem::path& dir, int future, const Outputs& outputs,
-                        const render::Camera& camera, const scenes::Trajectory& trajectory,
+                        const render::RolloutRenderer& renderer,
+                        const scenes::Trajectory& trajectory,
                         const render::RenderedRollout& rendered,
                         const std::vector<sim::CollisionEvent>& events, render::DepthFlow* scratch);
 

@@ -174,7 +174,7 @@ SceneRecord SceneWorker::Generate(int index) {
             }
           }
         }
-        WriteFutureOutputs(dir, f, outputs, renderer_->camera(), r.trajectory, rendered, r.events,
+        WriteFutureOutputs(dir, f, outputs, *renderer_, r.trajectory, rendered, r.events,
                            depth_flow_.get());
       });
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/pose.h"
 #include "render/ray_cast.h"
 
 namespace ft::render {
@@ -26,7 +27,8 @@ Eigen::Vector3d PixelDirection(const Camera& camera, int i, int j) {
 
 }  // namespace
 
-void DistanceDepth(const Camera& camera, const LabelView& labels, float* out) {
+void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const LabelView& labels,
+                   double* out) {
   CheckLabels(labels, "DistanceDepth()");
   const int w = camera.width(), h = camera.height();
   const Eigen::Matrix3d& r = camera.world_from_camera();
@@ -35,25 +37,38 @@ void DistanceDepth(const Camera& camera, const LabelView& labels, float* out) {
     for (int i = 0; i < w; ++i) {
       const std::size_t p = static_cast<std::size_t>(j) * w + i;
       const float z = labels.depth[p];
+      const int id = labels.ids[p];
       if (!(z > 0.0f)) {
-        out[p] = std::numeric_limits<float>::infinity();
+        out[p] = std::numeric_limits<double>::infinity();
         continue;
       }
       const Eigen::Vector3d d = PixelDirection(camera, i, j);
-      double distance = z * d.norm();
-      if (labels.ids[p] == kFloorId) {
+      double distance = z * d.norm();  // the label pass's, where no exact cast applies
+      if (id == kFloorId) {
         // the floor plane z = 0, exactly: camera centre + s * (R d / |d|)
         const double dz = (r * d).z() / d.norm();
         if (dz < 0.0) distance = -cz / dz;
+      } else {
+        if (id > caster.objects()) {
+          throw InputError("render::DistanceDepth(): pixel (" + std::to_string(i) + ", " +
+                           std::to_string(j) + ") has id " + std::to_string(id) + " of a " +
+                           std::to_string(caster.objects()) + "-object scene");
+        }
+        Ray ray;
+        ray.origin = camera.position();
+        ray.direction = r * d / d.norm();
+        const RayHit hit = caster.CastObject(ray, id);
+        if (hit.object == id) distance = hit.distance;
       }
-      out[p] = static_cast<float>(distance);
+      out[p] = distance;
     }
   }
 }
 
 void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int from, int to,
-                 const LabelView& labels, float* out) {
+                 const LabelView& labels, const double* distance, float* out) {
   CheckLabels(labels, "SurfaceFlow()");
+  FT_CHECK(distance != nullptr);
   if (from < 0 || to < 0 || from >= trajectory.frames() || to >= trajectory.frames()) {
     throw InputError("render::SurfaceFlow(): frames " + std::to_string(from) + " -> " +
                      std::to_string(to) + " of a " + std::to_string(trajectory.frames()) +
@@ -91,7 +106,8 @@ void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int
                          std::to_string(j) + ") has id " + std::to_string(id) + " of a " +
                          std::to_string(n) + "-object trajectory");
       }
-      const Eigen::Vector3d moved = a[id - 1] * (z * PixelDirection(camera, i, j)) + b[id - 1];
+      const Eigen::Vector3d d = PixelDirection(camera, i, j);
+      const Eigen::Vector3d moved = a[id - 1] * ((distance[p] / d.norm()) * d) + b[id - 1];
       double dx = nan, dy = nan;
       if (moved.z() > 0.0) {
         dx = camera.fx() * moved.x() / moved.z() + camera.cx() - (i + 0.5);
@@ -103,7 +119,8 @@ void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int
   }
 }
 
-void ComputeDepthFlow(const Camera& camera, const scenes::Trajectory& trajectory,
+void ComputeDepthFlow(const Camera& camera, const scenes::SceneSpec& scene,
+                      const MeshLibrary& meshes, const scenes::Trajectory& trajectory,
                       const std::vector<LabelView>& labels, bool depth, bool flow, DepthFlow* out) {
   FT_CHECK(out != nullptr);
   const int frames = trajectory.frames();
@@ -117,17 +134,21 @@ void ComputeDepthFlow(const Camera& camera, const scenes::Trajectory& trajectory
   out->depth.resize(depth ? frames * pixels : 0);
   out->forward_flow.resize(flow ? frames * pixels * 2 : 0);
   out->backward_flow.resize(flow ? frames * pixels * 2 : 0);
-  if (depth) {
-    for (int t = 0; t < frames; ++t) DistanceDepth(camera, labels[t], &out->depth[t * pixels]);
-  }
-  if (flow) {
-    float* forward = out->forward_flow.data();
-    float* backward = out->backward_flow.data();
-    for (int t = 0; t < frames; ++t) {
+  if (!depth && !flow) return;
+  out->distance.resize(pixels);
+  for (int t = 0; t < frames; ++t) {
+    const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
+    DistanceDepth(camera, caster, labels[t], out->distance.data());
+    if (depth) {
+      float* d = &out->depth[t * pixels];
+      for (std::size_t p = 0; p < pixels; ++p) d[p] = static_cast<float>(out->distance[p]);
+    }
+    if (flow) {
       // from = to gives the zeros of the last forward and the first backward frame
       SurfaceFlow(camera, trajectory, t, std::min(t + 1, frames - 1), labels[t],
-                  forward + t * pixels * 2);
-      SurfaceFlow(camera, trajectory, t, std::max(t - 1, 0), labels[t], backward + t * pixels * 2);
+                  out->distance.data(), &out->forward_flow[t * pixels * 2]);
+      SurfaceFlow(camera, trajectory, t, std::max(t - 1, 0), labels[t], out->distance.data(),
+                  &out->backward_flow[t * pixels * 2]);
     }
   }
 }

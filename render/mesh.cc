@@ -156,6 +156,32 @@ Mesh MakeShapeMesh(scenes::Shape shape, const MeshDetail& detail) {
                    scenes::ShapeName(shape));
 }
 
+Mesh MakeProxyMesh(scenes::Shape shape, const MeshDetail& detail) {
+  if (shape != scenes::Shape::kSphere && shape != scenes::Shape::kCylinder) {
+    throw InputError(std::string("render::MakeProxyMesh(): no impostor proxy for shape ") +
+                     scenes::ShapeName(shape));
+  }
+  Mesh m = MakeShapeMesh(shape, detail);
+  // the sphere: the nearest face plane to the centre must reach radius 0.5; the cylinder: the
+  // side's apothem must reach radius 0.5 (its caps already lie on the cap planes)
+  double inner = 0.5;
+  if (shape == scenes::Shape::kSphere) {
+    for (int t = 0; t < m.triangle_count(); ++t) {
+      const Eigen::Vector3d a = m.positions[m.indices[3 * t]].cast<double>();
+      const Eigen::Vector3d b = m.positions[m.indices[3 * t + 1]].cast<double>();
+      const Eigen::Vector3d c = m.positions[m.indices[3 * t + 2]].cast<double>();
+      inner = std::min(inner, std::abs((b - a).cross(c - a).normalized().dot(a)));
+    }
+  } else {
+    inner = 0.5 * std::cos(kPi / detail.cylinder_segments);
+  }
+  constexpr double kMargin = 1e-3;
+  const float radial = static_cast<float>(0.5 / inner * (1.0 + kMargin));
+  const float axial = static_cast<float>(shape == scenes::Shape::kSphere ? radial : 1.0 + kMargin);
+  for (auto& p : m.positions) p = Eigen::Vector3f(radial * p.x(), radial * p.y(), axial * p.z());
+  return m;
+}
+
 }  // namespace ft::render
 
 namespace ft::render {
@@ -164,7 +190,18 @@ MeshLibrary::MeshLibrary(const MeshDetail& detail) : detail_(detail) {
   for (scenes::Shape shape : scenes::AllShapes()) {
     FT_CHECK(static_cast<int>(shape) == static_cast<int>(meshes_.size()));
     meshes_.push_back(MakeShapeMesh(shape, detail));
+    const bool curved = shape == scenes::Shape::kSphere || shape == scenes::Shape::kCylinder;
+    proxies_.push_back(curved ? MakeProxyMesh(shape, detail) : Mesh());
   }
+}
+
+const Mesh& MeshLibrary::Proxy(scenes::Shape shape) const {
+  const auto i = static_cast<std::size_t>(shape);
+  if (i >= proxies_.size() || proxies_[i].positions.empty()) {
+    throw InputError(std::string("render::MeshLibrary::Proxy(): no impostor proxy for shape ") +
+                     scenes::ShapeName(shape));
+  }
+  return proxies_[i];
 }
 
 }  // namespace ft::render

@@ -2,8 +2,11 @@
 // Triangle meshes of the primitive shapes, generated in code, in the shape's local frame at
 // unit size (scenes/shape.h: cube edge 1, cylinder diameter 1 and height 1 along local z,
 // sphere diameter 1, all centred on the origin). An object's scale and pose are applied by
-// its transform. These exact meshes are both rasterised and ray cast (render/ray_cast.h), so
-// tracks lie exactly on the rendered (tessellated) surface.
+// its transform. Cubes and mesh shapes are drawn and ray cast (render/ray_cast.h) as these
+// triangles. Spheres and cylinders are drawn and ray cast as their exact shapes: their
+// tessellated meshes (vertices on the surface) serve only the shadows, and their proxies
+// (MakeProxyMesh: the tessellation pushed outwards to contain the shape) carry the renderer's
+// ray-cast impostors.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -24,10 +27,10 @@ struct Mesh {
   double BoundingRadius() const;
 };
 
-// Tessellation of the curved shapes. The defaults keep a movi-a frame around 1-2k triangles.
-// Vertices lie on the exact surface and faces inside it: the 320-triangle sphere keeps 96.6%
-// of the sphere's volume (its faces sag inwards by at most ~3% of the radius, about 0.5 px for
-// a large sphere at 256x256); the 124-triangle cylinder keeps 99.4%.
+// Tessellation of the curved shapes (shadows and impostor proxies). The defaults keep a movi-a
+// frame around 1-2k triangles. Vertices lie on the exact surface and faces inside it: the
+// 320-triangle sphere keeps 96.6% of the sphere's volume (its faces sag inwards by at most ~3%
+// of the radius); the 124-triangle cylinder keeps 99.4%.
 struct MeshDetail {
   int cylinder_segments = 32;   // around the axis: 4 * segments - 4 triangles
   int sphere_subdivisions = 2;  // icosphere levels: 20 * 4^levels triangles
@@ -43,6 +46,12 @@ Mesh MakeSphereMesh(int subdivisions);
 // The mesh of `shape` at `detail`. Throws ft::InputError on out-of-range detail
 // (segments 3..1024, subdivisions 0..6).
 Mesh MakeShapeMesh(scenes::Shape shape, const MeshDetail& detail = {});
+
+// The impostor proxy of a sphere or cylinder: its mesh at `detail` scaled about the centre
+// so that every face lies outside the exact shape (by a margin of 1e-3 of the size), so the
+// proxy's front faces cover every pixel the shape covers. Throws ft::InputError for the
+// other shapes.
+Mesh MakeProxyMesh(scenes::Shape shape, const MeshDetail& detail = {});
 
 // A scene mesh shape (scenes::MeshShape::mesh) for drawing and ray casting: the same
 // triangles, one vertex per triangle corner, each with the area-weighted normal of the faces
@@ -63,6 +72,8 @@ class MeshLibrary {
 
   // The mesh of a primitive shape; throws ft::InputError for Shape::kMesh.
   const Mesh& Get(scenes::Shape shape) const;
+  // The impostor proxy of a sphere or cylinder (MakeProxyMesh); ft::InputError otherwise.
+  const Mesh& Proxy(scenes::Shape shape) const;
   // The mesh of an object: its primitive's, or for Shape::kMesh the scene mesh registered by
   // SetSceneMeshes() (ft::InputError if it was not).
   const Mesh& Get(const scenes::ObjectSpec& object) const;
@@ -78,7 +89,8 @@ class MeshLibrary {
 
  private:
   MeshDetail detail_;
-  std::vector<Mesh> meshes_;  // indexed by scenes::Shape
+  std::vector<Mesh> meshes_;   // indexed by scenes::Shape
+  std::vector<Mesh> proxies_;  // indexed by scenes::Shape (empty for cubes)
   std::vector<const scenes::MeshShape*> scene_shapes_;
   std::vector<Mesh> scene_meshes_;
 };

@@ -91,15 +91,36 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
     p->u_shadow_map = at("u_shadow_map");
     p->u_metallic = at("u_metallic");
     p->u_sunlit = at("u_sunlit");
+    p->u_eye = at("u_eye");
   };
   using namespace shaders;
-  shaded(&g.object, {kShadedVertex}, {kShadedCommon, kLightRig, kObjectFragment}, "object");
+  shaded(&g.object, {kShadedVertex}, {kShadedCommon, kLightRig, kObjectShading, kObjectFragment},
+         "object");
+  const std::string samples = "#define SAMPLES " + std::to_string(options.msaa_samples) + "\n";
+  shaded(&g.sphere, {kImpostorVertex},
+         {kShadedCommon, kLightRig, kObjectShading, samples.c_str(), kSphereHit, kImpostorFragment},
+         "sphere impostor");
+  shaded(
+      &g.cylinder, {kImpostorVertex},
+      {kShadedCommon, kLightRig, kObjectShading, samples.c_str(), kCylinderHit, kImpostorFragment},
+      "cylinder impostor");
   shaded(&g.floor, {kShadedVertex}, {kShadedCommon, kLightRig, kFloorFragment}, "floor");
   shaded(&g.floor_shadow, {kFloorShadowVertex}, {kShadedCommon, kLightRig, kFloorFragment},
          "floor shadow");
   shaded(&g.floor_lit, {kFloorLitVertexHead, kLightRig, kFloorLitVertexMain}, {kFloorLitFragment},
          "floor lit");
-  g.label_program = LinkProgram(gl, {kLabelVertex}, {kLabelFragment}, "label", where);
+  auto label = [&](Gl::Label* p, const std::vector<const char*>& vertex,
+                   const std::vector<const char*>& fragment, const char* name) {
+    p->program = LinkProgram(gl, vertex, fragment, name, where);
+    p->u_mvp = gl.GetUniformLocation(p->program, "u_mvp");
+    p->u_id = gl.GetUniformLocation(p->program, "u_id");
+    p->u_eye = gl.GetUniformLocation(p->program, "u_eye");
+  };
+  label(&g.label, {kLabelVertex}, {kLabelFragment}, "label");
+  label(&g.label_sphere, {kLabelImpostorVertex},
+        {kLabelImpostorHead, kSphereHit, kLabelImpostorFragment}, "sphere label");
+  label(&g.label_cylinder, {kLabelImpostorVertex},
+        {kLabelImpostorHead, kCylinderHit, kLabelImpostorFragment}, "cylinder label");
 
   gl.GenVertexArrays(1, &g.floor_vao);
   gl.BindVertexArray(g.floor_vao);
@@ -110,8 +131,6 @@ Renderer::Renderer(OsmesaContext& context, const MeshLibrary& meshes, const Rend
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   gl.BindVertexArray(g.vao);
-  g.u_mvp = gl.GetUniformLocation(g.label_program, "u_mvp");
-  g.u_id = gl.GetUniformLocation(g.label_program, "u_id");
 
   // shadow map: a depth texture compared in the shader (hardware PCF), lit outside
   const int s = std::max(options.shadow_map_size, 1);
@@ -152,11 +171,13 @@ Renderer::~Renderer() {
   gl.DeleteRenderbuffers(6, rbs);
   gl.DeleteTextures(1, &g.shadow_texture);
   gl.DeleteProgram(g.shadow_program);
-  gl.DeleteProgram(g.object.program);
-  gl.DeleteProgram(g.floor.program);
-  gl.DeleteProgram(g.floor_shadow.program);
-  gl.DeleteProgram(g.floor_lit.program);
-  gl.DeleteProgram(g.label_program);
+  for (const Gl::Shaded* p :
+       {&g.object, &g.sphere, &g.cylinder, &g.floor, &g.floor_shadow, &g.floor_lit}) {
+    gl.DeleteProgram(p->program);
+  }
+  for (const Gl::Label* p : {&g.label, &g.label_sphere, &g.label_cylinder}) {
+    gl.DeleteProgram(p->program);
+  }
   const GLuint buffers[] = {g.vbo, g.ibo, g.floor_vbo, g.floor_ibo};
   gl.DeleteBuffers(4, buffers);
   const GLuint arrays[] = {g.vao, g.floor_vao};
@@ -228,9 +249,13 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   scene_triangles_ = 2;
   for (const auto& o : scene.objects) {
     ObjectDraw d;
-    d.mesh = o.shape == scenes::Shape::kMesh
-                 ? 1 + static_cast<int>(scenes::AllShapes().size()) + meshes_.SceneMeshIndex(o)
-                 : 1 + static_cast<int>(o.shape);
+    d.mesh = o.shape == scenes::Shape::kMesh ? SceneMeshRange(meshes_.SceneMeshIndex(o))
+                                             : ShapeRange(o.shape);
+    d.proxy = d.mesh;
+    if (o.shape == scenes::Shape::kSphere || o.shape == scenes::Shape::kCylinder) {
+      d.proxy = ProxyRange(o.shape);
+      d.impostor = o.shape == scenes::Shape::kSphere ? 1 : 2;
+    }
     d.scale = o.scale;
     d.bounding_radius = meshes_.Get(o).BoundingRadius() * o.scale;
     for (int c = 0; c < 3; ++c)
@@ -240,7 +265,7 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
     scene_triangles_ += meshes_.Get(o).triangle_count();
   }
   floor_ = ObjectDraw();
-  floor_.mesh = kFloorRange;
+  floor_.mesh = floor_.proxy = kFloorRange;
   const float half = static_cast<float>(camera_->far_clip());
   floor_.model = Eigen::Matrix4f::Identity();
   floor_.model(0, 0) = half;
@@ -282,7 +307,8 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
   const Gl& g = *gl_;
   const Eigen::Vector3f cam = camera_->position().cast<float>();
   const Eigen::Vector3f sun_dir = sun_direction.cast<float>();
-  for (const Gl::Shaded* p : {&g.object, &g.floor, &g.floor_shadow, &g.floor_lit}) {
+  for (const Gl::Shaded* p :
+       {&g.object, &g.sphere, &g.cylinder, &g.floor, &g.floor_shadow, &g.floor_lit}) {
     gl.UseProgram(p->program);
     gl.UniformMatrix4fv(p->u_view_projection, 1, GL_FALSE, view_projection_.data());
     gl.Uniform3fv(p->u_sun_direction, 1, sun_dir.data());
@@ -325,6 +351,8 @@ void Renderer::UpdateModels(const std::vector<Pose>& poses) {
     m.topRightCorner<3, 1>() = poses[i].position;
     d.model = m.cast<float>();
     d.normal_matrix = r.cast<float>();
+    // the camera centre in the unit shape frame, for the impostors' rays (double, then float)
+    d.eye = (r.transpose() * (camera_->position() - poses[i].position) / d.scale).cast<float>();
   }
 }
 

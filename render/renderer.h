@@ -15,6 +15,15 @@
 //   surface at the pixel centre; 0 where nothing is drawn). This is the cheap pass that
 //   track visibility needs on every frame, with or without RGB.
 //
+// Surfaces: cubes and mesh shapes are drawn as their triangle meshes (render/mesh.h). Spheres
+// and cylinders are drawn in both passes as the exact shapes the physics simulates: ray-cast
+// impostors (shaders.h), a proxy mesh that contains the shape generating the fragments, each
+// fragment intersecting its ray with the analytic shape, discarding a miss and writing the
+// hit's depth and normal; in the multisampled pass one ray per sample sets the coverage, so
+// their silhouettes are antialiased like the meshes' edges. The label pass and render/ray_cast.h
+// therefore agree on every pixel centre up to the GPU's float rounding. The shadow map and the
+// floor shadows use the inscribed tessellations.
+//
 // Meshes (render/mesh.h) are uploaded once, when the Renderer is built; BeginScene() sets up
 // the camera, lights and materials; per frame only the object transforms change.
 //
@@ -103,7 +112,10 @@ class Renderer {
   int scene_triangles_ = 0;
   bool shadows_ = false;  // the scene has a sun and shadows are enabled
   struct ObjectDraw {
-    int mesh = 0;  // index into the uploaded mesh ranges
+    int mesh = 0;      // index into the uploaded mesh ranges (shadows)
+    int proxy = 0;     // the range the shaded and label passes draw (mesh, or impostor proxy)
+    int impostor = 0;  // 0 a mesh, 1 a sphere impostor, 2 a cylinder impostor
+    Eigen::Vector3f eye = Eigen::Vector3f::Zero();  // per frame: camera in the unit frame
     double scale = 1.0;
     double bounding_radius = 0.0;  // m, at scale
     Eigen::Vector3f albedo_linear = Eigen::Vector3f::Ones();

@@ -10,8 +10,8 @@
 namespace ft::render {
 
 void Renderer::UploadGeometry() {
-  // geometry: floor quad (CCW seen from +z), the primitive shapes in enum order, then the
-  // current scene's mesh shapes
+  // geometry: floor quad (CCW seen from +z), the primitive shapes in enum order, the impostor
+  // proxies, then the current scene's mesh shapes (ranges: renderer_gl.h)
   const GlApi& gl = *gl_->api;
   Gl& g = *gl_;
   g.ranges.clear();
@@ -35,6 +35,9 @@ void Renderer::UploadGeometry() {
   floor.indices = {0, 1, 2, 0, 2, 3};
   append(floor);
   for (scenes::Shape shape : scenes::AllShapes()) append(meshes_.Get(shape));
+  // the impostor proxies, in the order of ProxyRange()
+  append(meshes_.Proxy(scenes::Shape::kCylinder));
+  append(meshes_.Proxy(scenes::Shape::kSphere));
   for (const Mesh& m : meshes_.scene_meshes()) append(m);
   uploaded_scene_meshes_ = meshes_.scene_meshes().size();
 

@@ -1,4 +1,5 @@
-// The Renderer's label pass: instance ids and linear depth, single-sample, unshaded.
+// The Renderer's label pass: instance ids and linear depth at pixel centres, single-sample,
+// unshaded; spheres and cylinders as exact ray-cast impostors.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -25,15 +26,26 @@ void Renderer::RenderLabels(const std::vector<Pose>& poses, std::vector<std::uin
   gl.ClearBufferfv(GL_COLOR, 1, zero_depth);
   gl.ClearBufferfv(GL_DEPTH, 0, &one);
   gl.Enable(GL_CULL_FACE);
-  gl.UseProgram(g.label_program);
-  auto draw = [&](const ObjectDraw& d, unsigned id) {
+  // meshes, then sphere and cylinder impostors (exact surfaces, gl_FragDepth), then the floor
+  auto draw = [&](const Gl::Label& p, const ObjectDraw& d, unsigned id) {
     const Eigen::Matrix4f mvp = view_projection_ * d.model;
-    gl.UniformMatrix4fv(g.u_mvp, 1, GL_FALSE, mvp.data());
-    gl.Uniform1ui(g.u_id, id);
-    g.Draw(d.mesh);
+    gl.UniformMatrix4fv(p.u_mvp, 1, GL_FALSE, mvp.data());
+    gl.Uniform1ui(p.u_id, id);
+    if (p.u_eye >= 0) gl.Uniform3fv(p.u_eye, 1, d.eye.data());
+    g.Draw(d.proxy);
   };
-  for (std::size_t i = 0; i < objects_.size(); ++i) draw(objects_[i], static_cast<unsigned>(i + 1));
-  draw(floor_, 0);
+  for (int kind = 0; kind < 3; ++kind) {
+    const Gl::Label& p = g.LabelFor(kind);
+    bool bound = false;
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+      if (objects_[i].impostor != kind) continue;
+      if (!bound) gl.UseProgram(p.program);
+      bound = true;
+      draw(p, objects_[i], static_cast<unsigned>(i + 1));
+    }
+  }
+  gl.UseProgram(g.label.program);
+  draw(g.label, floor_, 0);
 
   const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
   if (ids != nullptr) {

@@ -38,15 +38,27 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
     gl.UniformMatrix3fv(p.u_normal_matrix, 1, GL_FALSE, d.normal_matrix.data());
     gl.Uniform3fv(p.u_albedo, 1, d.albedo_linear.data());
     if (p.u_metallic >= 0) gl.Uniform1f(p.u_metallic, d.metallic);
-    g.Draw(d.mesh);
+    if (p.u_eye >= 0) gl.Uniform3fv(p.u_eye, 1, d.eye.data());
+    g.Draw(d.proxy);
   };
   Eigen::Matrix4f shadow_matrix = Eigen::Matrix4f::Identity();
   shadow_matrix.topLeftCorner<3, 3>() *= 0.5f;
   shadow_matrix.topRightCorner<3, 1>().setConstant(0.5f);
   shadow_matrix = shadow_matrix * light_view_projection_;  // world -> [0, 1]^3 of the map
-  gl.UseProgram(g.object.program);
-  gl.UniformMatrix4fv(g.object.u_shadow_matrix, 1, GL_FALSE, shadow_matrix.data());
-  for (const ObjectDraw& d : objects_) draw_shaded(g.object, d);
+  // meshes, then the sphere and cylinder impostors (renderer_gl.h, Gl::ShadedFor)
+  for (int kind = 0; kind < 3; ++kind) {
+    const Gl::Shaded& p = g.ShadedFor(kind);
+    bool bound = false;
+    for (const ObjectDraw& d : objects_) {
+      if (d.impostor != kind) continue;
+      if (!bound) {
+        gl.UseProgram(p.program);
+        gl.UniformMatrix4fv(p.u_shadow_matrix, 1, GL_FALSE, shadow_matrix.data());
+      }
+      bound = true;
+      draw_shaded(p, d);
+    }
+  }
   // the sun's shadows on the floor: the objects flattened onto it along the sun's rays, drawn
   // in the floor's colour without sunlight, just in front of the floor (both sides: the
   // flattened mesh has no orientation); objects hide them by depth. Drawn before the floor and

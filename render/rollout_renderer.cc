@@ -131,6 +131,11 @@ void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, RgbFra
   out->tracks = ComputeTracks(trajectory, out->frames);
 }
 
+const scenes::SceneSpec& RolloutRenderer::scene() const {
+  FT_CHECK_MSG(scene_ != nullptr, "RolloutRenderer::scene() before BeginScene()");
+  return *scene_;
+}
+
 std::string RolloutRenderer::renderer_info() const {
   return context_->renderer() + " / " + context_->version();
 }

@@ -94,6 +94,9 @@ class RolloutRenderer {
   Tracks ComputeTracks(const scenes::Trajectory& trajectory, const std::vector<Frame>& frames);
 
   const Camera& camera() const { return renderer_->camera(); }
+  // The current scene (requires BeginScene()) and the meshes it is drawn and ray cast with.
+  const scenes::SceneSpec& scene() const;
+  const MeshLibrary& meshes() const { return *meshes_; }
   const RolloutRendererOptions& options() const { return options_; }
   // "llvmpipe (LLVM ...) / 4.5 (Core Profile) Mesa 22.3.6", for manifests.
   std::string renderer_info() const;

@@ -36,26 +36,22 @@ void main() {
 }
 )";
 
-// Shared by both shaded fragment programs: the light rig and the shadow lookup.
-// Light 0 is the directional, shadow-mapped sun; lights 1..3 are point lights.
-// Shared by both shaded fragment programs (followed by kLightRig): interpolants and the
-// shadow lookup.
-const char* const kShadedCommon = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
-in vec3 v_shadow;
+// Shared by the shaded fragment programs (followed by kLightRig): the output and the shadow
+// lookup. GLSL 4.00 for the impostors' per-sample coverage (interpolateAtSample, gl_SampleMask).
+const char* const kShadedCommon = R"(#version 400 core
 layout(location = 0) out vec4 o_color;  // sRGB-encoded
 
 uniform float u_shadow_enabled;  // 1 with a shadow map, 0 without
 uniform sampler2DShadow u_shadow_map;
 
-float SunVisibility() {
+// `s`: the point's shadow-map position ([0, 1]^3 inside the casters' box)
+float SunVisibility(vec3 s) {
   // one bilinear PCF tap (a 2x2-texel penumbra), only inside the casters' box (outside it
   // nothing is between the point and the sun); receivers beyond the box's far plane clamp to it
-  float inside = u_shadow_enabled * step(0.0, v_shadow.x) * step(v_shadow.x, 1.0) *
-                 step(0.0, v_shadow.y) * step(v_shadow.y, 1.0);
+  float inside = u_shadow_enabled * step(0.0, s.x) * step(s.x, 1.0) * step(0.0, s.y) *
+                 step(s.y, 1.0);
   float lit = 1.0;
-  if (inside > 0.5) lit = texture(u_shadow_map, vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0)));
+  if (inside > 0.5) lit = texture(u_shadow_map, vec3(s.xy, clamp(s.z, 0.0, 1.0)));
   return lit;
 }
 )";
@@ -91,15 +87,13 @@ vec3 FloorLight(vec3 world, float sunlit) {
 }
 )";
 
-const char* const kObjectFragment = R"(
+const char* const kObjectShading = R"(
 uniform float u_metallic;  // 1 metal, 0 rubber
 
-// Schlick's rational approximation of pow(x, n) for x in [0, 1]
-float PowSchlick(float x, float n) { return x / (n - n * x + x); }
-
-void main() {
-  vec3 n = normalize(v_normal);
-  vec3 v = normalize(u_camera - v_world);
+// Linear colour of an object's surface point `world` with unit normal `n`; `sun`: how much of
+// the sun reaches it (SunVisibility).
+vec3 ShadeObject(vec3 world, vec3 n, float sun) {
+  vec3 v = normalize(u_camera - world);
 
   // rubber: matte with a faint broad highlight; metal: dim tinted diffuse, strong tinted
   // highlight and a reflection of the grey surroundings
@@ -110,14 +104,14 @@ void main() {
   float norm = mix(0.6, 2.5, metal);
 
   vec3 l0 = u_sun_direction;
-  vec3 l1 = normalize(u_point_position[0] - v_world);
-  vec3 l2 = normalize(u_point_position[1] - v_world);
-  vec3 l3 = normalize(u_point_position[2] - v_world);
+  vec3 l1 = normalize(u_point_position[0] - world);
+  vec3 l2 = normalize(u_point_position[1] - world);
+  vec3 l3 = normalize(u_point_position[2] - world);
   vec4 ndl = max(vec4(dot(n, l0), dot(n, l1), dot(n, l2), dot(n, l3)), 0.0);
   vec4 ndh = max(vec4(dot(n, normalize(l0 + v)), dot(n, normalize(l1 + v)),
                       dot(n, normalize(l2 + v)), dot(n, normalize(l3 + v))), 0.0);
+  // Schlick's rational approximation of pow(ndh, shininess)
   vec4 spec = norm * ndh / (shininess - shininess * ndh + ndh) * step(0.0001, ndl);
-  float sun = SunVisibility();
 
   vec3 color = kd * mix(u_ground, u_sky, 0.5 + 0.5 * n.z);
   color += u_sun_color * sun * (kd * ndl.x + ks * spec.x);
@@ -131,11 +125,21 @@ void main() {
   float f2 = f * f;
   float fresnel = 0.04 + 0.96 * f2 * f2 * f;
   color += mix(vec3(0.3 * fresnel), ks * 1.6, metal) * env;
-  o_color = EncodeSrgb(color);
+  return color;
+}
+)";
+
+const char* const kObjectFragment = R"(
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_shadow;
+void main() {
+  o_color = EncodeSrgb(ShadeObject(v_world, normalize(v_normal), SunVisibility(v_shadow)));
 }
 )";
 
 const char* const kFloorFragment = R"(
+in vec3 v_world;
 uniform float u_sunlit;  // 1 on the floor, 0 on the sun's shadows projected onto it
 void main() {
   // flat, matte, normal +z; no shadow-map lookup here (see kFloorShadowVertex)
@@ -197,6 +201,126 @@ layout(location = 1) out float o_depth;
 void main() {
   o_id = u_id;
   o_depth = 1.0 / gl_FragCoord.w;
+}
+)";
+
+// Impostors: spheres and cylinders are drawn as their exact shapes. The proxy (a mesh that
+// contains the shape, MeshLibrary::Proxy) only generates the fragments; each fragment casts
+// the camera ray through it against the shape in the shape's unit frame (sphere: radius 0.5;
+// cylinder: radius 0.5, |z| <= 0.5 with flat caps), discards a miss and writes the hit's depth
+// and analytic normal. The ray starts at the proxy point, next to the shape, so that float
+// precision is spent on the surface and not on the camera distance.
+const char* const kImpostorVertex = R"(#version 400 core
+layout(location = 0) in vec3 a_position;  // proxy, unit shape frame
+uniform mat4 u_model;                     // world from unit shape frame (scale included)
+uniform mat4 u_view_projection;
+out vec3 v_local;
+void main() {
+  v_local = a_position;
+  gl_Position = u_view_projection * (u_model * vec4(a_position, 1.0));
+}
+)";
+
+const char* const kLabelImpostorVertex = R"(#version 400 core
+layout(location = 0) in vec3 a_position;  // proxy, unit shape frame
+uniform mat4 u_mvp;
+out vec3 v_local;
+void main() {
+  v_local = a_position;
+  gl_Position = u_mvp * vec4(a_position, 1.0);
+}
+)";
+
+const char* const kSphereHit = R"(
+uniform vec3 u_eye;  // camera centre, unit shape frame
+// The ray from the camera through `p` against the sphere of radius 0.5: true on a hit, with
+// the entry point q and its normal n (unnormalised). On a miss q is the ray's point closest
+// to the centre (a point just off the silhouette).
+bool Hit(vec3 p, out vec3 q, out vec3 n) {
+  vec3 d = normalize(p - u_eye);
+  float b = dot(p, d);
+  vec3 c = p - b * d;
+  float h = 0.25 - dot(c, c);
+  q = c - sqrt(max(h, 0.0)) * d;
+  n = q;
+  return h >= 0.0;
+}
+)";
+
+const char* const kCylinderHit = R"(
+uniform vec3 u_eye;  // camera centre, unit shape frame
+// The ray from the camera through `p` against the cylinder of radius 0.5 and |z| <= 0.5:
+// true on a hit, with the entry point q (the later of the slab's and the side's entries) and
+// its normal n (unnormalised).
+bool Hit(vec3 p, out vec3 q, out vec3 n) {
+  vec3 d = normalize(p - u_eye);
+  float dz = abs(d.z) > 1e-7 ? d.z : 1e-7;
+  float s0 = (-0.5 - p.z) / dz, s1 = (0.5 - p.z) / dz;
+  float enter = min(s0, s1), leave = max(s0, s1);
+  float a = max(dot(d.xy, d.xy), 1e-12);
+  float along = dot(p.xy, d.xy) / a;
+  vec2 c = p.xy - along * d.xy;
+  float h2 = (0.25 - dot(c, c)) / a;
+  float h = sqrt(max(h2, 0.0));
+  float side = -along - h;
+  float t = max(enter, side);
+  leave = min(leave, h - along);
+  q = p + t * d;
+  n = side > enter ? vec3(q.xy, 0.0) : vec3(0.0, 0.0, -d.z);
+  return h2 >= 0.0 && t <= leave;
+}
+)";
+
+// Shaded impostor (after kShadedCommon, kLightRig, kObjectShading, "#define SAMPLES n" and a
+// Hit function). With multisampling the coverage is the shape's own: one ray per sample
+// position (interpolateAtSample) sets gl_SampleMask, so silhouettes are antialiased as a
+// mesh's edges are; the colour and depth are the pixel centre's hit (the silhouette point when
+// only some samples hit).
+const char* const kImpostorFragment = R"(
+in vec3 v_local;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+uniform mat4 u_shadow_matrix;  // world -> shadow map [0,1]^3
+void main() {
+  vec3 q, n;
+  bool centre = Hit(v_local, q, n);
+#if SAMPLES > 1
+  int mask = 0;
+  for (int s = 0; s < SAMPLES; ++s) {
+    vec3 qs, ns;
+    if (Hit(interpolateAtSample(v_local, s), qs, ns)) mask |= 1 << s;
+  }
+  if (mask == 0) discard;
+  gl_SampleMask[0] = mask;
+#else
+  if (!centre) discard;
+#endif
+  vec3 world = (u_model * vec4(q, 1.0)).xyz;
+  vec4 clip = u_view_projection * vec4(world, 1.0);
+  gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
+  vec3 normal = normalize(u_normal_matrix * n);
+  vec3 shadow = (u_shadow_matrix * vec4(world + 0.03 * normal, 1.0)).xyz;
+  o_color = EncodeSrgb(ShadeObject(world, normal, SunVisibility(shadow)));
+}
+)";
+
+const char* const kLabelImpostorHead = R"(#version 400 core
+)";
+
+const char* const kLabelImpostorFragment = R"(
+in vec3 v_local;
+uniform uint u_id;
+uniform mat4 u_mvp;
+layout(location = 0) out uint o_id;
+layout(location = 1) out float o_depth;
+void main() {
+  vec3 q, n;
+  if (!Hit(v_local, q, n)) discard;
+  vec4 clip = u_mvp * vec4(q, 1.0);
+  gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
+  o_id = u_id;
+  o_depth = clip.w;  // camera z
 }
 )";
 

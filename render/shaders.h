@@ -1,5 +1,5 @@
 #pragma once
-// Internal to render/: GLSL 3.30 core sources of the renderer's three programs.
+// Internal to render/: GLSL core sources of the renderer's programs.
 namespace ft::render::shaders {
 
 // Shadow pass: depth only, from the shadow-casting light.
@@ -7,12 +7,13 @@ extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
 
 // Shaded pass: one vertex shader; the fragment programs are kShadedCommon and kLightRig
-// followed by kObjectFragment (Lambert + Blinn-Phong per light, hemisphere ambient,
-// environment reflection for metals) or kFloorFragment (matte Lambert). The sun is shadow
-// mapped. Linear output.
+// followed by kObjectShading + kObjectFragment (Lambert + Blinn-Phong per light, hemisphere
+// ambient, environment reflection for metals) or kFloorFragment (matte Lambert). The sun is
+// shadow mapped. Linear output.
 extern const char* const kShadedVertex;
 extern const char* const kShadedCommon;
 extern const char* const kLightRig;
+extern const char* const kObjectShading;
 extern const char* const kObjectFragment;
 extern const char* const kFloorFragment;
 // The sunlit floor lit per vertex of a coarse grid laid out in image space (Renderer: a vertex
@@ -33,5 +34,21 @@ extern const char* const kFloorShadowVertex;
 // Label pass: instance id (uint) and linear depth (camera z, m) to two colour attachments.
 extern const char* const kLabelVertex;
 extern const char* const kLabelFragment;
+
+// Spheres and cylinders as ray-cast impostors of their exact shapes, drawn with a proxy mesh
+// that contains the shape. Each program gets one Hit() (kSphereHit or kCylinderHit):
+// - shaded: kImpostorVertex; kShadedCommon, kLightRig, kObjectShading, "#define SAMPLES n"
+//   (the MSAA samples), Hit, kImpostorFragment (per-sample coverage, depth, analytic normal);
+// - label: kLabelImpostorVertex; kLabelImpostorHead, Hit, kLabelImpostorFragment (the pixel
+//   centre's ray only: id and camera z of the exact surface).
+// The shadow map and the shadows projected onto the floor keep using the inscribed
+// tessellated meshes (render/mesh.h): a shadow's outline is up to ~3% of a radius smaller.
+extern const char* const kImpostorVertex;
+extern const char* const kLabelImpostorVertex;
+extern const char* const kSphereHit;
+extern const char* const kCylinderHit;
+extern const char* const kImpostorFragment;
+extern const char* const kLabelImpostorHead;
+extern const char* const kLabelImpostorFragment;
 
 }  // namespace ft::render::shaders

@@ -5,9 +5,11 @@
 //    ((gx + 0.5) s_x, (gy + 0.5) s_y) with s_x = width / Gx, s_y = height / Gy (px; 4, 12, ...,
 //    252 for the default 32 x 32 grid at 256 x 256).
 // 2. CastQueryPoints(): at frame 0 a ray through each continuous grid position is cast exactly
-//    (double precision) against the same meshes the renderer draws, posed by the frame-0 poses,
-//    and the floor plane z = 0. The surface point is kept in the hit object's local frame;
-//    floor points are static in the world.
+//    (double precision, render/ray_cast.h) against the surfaces the renderer draws, posed by
+//    the frame-0 poses: the analytic spheres and cylinders the physics simulates (so a tracked
+//    sphere point lies on the sphere to rounding), the triangles of cubes and meshes, and the
+//    floor plane z = 0. The surface point and its normal are kept in the hit object's local
+//    frame; floor points are static in the world.
 // 3. ComputeTracks(): every frame, each point is moved with its object's pose and projected
 //    with the camera; it is visible when it is in front of the camera (depth > near clip),
 //    inside the image, and the rendered label buffers at its pixel (floor(x), floor(y)) hold
@@ -15,8 +17,8 @@
 //    The depth buffer holds the surface depth at the pixel *centre*, up to 0.7 px away from
 //    the point; on a floor seen at a grazing angle that difference alone exceeds 1%. So the
 //    rendered depth is compared with the depth at the pixel centre of the plane through the
-//    point with its triangle's normal (exact for flat faces and the floor, second-order close
-//    on tessellated curves), not with the point's own depth.
+//    point with its surface normal (exact for flat faces and the floor, second-order close on
+//    spheres and cylinders), not with the point's own depth.
 // A ray that hits nothing (possible only for a camera that sees the sky) gives a point that
 // stays at its grid position and is never visible; its query object is 0.
 #include <Eigen/Core>
@@ -51,7 +53,7 @@ struct QueryPoints {
   int grid_y = 0;
   std::vector<int> object;              // kNoHit, kFloorId (0) or the 1-based object id
   std::vector<Eigen::Vector3d> local;   // object-local (m, world = R * local + p); floor: world
-  std::vector<Eigen::Vector3d> normal;  // the hit triangle's unit normal, same frame as local
+  std::vector<Eigen::Vector3d> normal;  // the surface's unit normal there, same frame as local
 
   // Object id under each query, uint8 [Gy][Gx] (0 = floor or nothing), as query_objects.npy.
   std::vector<std::uint8_t> QueryObjects() const;

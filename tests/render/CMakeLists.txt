@@ -14,3 +14,6 @@ ft_add_test(render_consistency_test SOURCES consistency_test.cc
             LIBS ft::render ft::engines ft::sim LABELS slow)
 # depth and flow against exact ray casts and tracks, on Bullet and ODE rollouts
 ft_add_test(render_depth_flow_test SOURCES depth_flow_test.cc LIBS ft::render ft::engines ft::sim)
+# the label pass's masks against an independent analytic ray cast of spheres, cylinders, boxes
+ft_add_test(render_silhouette_test SOURCES silhouette_test.cc
+            LIBS ft::render ft::engines ft::sim)

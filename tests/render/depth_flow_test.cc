@@ -57,16 +57,17 @@ class DepthFlowTest : public ::testing::TestWithParam<std::string> {
     renderer_->RenderRollout(trajectory, RgbFrames::kNone, out);
     std::vector<LabelView> labels;
     for (const Frame& f : out->frames) labels.push_back(f.labels());
-    ComputeDepthFlow(renderer_->camera(), trajectory, labels, true, true, df);
+    ComputeDepthFlow(renderer_->camera(), renderer_->scene(), renderer_->meshes(), trajectory,
+                     labels, true, true, df);
   }
   static inline RolloutRenderer* renderer_ = nullptr;
 };
 
 // For every frame pair (t, t + 1) and (t + 1, t): query points cast exactly at the first
-// frame and tracked to the second; where a point is visible in both, the flow at its pixel is
-// its track displacement (1e-3 px) and the depth there its exact distance from the camera
-// centre, to 1e-4 relative (the label pass's float32 camera z). Floor pixels have zero flow, and
-// the pixels that show nothing infinite depth.
+// frame and tracked to the second; where a point is visible, the depth at its pixel is its
+// exact distance from the camera centre (the ray cast of the query, 1e-4 m: float32 storage),
+// and where it is visible in both, the flow at its pixel is its track displacement (1e-3 px).
+// Floor pixels have zero flow, and the pixels that show nothing infinite depth.
 TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
   if (!sim::Engines().Contains(GetParam())) GTEST_SKIP() << GetParam() << " not compiled in";
   const auto engine = sim::MakeEngine(GetParam());
@@ -120,7 +121,7 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
                                            trajectory.Position(t, object - 1))
                          : points.local[q];
           const double distance = (world - camera.position()).norm();
-          const double depth_error = std::abs(df.depth[t * pixels + p] - distance) / distance;
+          const double depth_error = std::abs(df.depth[t * pixels + p] - distance);
           worst_depth = std::max(worst_depth, depth_error);
           ASSERT_LT(depth_error, 1e-4) << "frame " << t << " query " << q;
           ++checked_depth;
@@ -137,7 +138,7 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
     }
   }
   std::printf(
-      "[depth_flow] %s: %ld object flows (worst %.2e px), %ld depths (worst %.2e relative), "
+      "[depth_flow] %s: %ld object flows (worst %.2e px), %ld depths (worst %.2e m), "
       "%ld floor pixels\n",
       GetParam().c_str(), checked_flow, worst_flow, checked_depth, worst_depth, floor_pixels);
   EXPECT_GT(checked_flow, 500);

@@ -93,6 +93,30 @@ TEST(Mesh, LeanTriangleCounts) {
   EXPECT_NEAR(library.Get(Shape::kCube).BoundingRadius(), std::sqrt(0.75), 1e-6);
 }
 
+// The impostor proxies contain their shapes: every face plane lies outside the sphere of
+// radius 0.5 (the sphere), outside the radius and the caps (the cylinder), and not far out.
+TEST(Mesh, ProxiesContainTheExactShapes) {
+  const MeshLibrary library;
+  for (Shape shape : {Shape::kSphere, Shape::kCylinder}) {
+    const Mesh& m = library.Proxy(shape);
+    EXPECT_EQ(m.triangle_count(), library.Get(shape).triangle_count());
+    EXPECT_GT(SignedVolume(m), 0.0);
+    for (int t = 0; t < m.triangle_count(); ++t) {
+      const Eigen::Vector3d a = m.positions[m.indices[3 * t]].cast<double>();
+      const Eigen::Vector3d b = m.positions[m.indices[3 * t + 1]].cast<double>();
+      const Eigen::Vector3d c = m.positions[m.indices[3 * t + 2]].cast<double>();
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      // the plane's distance from the centre, and the shape's support in the normal direction
+      const double plane = n.dot(a);
+      const double support =
+          shape == Shape::kSphere ? 0.5 : 0.5 * n.head<2>().norm() + 0.5 * std::abs(n.z());
+      EXPECT_GE(plane, support) << scenes::ShapeName(shape) << " face " << t;
+      EXPECT_LT(plane, support * 1.01) << scenes::ShapeName(shape) << " face " << t;
+    }
+  }
+  EXPECT_THROW(library.Proxy(Shape::kCube), InputError);
+}
+
 TEST(Mesh, RejectsBadDetail) {
   EXPECT_THROW(MakeCylinderMesh(2), InputError);
   EXPECT_THROW(MakeSphereMesh(7), InputError);

@@ -66,24 +66,114 @@ TEST(SceneRayCaster, FloorBelowAndNothingAbove) {
   EXPECT_EQ(caster.Cast(ray).object, kNoHit);
 }
 
-TEST(SceneRayCaster, SphereHitsLieOnTheTessellatedSurface) {
+// Rays from every side at a rotated, scaled sphere: the hits lie on the simulated sphere (the
+// shape Bullet and ODE collide) to 1e-9 m, with the radial normal, at the analytic distance.
+TEST(SceneRayCaster, SphereHitsLieOnTheSimulatedSphere) {
   const MeshLibrary meshes;
-  const auto scene = OneObject(scenes::Shape::kSphere, 1.4, {0, 0, 3});
+  auto scene = OneObject(scenes::Shape::kSphere, 1.4, {0.3, -0.2, 3});
+  scene.objects[0].rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()));
   const SceneRayCaster caster(scene, meshes, Placement(scene));
+  const Eigen::Vector3d centre = scene.objects[0].position;
   std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
-  for (int i = 0; i < 200; ++i) {
+  std::normal_distribution<double> g;
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
     Ray ray;
-    ray.origin = {u(rng), u(rng), 10};
-    if (ray.origin.head<2>().norm() > 0.6) continue;  // inside the silhouette
-    ray.direction = {0, 0, -1};
-    const RayHit hit = caster.Cast(ray);
-    ASSERT_EQ(hit.object, 1);
-    // inside the exact sphere of radius 0.7, within the level-2 icosphere's < 4% sag
-    EXPECT_LE(hit.local_point.norm(), 0.7 + 1e-9);
-    EXPECT_GT(hit.local_point.norm(), 0.7 * 0.96);
-    EXPECT_LT((hit.world_point - (hit.local_point + Eigen::Vector3d(0, 0, 3))).norm(), 1e-12);
+    const Eigen::Vector3d from = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    ray.origin = centre + 12.0 * from;
+    const Eigen::Vector3d aim = centre + 0.75 * Eigen::Vector3d(g(rng), g(rng), g(rng)) / 1.7;
+    ray.direction = (aim - ray.origin).normalized();
+    const RayHit hit = caster.CastObject(ray, 1);
+    const double miss =
+        (ray.origin - centre - (ray.origin - centre).dot(ray.direction) * ray.direction).norm();
+    if (hit.object != 1) {
+      EXPECT_GT(miss, 0.7 - 1e-9);
+      continue;
+    }
+    ++hits;
+    EXPECT_NEAR(hit.local_point.norm(), 0.7, 1e-9);
+    EXPECT_NEAR((hit.world_point - centre).norm(), 0.7, 1e-9);
+    EXPECT_LT((hit.local_normal - hit.local_point / 0.7).norm(), 1e-12);
+    const Eigen::Vector3d world = scene.objects[0].rotation * hit.local_point + centre;
+    EXPECT_LT((world - hit.world_point).norm(), 1e-12);
+    const double along = (centre - ray.origin).dot(ray.direction);
+    EXPECT_NEAR(hit.distance, along - std::sqrt(0.49 - miss * miss), 1e-9);
   }
+  EXPECT_GT(hits, 1000);
+}
+
+// A cylinder (axis local +z) seen from the side, from above and at random: side hits at the
+// radius within the height, cap hits on the cap within the radius, analytic normals.
+TEST(SceneRayCaster, CylinderHitsLieOnTheSimulatedCylinder) {
+  const MeshLibrary meshes;
+  const auto scene = OneObject(scenes::Shape::kCylinder, 1.4, {0, 0, 3});
+  const SceneRayCaster caster(scene, meshes, Placement(scene));
+  Ray side;
+  side.origin = {10, 0.1, 3.2};
+  side.direction = {-1, 0, 0};
+  RayHit hit = caster.Cast(side);
+  ASSERT_EQ(hit.object, 1);
+  EXPECT_NEAR(hit.distance, 10 - std::sqrt(0.49 - 0.01), 1e-12);
+  EXPECT_NEAR(hit.local_normal.z(), 0.0, 1e-15);
+  Ray top;
+  top.origin = {0.5, 0.4, 10};  // inside the radius 0.7 only as a disc: 0.64 < 0.7
+  top.direction = {0, 0, -1};
+  hit = caster.Cast(top);
+  ASSERT_EQ(hit.object, 1);
+  EXPECT_NEAR(hit.distance, 10 - 3 - 0.7, 1e-12);
+  EXPECT_EQ(hit.local_normal, Eigen::Vector3d(0, 0, 1));
+  top.origin = {0.5, 0.5, 10};  // outside the cap's disc (the cube mesh of old would hit)
+  EXPECT_EQ(caster.Cast(top).object, kFloorId);
+
+  std::mt19937 rng(2);
+  std::normal_distribution<double> g;
+  int caps = 0, sides = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Ray ray;
+    ray.origin =
+        Eigen::Vector3d(0, 0, 3) + 12.0 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const Eigen::Vector3d aim =
+        Eigen::Vector3d(0, 0, 3) + 0.5 * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    ray.direction = (aim - ray.origin).normalized();
+    hit = caster.CastObject(ray, 1);
+    if (hit.object != 1) continue;
+    const Eigen::Vector3d& p = hit.local_point;
+    if (std::abs(hit.local_normal.z()) == 1.0) {
+      ++caps;
+      EXPECT_NEAR(std::abs(p.z()), 0.7, 1e-9);
+      EXPECT_LE(p.head<2>().norm(), 0.7 + 1e-9);
+      EXPECT_GT(hit.local_normal.z() * p.z(), 0.0);
+    } else {
+      ++sides;
+      EXPECT_NEAR(p.head<2>().norm(), 0.7, 1e-9);
+      EXPECT_LE(std::abs(p.z()), 0.7 + 1e-9);
+      EXPECT_LT((hit.local_normal - Eigen::Vector3d(p.x(), p.y(), 0) / 0.7).norm(), 1e-9);
+    }
+    EXPECT_LT(hit.local_normal.dot(ray.direction), 0.0);  // facing the ray
+  }
+  EXPECT_GT(caps, 200);
+  EXPECT_GT(sides, 200);
+}
+
+// CastObject sees its object behind another; Cast sees the nearer one.
+TEST(SceneRayCaster, CastObjectIgnoresTheOthers) {
+  const MeshLibrary meshes;
+  auto scene = OneObject(scenes::Shape::kSphere, 1.0, {0, 0, 1});
+  scenes::ObjectSpec front = scene.objects[0];
+  front.shape = scenes::Shape::kCube;
+  front.position = {0, 0, 4};
+  scene.objects.push_back(front);
+  const SceneRayCaster caster(scene, meshes, Placement(scene));
+  Ray ray;
+  ray.origin = {0, 0, 10};
+  ray.direction = {0, 0, -1};
+  EXPECT_EQ(caster.Cast(ray).object, 2);
+  const RayHit hit = caster.CastObject(ray, 1);
+  EXPECT_EQ(hit.object, 1);
+  EXPECT_NEAR(hit.distance, 8.5, 1e-12);
+  ray.origin = {3, 0, 10};
+  EXPECT_EQ(caster.CastObject(ray, 1).object, kNoHit);
 }
 
 TEST(SceneRayCaster, NearestObjectWinsAndRotationIsApplied) {

@@ -180,6 +180,40 @@ TEST_F(TracksGeometryTest, VisiblePointsAreTheFirstSurfaceHit) {
   EXPECT_GE(confirmed, 0.99 * visible);
 }
 
+// Query points on spheres and cylinders lie on the simulated shapes (1e-9 m), with the
+// analytic normal: the fixture's scene with every object made a sphere, then a cylinder.
+TEST_F(TracksGeometryTest, CurvedQueryPointsLieOnTheSimulatedShapes) {
+  for (scenes::Shape shape : {scenes::Shape::kSphere, scenes::Shape::kCylinder}) {
+    scenes::SceneSpec scene = scene_;
+    for (auto& o : scene.objects) o.shape = shape;
+    const QueryPoints points =
+        CastQueryPoints(*camera_, scene, meshes_, PosesAt(trajectory_, 0), options_);
+    int on_objects = 0;
+    for (int q = 0; q < 256; ++q) {
+      if (points.object[q] <= 0) continue;
+      ++on_objects;
+      const Eigen::Vector3d& p = points.local[q];
+      const Eigen::Vector3d& n = points.normal[q];
+      const double r = 0.5 * scene.objects[points.object[q] - 1].scale;
+      if (shape == scenes::Shape::kSphere) {
+        ASSERT_NEAR(p.norm(), r, 1e-9);
+        ASSERT_LT((n - p / r).norm(), 1e-9);
+      } else {
+        const double radial = p.head<2>().norm(), axial = std::abs(p.z());
+        ASSERT_LE(radial, r + 1e-9);
+        ASSERT_LE(axial, r + 1e-9);
+        if (std::abs(n.z()) == 1.0) {
+          ASSERT_NEAR(axial, r, 1e-9);
+        } else {
+          ASSERT_NEAR(radial, r, 1e-9);
+          ASSERT_LT((n - Eigen::Vector3d(p.x(), p.y(), 0) / r).norm(), 1e-9);
+        }
+      }
+    }
+    EXPECT_GT(on_objects, 10) << scenes::ShapeName(shape);
+  }
+}
+
 TEST_F(TracksGeometryTest, FrameZeroVisibilityMatchesTheQueryHit) {
   int visible = 0, hits = 0;
   for (int q = 0; q < 256; ++q) {
