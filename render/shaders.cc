@@ -235,7 +235,7 @@ const char* const kSphereHit = R"(
 uniform vec3 u_eye;  // camera centre, unit shape frame
 // The ray from the camera through `p` against the sphere of radius 0.5: true on a hit, with
 // the entry point q and its normal n (unnormalised). On a miss q is the ray's point closest
-// to the centre (a point just off the silhouette).
+// to the centre.
 bool Hit(vec3 p, out vec3 q, out vec3 n) {
   vec3 d = normalize(p - u_eye);
   float b = dot(p, d);
@@ -245,6 +245,8 @@ bool Hit(vec3 p, out vec3 q, out vec3 n) {
   n = q;
   return h >= 0.0;
 }
+// One smooth surface: no shading edges inside the silhouette.
+float Part(vec3 n) { return 0.0; }
 )";
 
 const char* const kCylinderHit = R"(
@@ -269,39 +271,68 @@ bool Hit(vec3 p, out vec3 q, out vec3 n) {
   n = side > enter ? vec3(q.xy, 0.0) : vec3(0.0, 0.0, -d.z);
   return h2 >= 0.0 && t <= leave;
 }
+// The side (0) or a cap (1): the rims between them are shading edges.
+float Part(vec3 n) { return n.x == 0.0 && n.y == 0.0 ? 1.0 : 0.0; }
 )";
 
 // Shaded impostor (after kShadedCommon, kLightRig, kObjectShading, "#define SAMPLES n" and a
 // Hit function). With multisampling the coverage is the shape's own: one ray per sample
 // position (interpolateAtSample) sets gl_SampleMask, so silhouettes are antialiased as a
-// mesh's edges are; the colour and depth are the pixel centre's hit (the silhouette point when
-// only some samples hit).
+// mesh's edges are. The colour and depth are the pixel centre's hit (the first covered
+// sample's when the centre misses); where the samples see two parts of the surface (a cylinder's
+// side and cap), the other part's colour is blended in by its share of the samples, so that rim is
+// antialiased too.
 const char* const kImpostorFragment = R"(
 in vec3 v_local;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 uniform mat4 u_shadow_matrix;  // world -> shadow map [0,1]^3
+
+// sRGB colour of the unit-frame surface point q with (unnormalised) normal n
+vec4 ShadeAt(vec3 q, vec3 n) {
+  vec3 world = (u_model * vec4(q, 1.0)).xyz;
+  vec3 normal = normalize(u_normal_matrix * n);
+  vec3 shadow = (u_shadow_matrix * vec4(world + 0.03 * normal, 1.0)).xyz;
+  return EncodeSrgb(ShadeObject(world, normal, SunVisibility(shadow)));
+}
+
 void main() {
   vec3 q, n;
   bool centre = Hit(v_local, q, n);
+  float other = 0.0;  // covered samples on another part of the surface than the centre's
+  vec3 qo = q, no = n;
 #if SAMPLES > 1
   int mask = 0;
+  float covered = 0.0;
   for (int s = 0; s < SAMPLES; ++s) {
     vec3 qs, ns;
-    if (Hit(interpolateAtSample(v_local, s), qs, ns)) mask |= 1 << s;
+    if (Hit(interpolateAtSample(v_local, s), qs, ns)) {
+      mask |= 1 << s;
+      covered += 1.0;
+      if (!centre) {  // the centre misses: the first covered sample's hit stands in for it
+        centre = true;
+        q = qs;
+        n = ns;
+      }
+      if (Part(ns) != Part(n)) {
+        other += 1.0;
+        qo = qs;
+        no = ns;
+      }
+    }
   }
   if (mask == 0) discard;
   gl_SampleMask[0] = mask;
+  other /= covered;
 #else
   if (!centre) discard;
 #endif
-  vec3 world = (u_model * vec4(q, 1.0)).xyz;
-  vec4 clip = u_view_projection * vec4(world, 1.0);
+  vec4 clip = u_view_projection * (u_model * vec4(q, 1.0));
   gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
-  vec3 normal = normalize(u_normal_matrix * n);
-  vec3 shadow = (u_shadow_matrix * vec4(world + 0.03 * normal, 1.0)).xyz;
-  o_color = EncodeSrgb(ShadeObject(world, normal, SunVisibility(shadow)));
+  vec4 color = ShadeAt(q, n);
+  if (other > 0.0) color = mix(color, ShadeAt(qo, no), other);
+  o_color = color;
 }
 )";
 
