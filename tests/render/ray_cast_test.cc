@@ -32,6 +32,13 @@ scenes::SceneSpec OneObject(scenes::Shape shape, double scale, const Eigen::Vect
   return scene;
 }
 
+Ray RayFrom(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+  Ray ray;
+  ray.origin = origin;
+  ray.direction = direction;
+  return ray;
+}
+
 std::vector<Pose> Placement(const scenes::SceneSpec& scene) {
   return PosesAt(PlacementTrajectory(scene), 0);
 }
@@ -109,22 +116,17 @@ TEST(SceneRayCaster, CylinderHitsLieOnTheSimulatedCylinder) {
   const MeshLibrary meshes;
   const auto scene = OneObject(scenes::Shape::kCylinder, 1.4, {0, 0, 3});
   const SceneRayCaster caster(scene, meshes, Placement(scene));
-  Ray side;
-  side.origin = {10, 0.1, 3.2};
-  side.direction = {-1, 0, 0};
-  RayHit hit = caster.Cast(side);
+  RayHit hit = caster.Cast(RayFrom({10, 0.1, 3.2}, {-1, 0, 0}));
   ASSERT_EQ(hit.object, 1);
   EXPECT_NEAR(hit.distance, 10 - std::sqrt(0.49 - 0.01), 1e-12);
   EXPECT_NEAR(hit.local_normal.z(), 0.0, 1e-15);
-  Ray top;
-  top.origin = {0.5, 0.4, 10};  // inside the radius 0.7 only as a disc: 0.64 < 0.7
-  top.direction = {0, 0, -1};
-  hit = caster.Cast(top);
+  // inside the radius 0.7 only as a disc: 0.64 < 0.7
+  hit = caster.Cast(RayFrom({0.5, 0.4, 10}, {0, 0, -1}));
   ASSERT_EQ(hit.object, 1);
   EXPECT_NEAR(hit.distance, 10 - 3 - 0.7, 1e-12);
   EXPECT_EQ(hit.local_normal, Eigen::Vector3d(0, 0, 1));
-  top.origin = {0.5, 0.5, 10};  // outside the cap's disc (the cube mesh of old would hit)
-  EXPECT_EQ(caster.Cast(top).object, kFloorId);
+  // outside the cap's disc (a square cap would be hit)
+  EXPECT_EQ(caster.Cast(RayFrom({0.5, 0.5, 10}, {0, 0, -1})).object, kFloorId);
 
   std::mt19937 rng(2);
   std::normal_distribution<double> g;
