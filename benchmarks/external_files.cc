@@ -48,10 +48,13 @@ fs::path ResolveInside(const ExternalFolder& folder, const fs::path& root, const
                        const std::string& where, const std::string& expected) {
   std::error_code ec;
   const fs::path real = fs::weakly_canonical(path, ec);
-  if (ec || !Inside(real, root)) {
+  if (ec) {  // a symlink loop, a link through a file, a folder that cannot be read
+    throw InputError(where + ": cannot be resolved (" + ec.message() + "); " + expected);
+  }
+  if (!Inside(real, root)) {
     const fs::path link = FirstSymlink(folder.dir, path.lexically_relative(folder.dir));
-    throw InputError(where + ": resolves to " + Quote(ec ? fs::path("?") : real) +
-                     ", outside the " + folder.kind + " " + Quote(root) +
+    throw InputError(where + ": resolves to " + Quote(real) + ", outside the " + folder.kind + " " +
+                     Quote(root) +
                      (link.empty() ? std::string() : " (through the symlink " + Quote(link) + ")") +
                      "; " + expected + " inside it");
   }

@@ -13,6 +13,9 @@
 namespace ft {
 namespace {
 
+constexpr png_uint_32 kMaxPngSide = 8192;  // px, width and height of a PNG read
+constexpr double kMaxDeflateRatio = 1032;  // deflate's largest expansion: 258 bytes per 2 bits
+
 // libpng reports errors by calling error_fn, which must not return: we record the message and
 // longjmp back to the setjmp in the (C-style, destructor-free) function that drove libpng.
 struct PngState {
@@ -174,7 +177,8 @@ Image8 DecodePng(std::string_view bytes, const std::string& where) {
     throw IoError(fn + "png_create_info_struct failed");
   }
   png_set_read_fn(png, &state, OnPngRead);
-  png_set_user_limits(png, 1u << 16, 1u << 16);
+  // at most 8192 x 8192 (201 MB as RGB): a header may not make the reader allocate more
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
 
   // header: only 8-bit grey and 8-bit RGB are accepted
   png_uint_32 width = 0, height = 0;
@@ -191,6 +195,16 @@ Image8 DecodePng(std::string_view bytes, const std::string& where) {
     throw InputError(fn + "unsupported PNG format (bit depth " + std::to_string(bit_depth) +
                      ", colour type " + std::to_string(color_type) +
                      "); expected 8-bit grey or 8-bit RGB");
+  }
+
+  // deflate expands at most 1032-fold: a header declaring more rows than the file's bytes can
+  // hold is refused before the pixel buffer is allocated
+  const double raw_bytes = static_cast<double>(height) * (1.0 + double(width) * channels);
+  if (raw_bytes > kMaxDeflateRatio * static_cast<double>(bytes.size())) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw InputError(fn + "corrupt PNG: its header declares " + std::to_string(width) + "x" +
+                     std::to_string(height) + " pixels, more than its " +
+                     std::to_string(bytes.size()) + " bytes can hold (truncated file?)");
   }
 
   // pixels

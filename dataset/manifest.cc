@@ -82,6 +82,12 @@ namespace {
 
 SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const fs::path& path) {
   const std::string where = "splits['" + name + "']";
+  // a split is a folder of the root: a name that leaves it would point the readers elsewhere
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) {
+    throw InputError(Quote(path) + ": " + where +
+                     " is not a split name (expected a folder name "
+                     "of the dataset root, without '/')");
+  }
   SplitEntry s;
   s.name = name;
   s.config = ObjectField(entry, "config", path, where);
@@ -121,15 +127,17 @@ SplitEntry ParseSplit(const std::string& name, const OrderedJson& entry, const f
 
 OrderedJson ReadManifestJson(const fs::path& path) {
   OrderedJson m = ParseOrderedJson(ReadFile(path), path.string());
-  if (!m.is_object() || m.value("format", "") != "futuretracks-dataset" || !m.contains("splits") ||
-      !m["splits"].is_object()) {
+  // (typed looks: value() would throw nlohmann's own error for a field of another type)
+  const auto field = [&m](const char* key) {
+    return m.is_object() && m.contains(key) ? m[key] : OrderedJson();
+  };
+  if (field("format") != "futuretracks-dataset" || !field("splits").is_object()) {
     throw InputError("'" + path.string() +
                      "' is not a futuretracks dataset manifest "
                      "(expected an object with format \"futuretracks-dataset\" and \"splits\")");
   }
-  if (m.value("format_version", 0) != kManifestFormatVersion) {
-    throw InputError("'" + path.string() + "': format_version " +
-                     m.value("format_version", OrderedJson(0)).dump() +
+  if (field("format_version") != kManifestFormatVersion) {
+    throw InputError("'" + path.string() + "': format_version " + field("format_version").dump() +
                      " is not supported (expected " + std::to_string(kManifestFormatVersion) + ")");
   }
   return m;

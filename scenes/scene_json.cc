@@ -1,12 +1,33 @@
 #include "scenes/scene_json.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/error.h"
 #include "scenes/shape_pool.h"
 
 namespace ft::scenes {
+
 namespace {
+
+// Ranges the physics engines and the renderer are sane in: beyond them a scene from outside is
+// refused (a 10^9 m/s velocity or a 10^300 m position makes no scene worth simulating).
+constexpr double kMaxCoordinate = 1e4;    // m, every position
+constexpr double kMaxSpeed = 1e3;         // m/s, each velocity component
+constexpr double kMaxAcceleration = 1e3;  // m/s^2, each gravity component
+constexpr double kMaxScale = 1e3;
+constexpr double kMaxMass = 1e6;  // kg
+
+// `field` names the value in messages ("'scene.json': objects[0].position").
+void CheckWithin(const Eigen::Vector3d& v, double limit, const std::string& field,
+                 const char* unit) {
+  if (!(v.array().abs() <= limit).all()) {
+    std::ostringstream os;
+    os << field << ": expected each component within +-" << limit << " " << unit << ", got ["
+       << v.x() << ", " << v.y() << ", " << v.z() << "]";
+    throw InputError(os.str());
+  }
+}
 
 OrderedJson Vec(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
 
@@ -150,6 +171,8 @@ void Read(JsonObjectReader& r, VelocityLaw* v) {
   r.Read("max", &v->max);
   r.Read("toward_origin", &v->toward_origin);
   r.Finish();
+  CheckWithin(v->min, kMaxSpeed, r.FieldName("min"), "m/s");
+  CheckWithin(v->max, kMaxSpeed, r.FieldName("max"), "m/s");
   if (!(v->min.array() <= v->max.array()).all()) {
     throw InputError(r.where() + ": expected min <= max componentwise");
   }
@@ -183,6 +206,9 @@ void Validate(const CameraSpec& c, const std::string& where) {
   if (!(c.near_clip > 0) || !(c.far_clip > c.near_clip)) {
     throw InputError(where + ": expected 0 < near_clip < far_clip");
   }
+  const std::string field = where + (where.find(": ") != std::string::npos ? "." : ": ");
+  CheckWithin(c.position, kMaxCoordinate, field + "position", "m");
+  CheckWithin(c.look_at, kMaxCoordinate, field + "look_at", "m");
   if ((c.look_at - c.position).cross(c.up).norm() < 1e-9) {
     throw InputError(where + ": the camera must not look along its up vector");
   }
@@ -211,9 +237,11 @@ void Read(JsonObjectReader& r, ObjectSpec* o) {
   r.Read("position", &o->position);
   r.Read("rotation_wxyz", &o->rotation);
   r.Finish();
-  if (!(o->scale > 0) || !(o->mass > 0)) {
-    throw InputError(r.where() + ": expected scale > 0 and mass > 0");
+  if (!(o->scale > 0 && o->scale <= kMaxScale) || !(o->mass > 0 && o->mass <= kMaxMass)) {
+    throw InputError(r.where() + ": expected 0 < scale <= " + std::to_string(int(kMaxScale)) +
+                     " and 0 < mass <= " + std::to_string(int(kMaxMass)) + " kg");
   }
+  CheckWithin(o->position, kMaxCoordinate, r.FieldName("position"), "m");
 }
 
 void Read(JsonObjectReader& r, SceneSpec* s) {
@@ -229,6 +257,7 @@ void Read(JsonObjectReader& r, SceneSpec* s) {
   ReadChild(r, "timing", &s->timing);
   r.Has("futures");  // the generator's record of each future's seed and velocities
   r.Finish();
+  CheckWithin(s->gravity, kMaxAcceleration, r.FieldName("gravity"), "m/s^2");
 }
 
 void WriteSceneJson(const std::filesystem::path& path, const SceneSpec& scene) {

@@ -9,3 +9,6 @@ ft_add_test(benchmarks_default_benchmark_test SOURCES default_benchmark_test.cc
             LIBS ft::benchmarks ft::reports ft::dataset ft::generator)
 # video.json: positions between a video of another size and the data's frame, both ways
 ft_add_test(benchmarks_video_mapping_test SOURCES video_mapping_test.cc LIBS ft::benchmarks)
+# the checked reads of a user's folder of .npy files against FIFOs, devices, symlink loops and
+# files that change between the check and the read
+ft_add_test(benchmarks_external_files_test SOURCES external_files_test.cc LIBS ft::benchmarks)

@@ -148,8 +148,44 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing_shape", Header("{'descr': '<f4', 'fortran_order': False, }"), "lacks"},
         BadCase{"garbage_header", Header("not a dict"), "malformed header"},
         BadCase{"version9", std::string("\x93NUMPY\x09\x00\x00\x00", 10),
-                "unsupported .npy version"}),
+                "unsupported .npy version"},
+        // 10^12 elements declared by a 128-byte file: refused from the header, nothing allocated
+        BadCase{"declares_1e12_elements",
+                Header("{'descr': '<f4', 'fortran_order': False, 'shape': (1000000, 1000000), }"),
+                "exceeds the limit of 8589934592 elements"},
+        // under the element limit but 16 GB of payload promised: the file's size decides
+        BadCase{"declares_4e9_elements_in_a_tiny_file",
+                Header("{'descr': '<f4', 'fortran_order': False, 'shape': (4000000000,), }") +
+                    std::string(8, '\0'),
+                "payload is 8 bytes, expected 16000000000"},
+        // the header length field promises 4096 bytes; the file ends after 64
+        BadCase{"header_longer_than_the_file",
+                std::string("\x93NUMPY\x01\x00\x00\x10", 10) + std::string(54, ' '),
+                "truncated header"},
+        BadCase{"header_longer_than_the_file_v2",
+                std::string("\x93NUMPY\x02\x00\xff\xff\xff\x7f", 12) + "{'descr'",
+                "truncated header"},
+        BadCase{"big_endian_float64",
+                Header("{'descr': '>f8', 'fortran_order': False, 'shape': (2,), }") +
+                    std::string(16, '\0'),
+                "unsupported dtype '>f8' (expected float32, float64, uint8, int32 or int64, "
+                "little-endian)"},
+        BadCase{"fortran_order_2d",
+                Header("{'descr': '<f4', 'fortran_order': True, 'shape': (2, 3), }") +
+                    std::string(24, '\0'),
+                "fortran_order arrays are not supported (expected C order)"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.id); });
+
+TEST(NpyTest, ATruncatedFileIsRefusedNamingIt) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ft_npy_cut.npy";
+  const std::vector<float> values(1000, 1.0f);
+  WriteNpy(path, {10, 100}, values);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 1);
+  EXPECT_THAT([&] { ReadNpy(path); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()),
+                                              HasSubstr("payload is 3999 bytes, expected 4000"))));
+  std::filesystem::remove(path);
+}
 
 TEST(NpyTest, MissingFileIsAnIoErrorNamingIt) {
   EXPECT_THAT([] { ReadNpy("/nonexistent/x.npy"); },

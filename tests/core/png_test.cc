@@ -116,6 +116,21 @@ TEST(Png, RejectsCorruptAndForeignData) {
               ThrowsMessage<InputError>(HasSubstr("'cut.png': corrupt PNG")));
 }
 
+// Headers declaring far more pixels than the file holds (a 69-byte file declaring 60000 x 60000
+// RGB took seconds and 10 GB before): refused before the pixel buffer is allocated.
+TEST(Png, RejectsHeadersDeclaringMorePixelsThanTheFileHolds) {
+  const fs::path dir = fs::path(FT_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "png";
+  // a side over 8192 px: libpng's own check of the header
+  EXPECT_THAT([&] { ReadPng(dir / "declares-60000x60000-rgb.png"); },
+              ThrowsMessage<InputError>(HasSubstr("corrupt PNG: Invalid IHDR data")));
+  EXPECT_THAT(
+      [&] { ReadPng(dir / "declares-8000x8000-grey-in-103-bytes.png"); },
+      ThrowsMessage<InputError>(HasSubstr("declares 8000x8000 pixels, more than its 103 bytes")));
+  // a real image compressed as far as deflate goes still reads: 2048 x 2048 of one grey
+  const Image8 flat{2048, 2048, 1, std::vector<std::uint8_t>(2048 * 2048, 7)};
+  EXPECT_EQ(DecodePng(EncodePng(flat, {9}), "flat.png").pixels, flat.pixels);
+}
+
 // A 16-bit grey PNG written straight with libpng: valid PNG, but not a format we accept.
 TEST(Png, RejectsOtherPixelFormats) {
   const fs::path dir = TempDir();

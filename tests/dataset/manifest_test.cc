@@ -79,5 +79,17 @@ TEST(ManifestTest, ANonManifestIsRejectedByName) {
               ThrowsMessage<InputError>(HasSubstr("is not a futuretracks dataset manifest")));
 }
 
+// Fields of another JSON type and split names that leave the root (before, nlohmann's own
+// type errors escaped as internal errors, and the split was read from outside the root)
+TEST(ManifestTest, FieldsOfAnotherTypeAndForeignSplitNamesAreRejectedByName) {
+  const fs::path dir = fs::path(FT_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "manifest";
+  EXPECT_THAT([&] { Manifest::ReadFile(dir / "format-is-a-number.json"); },
+              ThrowsMessage<InputError>(HasSubstr("is not a futuretracks dataset manifest")));
+  EXPECT_THAT([&] { Manifest::ReadFile(dir / "format-version-is-a-string.json"); },
+              ThrowsMessage<InputError>(HasSubstr("format_version \"1\" is not supported")));
+  EXPECT_THAT([&] { Manifest::ReadFile(dir / "split-name-leaves-the-root.json"); },
+              ThrowsMessage<InputError>(HasSubstr("splits['..'] is not a split name")));
+}
+
 }  // namespace
 }  // namespace ft::dataset

@@ -96,6 +96,22 @@ INSTANTIATE_TEST_SUITE_P(
             "property float z\nelement face 1\nproperty list uchar int "
             "vertex_indices\nend_header\n0 0 0\n",
             "declares 100000000 vertex elements"},
+        BadFile{"zero_faces_obj", "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n", ""},
+        BadFile{"zero_faces_ply", "points.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 0\nproperty list uchar int "
+                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
+                ""},
+        BadFile{"zero_faces_binary_stl", "empty.stl",
+                std::string(80, 'x') + std::string("\x00\x00\x00\x00", 4), ""},
+        BadFile{"huge_binary_stl_header", "huge.stl",
+                std::string(80, 'x') + std::string("\x00\xe1\xf5\x05", 4) + std::string(50, '\0'),
+                "declares 100000000 triangles, over the limit"},
+        BadFile{"huge_ply_face_count", "faces.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 100000000\nproperty list uchar int "
+                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                "declares 100000000 face elements"},
         BadFile{"truncated_binary_stl", "cut.stl",
                 std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
                 "truncated file"}),

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -13,6 +14,7 @@ namespace ft::scenes {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -60,6 +62,66 @@ TEST(SceneJsonTest, BadFieldsNameTheFileAndField) {
   EXPECT_THAT(
       [&] { ReadSceneJson(path); },
       ThrowsMessage<InputError>(HasSubstr("objects[1].rotation_wxyz: expected a unit quaternion")));
+  fs::remove(path);
+}
+
+// Values a scene.json from outside may hold that no engine can simulate: refused, naming the
+// file and the field.
+TEST(SceneJsonTest, ValuesOutOfRangeForTheEnginesAreRefused) {
+  const fs::path path = fs::temp_directory_path() / "ft_scene_range.json";
+  const OrderedJson good = ToJson(SampleScene(PresetByName("movi-a"), 1));
+  auto expect_refused = [&](const std::function<void(OrderedJson*)>& edit, const char* message) {
+    OrderedJson j = good;
+    edit(&j);
+    WriteFileAtomic(path, j.dump());
+    EXPECT_THAT([&] { ReadSceneJson(path); },
+                ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr(message))));
+  };
+  expect_refused([](OrderedJson* j) { (*j)["objects"][0]["scale"] = -1.0; },
+                 "objects[0]: expected 0 < scale <= 1000");
+  expect_refused([](OrderedJson* j) { (*j)["objects"][1]["mass"] = 1e300; },
+                 "objects[1]: expected 0 < scale <= 1000 and 0 < mass <= 1000000 kg");
+  expect_refused(
+      [](OrderedJson* j) {
+        (*j)["objects"][0]["position"] = {0.0, 1e300, 0.0};
+      },
+      "objects[0].position: expected each component within +-10000 m");
+  expect_refused(
+      [](OrderedJson* j) {
+        (*j)["velocity"]["max"] = {1e9, 0.0, 0.0};
+      },
+      "velocity.max: expected each component within +-1000 m/s, got [1e+09, 0, 0]");
+  expect_refused(
+      [](OrderedJson* j) {
+        (*j)["velocity"]["min"] = {-1e9, 0.0, 0.0};
+      },
+      "velocity.min: expected each component within +-1000 m/s");
+  expect_refused(
+      [](OrderedJson* j) {
+        (*j)["gravity"] = {0.0, 0.0, -1e9};
+      },
+      "gravity: expected each component within +-1000 m/s^2");
+  expect_refused(
+      [](OrderedJson* j) {
+        (*j)["camera"]["position"] = {1e12, 0.0, 0.0};
+      },
+      "camera.position: expected each component within +-10000 m");
+  expect_refused([](OrderedJson* j) { (*j)["camera"]["width"] = -64; },
+                 "resolution must be within 1..2048 px, got -64x");
+  // NaN and infinite poses cannot be written in JSON; the literals and overflowing numbers
+  // are refused by the parser, naming the file
+  std::string text = good.dump();
+  const std::string key = "\"position\":[";
+  const std::size_t at = text.find(key) + key.size();
+  for (const char* bad : {"NaN", "Infinity", "1e400"}) {
+    std::string t = text;  // the first object's position becomes [bad, 0, 0]
+    t.replace(at, t.find(']', at) - at, std::string(bad) + ",0,0");
+    WriteFileAtomic(path, t);
+    EXPECT_THAT(
+        [&] { ReadSceneJson(path); },
+        ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr("is not valid JSON"))))
+        << bad;
+  }
   fs::remove(path);
 }
 

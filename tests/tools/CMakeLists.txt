@@ -42,3 +42,10 @@ if(TARGET run-benchmark)
                                     ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(disk_faults PROPERTIES LABELS "fast" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# hostile files (npy, JSON, meshes, FIFOs, devices, symlink loops) given to the real tools:
+# exit 2 within a second, naming the file
+if(TARGET run-benchmark)
+  ft_add_test(hostile_files_test LIBS ft::core)
+  add_dependencies(hostile_files_test run-benchmark generate-dataset)
+endif()
