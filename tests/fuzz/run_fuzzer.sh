@@ -14,7 +14,9 @@ done
 # ASan keeps freed memory in a quarantine (256 MB by default), which would count against the
 # RSS limit; a small one still catches use after free of the input's own allocations
 ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=16}
-export ASAN_OPTIONS
+# leaks inside third-party libraries only, each with its reason in the file
+LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(dirname "$0")/lsan.supp}
+export ASAN_OPTIONS LSAN_OPTIONS
 # shellcheck disable=SC2086
 exec "$fuzzer" -max_total_time="$seconds" -rss_limit_mb=256 -malloc_limit_mb=256 -timeout=1 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" "$work" $seeds

@@ -4,6 +4,7 @@
 // no leaderboard left behind).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -354,6 +355,21 @@ const BadCase kBadCases[] = {
        return p / "eval-id/00000/tracks.npy";
      },
      "(through the symlink"},
+    {"fifo",
+     [](const fs::path& p, const fs::path&) {
+       // a FIFO where the .npy should be: refused at once, never opened for a read that blocks
+       fs::remove(p / "eval-id/00001/tracks.npy");
+       ::mkfifo((p / "eval-id/00001/tracks.npy").c_str(), 0644);
+       return p / "eval-id/00001/tracks.npy";
+     },
+     "not a regular file"},
+    {"symlink_loop",
+     [](const fs::path& p, const fs::path&) {
+       fs::remove(p / "eval-id/00000/tracks.npy");
+       fs::create_symlink("tracks.npy", p / "eval-id/00000/tracks.npy");
+       return p / "eval-id/00000/tracks.npy";
+     },
+     "cannot be resolved (Too many levels of symbolic links)"},
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
