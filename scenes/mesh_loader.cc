@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/checksum.h"
@@ -53,27 +55,69 @@ void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     AppendNode(scene, *node.mChildren[c], xf, out, where);
 }
 
-// Reads the element counts a PLY header or binary STL declares and refuses absurd ones
-// before assimp allocates for them (a 10^8-vertex header would take minutes and gigabytes).
+bool IsPlyType(const std::string& t) {
+  static const char* const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                       "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                       "int32", "uint32", "float32", "float64"};
+  return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes);
+}
+
+// Checks a PLY header line by line against the format (ply, format, comment or obj_info,
+// element NAME COUNT, property TYPE NAME, property list TYPE TYPE NAME, end_header) and refuses
+// absurd element counts, before assimp sees the file: assimp 5.2 loops without end on some
+// malformed headers, and a 10^8-vertex header would take minutes and gigabytes.
+void CheckPlyHeader(const std::string& bytes, const std::string& where) {
+  std::istringstream lines(bytes.substr(0, 1 << 16));
+  std::string line;
+  int number = 0;
+  auto fail = [&](const std::string& what) {
+    throw InputError(where + ": PLY header line " + std::to_string(number) + ": " + what);
+  };
+  while (std::getline(lines, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string word, a, b, name;
+    words >> word;
+    const bool comment = word == "comment" || word == "obj_info";  // free text
+    for (unsigned char c : line) {
+      if (!comment && (c < 0x20 || c > 0x7e)) fail("expected printable ASCII");
+    }
+    if (number == 1) {
+      if (word != "ply") fail("expected 'ply'");
+    } else if (word == "end_header") {
+      return;
+    } else if (word == "format") {
+      words >> a >> b;
+      if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian") {
+        fail("expected format ascii, binary_little_endian or binary_big_endian");
+      }
+    } else if (word == "element") {
+      unsigned long long count = 0;
+      if (!(words >> name >> count)) fail("expected 'element NAME COUNT'");
+      const std::size_t limit = name == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
+      if (count > limit) {
+        throw InputError(where + ": its header declares " + std::to_string(count) + " " + name +
+                         " elements, over the limit of " + std::to_string(limit));
+      }
+    } else if (word == "property") {
+      words >> a;
+      const bool ok = a == "list" ? (words >> a >> b >> name) && IsPlyType(a) && IsPlyType(b)
+                                  : IsPlyType(a) && (words >> name);
+      if (!ok) fail("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+    } else if (!comment) {
+      fail("unexpected '" + word + "'");
+    }
+  }
+  fail("no end_header in the first 64 KiB");
+}
+
+// Refuses, before assimp allocates for them, absurd element counts a PLY header or binary STL
+// declares, and malformed PLY headers (CheckPlyHeader).
 void CheckDeclaredSize(const fs::path& file, const std::string& where) {
   const std::string ext = LowerExtension(file);
   if (ext == ".ply") {
-    const std::string head = ReadFile(file).substr(0, 1 << 16);
-    const std::size_t end = head.find("end_header");
-    std::size_t pos = 0;
-    while ((pos = head.find("element ", pos)) != std::string::npos && pos < end) {
-      char kind[32] = {0};
-      unsigned long long count = 0;
-      if (std::sscanf(head.c_str() + pos, "element %31s %llu", kind, &count) == 2) {
-        const std::size_t limit =
-            std::string(kind) == "face" ? kMaxMeshTriangles : kMaxMeshVertices;
-        if (count > limit) {
-          throw InputError(where + ": its header declares " + std::to_string(count) + " " + kind +
-                           " elements, over the limit of " + std::to_string(limit));
-        }
-      }
-      pos += 8;
-    }
+    CheckPlyHeader(ReadFile(file), where);
   } else if (ext == ".stl") {
     const std::string bytes = ReadFile(file);
     if (bytes.size() >= 84 && bytes.compare(0, 5, "solid") != 0) {

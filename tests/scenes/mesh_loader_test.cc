@@ -112,6 +112,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "property float z\nelement face 100000000\nproperty list uchar int "
                 "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
                 "declares 100000000 face elements"},
+        // a malformed PLY header assimp 5.2 never finishes reading (found by tests/fuzz/mesh)
+        BadFile{"ply_header_assimp_hangs_on", "hang.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float\x80?"
+                "\0\0header\n0 0 0\n1 0 0\n",
+                "PLY header line 5: expected printable ASCII"},
+        BadFile{"ply_without_end_header", "open.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "no end_header"},
         BadFile{"truncated_binary_stl", "cut.stl",
                 std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
                 "truncated file"}),
