@@ -136,6 +136,27 @@ void CheckDeclaredSize(const fs::path& file, const std::string& where) {
   }
 }
 
+// Faces assimp's post-processing would abort the process on (its checks are assertions): a face
+// without indices, or a mesh declaring polygons that has none (its PLY reader makes such meshes
+// from a face list cut short).
+void CheckFaces(const aiScene& scene, const std::string& where) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    bool polygons = false;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      if (mesh.mFaces[f].mNumIndices == 0 || mesh.mFaces[f].mIndices == nullptr) {
+        throw InputError(where + ": face " + std::to_string(f) + " has no vertices");
+      }
+      polygons = polygons || mesh.mFaces[f].mNumIndices > 3;
+    }
+    if ((mesh.mPrimitiveTypes & aiPrimitiveType_POLYGON) != 0 && !polygons) {
+      throw InputError(where +
+                       ": malformed faces (the file declares polygons its faces do "
+                       "not have; a face list cut short?)");
+    }
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& MeshFileExtensions() {
@@ -155,9 +176,14 @@ LoadedMesh LoadMeshFile(const fs::path& file) {
   Assimp::Importer importer;
   // refuse absurd inputs before assimp allocates for them
   importer.SetPropertyInteger(AI_CONFIG_PP_SLM_VERTEX_LIMIT, static_cast<int>(kMaxMeshVertices));
-  const aiScene* scene =
-      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                           aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  // read and validated first, post-processed after CheckFaces()
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError(where + ": cannot be read (" + importer.GetErrorString() + ")");
+  }
+  CheckFaces(*scene, where);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                       aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(where + ": cannot be read (" + importer.GetErrorString() + ")");
   }

@@ -117,6 +117,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float\x80?"
                 "\0\0header\n0 0 0\n1 0 0\n",
                 "PLY header line 5: expected printable ASCII"},
+        // a face list cut short: assimp 5.2's triangulation aborted the process on it (found by
+        // tests/fuzz/mesh)
+        BadFile{"ply_faces_cut_short", "cut_faces.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1indices\nend_hea2 3",
+                "face 2 has no vertices"},
         BadFile{"ply_without_end_header", "open.ply",
                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "no end_header"},
         BadFile{"truncated_binary_stl", "cut.stl",
