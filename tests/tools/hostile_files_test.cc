@@ -52,6 +52,11 @@ std::string NpyHeader(const std::string& dict) {
   return out + h;
 }
 
+// A saved fuzz regression input (tests/fuzz/regressions/...).
+std::string Regression(const char* name) {
+  return ft::ReadFile(fs::path(FT_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / name);
+}
+
 struct Hostile {
   const char* id;
   const char* tool;  // generate-dataset or run-benchmark
@@ -194,6 +199,25 @@ const Hostile kCases[] = {
        return Mesh(d, "huge.stl", std::string(80, 'x') + std::string("\x00\xe1\xf5\x05", 4), a);
      },
      "declares 100000000 triangles"},
+    // inputs the fuzzers found: assimp looped without end on the first and aborted the process
+    // on the second; the third was an internal error (exit 1)
+    {"mesh_ply_header_assimp_looped_on", "generate-dataset",
+     [](const fs::path& d, std::string* a) {
+       return Mesh(d, "hang.ply", Regression("mesh/assimp-ply-header-hang.bin").substr(1), a);
+     },
+     "PLY header line 5"},
+    {"mesh_ply_faces_cut_short", "generate-dataset",
+     [](const fs::path& d, std::string* a) {
+       return Mesh(d, "cut.ply", Regression("mesh/assimp-ply-triangulate-abort.bin").substr(1), a);
+     },
+     "has no vertices"},
+    {"manifest_field_of_another_type", "run-benchmark",
+     [](const fs::path& d, std::string* a) {
+       ft::WriteFileAtomic(d / "dataset.json", Regression("manifest/format-is-a-number.json"));
+       *a = "--data '" + d.string() + "' --methods static --out '" + (d / "out").string() + "'";
+       return d / "dataset.json";
+     },
+     "is not a futuretracks dataset manifest"},
 };
 
 // The seconds `tool --version` takes: the start of the process (loading its libraries, LibTorch
