@@ -32,5 +32,6 @@ function(ft_add_fuzzer name source)
                    ${CMAKE_BINARY_DIR}/fuzz/corpus/${name} ${CMAKE_BINARY_DIR}/fuzz/artifacts/${name}
                    ${FT_FUZZ_SECONDS} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${name}
                    ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/${name})
-  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+  # one at a time: the 1 s limit is wall-clock time, which harnesses sharing cores would lose
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)
 endfunction()
