@@ -96,6 +96,36 @@ INSTANTIATE_TEST_SUITE_P(
             "property float z\nelement face 1\nproperty list uchar int "
             "vertex_indices\nend_header\n0 0 0\n",
             "declares 100000000 vertex elements"},
+        BadFile{"zero_faces_obj", "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n", ""},
+        BadFile{"zero_faces_ply", "points.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 0\nproperty list uchar int "
+                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
+                ""},
+        BadFile{"zero_faces_binary_stl", "empty.stl",
+                std::string(80, 'x') + std::string("\x00\x00\x00\x00", 4), ""},
+        BadFile{"huge_binary_stl_header", "huge.stl",
+                std::string(80, 'x') + std::string("\x00\xe1\xf5\x05", 4) + std::string(50, '\0'),
+                "declares 100000000 triangles, over the limit"},
+        BadFile{"huge_ply_face_count", "faces.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 100000000\nproperty list uchar int "
+                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                "declares 100000000 face elements"},
+        // a malformed PLY header assimp 5.2 never finishes reading (found by tests/fuzz/mesh)
+        BadFile{"ply_header_assimp_hangs_on", "hang.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float\x80?"
+                "\0\0header\n0 0 0\n1 0 0\n",
+                "PLY header line 5: expected printable ASCII"},
+        // a face list cut short: assimp 5.2's triangulation aborted the process on it (found by
+        // tests/fuzz/mesh)
+        BadFile{"ply_faces_cut_short", "cut_faces.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1indices\nend_hea2 3",
+                "face 2 has no vertices"},
+        BadFile{"ply_without_end_header", "open.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "no end_header"},
         BadFile{"truncated_binary_stl", "cut.stl",
                 std::string(80, 'x') + std::string("\x10\x00\x00\x00", 4) + std::string(60, '\0'),
                 "truncated file"}),
