@@ -29,12 +29,19 @@ ft_add_library(benchmarks
     benchmark_runner.cc
     default_benchmark.cc
   PUBLIC_LIBS ft::core ft::metrics ft::scenes ft::dataset
-  PRIVATE_LIBS ft::sim ft::engines ft::render ft::generator opencv_core opencv_imgproc
-               opencv_video)
+  PRIVATE_LIBS ft::sim ft::engines ft::render ft::generator)
+# the dis-flow tracker's OpenCV side, loaded on demand (flow_tracker.h)
+ft_add_module(ft_flow_tracker SOURCES flow_tracker_library.cc
+              LIBS ft::core opencv_core opencv_imgproc opencv_video)
+add_dependencies(ft_benchmarks ft_flow_tracker)  # whatever runs the tracker finds it built
 
 # compiled-in methods: the oracles follow the engines (core/config.h), the learned methods need
-# LibTorch
+# LibTorch. Their registry entries (model_forecaster.cc) load the LibTorch side on demand from
+# its own library, libft_torch_methods.so in <build or prefix>/<libdir>/futuretracks
+# (torch_methods.h), so the programs linking ft::benchmarks start without LibTorch.
 if(FT_WITH_TORCH)
+  ft_add_module(ft_torch_methods SOURCES torch_methods_library.cc
+                LIBS ft::model ft::dataset ft::core)
   target_sources(ft_benchmarks PRIVATE model_forecaster.cc)
-  target_link_libraries(ft_benchmarks PRIVATE ft::model)
+  add_dependencies(ft_benchmarks ft_torch_methods)  # whatever runs the methods finds it built
 endif()

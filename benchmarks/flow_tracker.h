@@ -7,6 +7,9 @@
 // forward-backward check) or when it has left the image; once outside it stays where it left.
 // Classical flow is weak on this data (untextured objects, large motions, no re-detection):
 // it is a floor for learned trackers, not a competitor.
+// The OpenCV side lives in its own shared library, libft_flow_tracker.so
+// (flow_tracker_library.cc), loaded on demand (core/shared_library.h) by the first DoTrack, so
+// the programs linking ft::benchmarks start without loading OpenCV.
 #include "benchmarks/point_tracker.h"
 
 namespace ft::benchmarks {
@@ -18,5 +21,10 @@ class FlowTracker final : public PointTracker {
 
 // The built-in tracker `dis-flow`.
 ResolvedTracker FlowTrackerEntry();
+
+// What libft_flow_tracker.so exports (entry ft_flow_tracker_api: const FlowTrackerApi* (void)).
+struct FlowTrackerApi {
+  TrackOutput (*track)(const TrackInput& input);  // FlowTracker::DoTrack's work
+};
 
 }  // namespace ft::benchmarks

@@ -11,6 +11,24 @@ function(ft_add_library name)
   target_compile_options(ft_${name} PRIVATE -Wall -Wextra -Wundef)
 endfunction()
 
+# ft_add_module(name SOURCES ... LIBS ...)
+# A shared library loaded on demand (core/shared_library.h): lib<name>.so in
+# <build>/<libdir>/futuretracks, installed into <prefix>/<libdir>/futuretracks. Only what its
+# sources mark visibility("default") is exported; the static libraries linked in stay private.
+include(GNUInstallDirs)
+set(FT_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/futuretracks)
+function(ft_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} MODULE ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wundef)
+  set_target_properties(${name} PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${FT_MODULE_DIR})
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,--as-needed)
+  install(TARGETS ${name} LIBRARY DESTINATION ${FT_MODULE_DIR})
+endfunction()
+
 # ft_add_test(name SOURCES ... LIBS ... [LABELS ...])
 # One line per test file: builds a gtest binary and registers its cases with CTest.
 function(ft_add_test name)

@@ -1,5 +1,6 @@
 # `cmake --install BUILD --prefix P`:
 #   P/bin/{generate-dataset,run-benchmark,train-forecaster}   the tools (run from any folder)
+#   P/lib/futuretracks/*.so      what the tools load on demand (ft_add_module, FtHelpers.cmake)
 #   P/share/futuretracks/{checkpoints/,recipe.json}            what they load (core/data_dir.h)
 #   P/include/futuretracks/{core,metrics}/*.h                  the metric library's headers
 #   P/lib/libft_{core,metrics}.a, P/lib/cmake/futuretracks/     find_package(futuretracks)

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/shard.h"
+#include "core/shared_library.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "dataset/layout.h"
@@ -16,6 +17,7 @@
 #include "generator/tapvid_export.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
+#include "tools/preview_library.h"
 
 namespace {
 
@@ -121,7 +123,10 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (preview->parsed()) {
-    const auto files = ft::generator::WritePreview(
+    // OpenCV's video writer is loaded only here (tools/preview_library.h)
+    const auto& api = ft::LoadProgramLibraryApi<ft::tools::PreviewApi>(
+        ft::tools::kPreviewLibrary, ft::tools::kPreviewEntry, "the preview writer");
+    const auto files = api.write_preview(
         preview_scene, preview_out.empty() ? preview_scene : preview_out, preview_options);
     std::printf("wrote %s\nwrote %s\n", files.video.c_str(), files.trajectories.c_str());
     if (!files.flow.empty()) std::printf("wrote %s\n", files.flow.c_str());

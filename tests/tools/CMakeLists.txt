@@ -42,3 +42,10 @@ if(TARGET run-benchmark)
                                     ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(disk_faults PROPERTIES LABELS "fast" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# what the tools load at start-up, and the libraries they load on demand
+if(TARGET run-benchmark)
+  add_test(NAME tools_startup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_test.sh
+                                      ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(tools_startup PROPERTIES LABELS "fast" TIMEOUT 300)
+endif()
