@@ -19,13 +19,12 @@ fs::path ProgramLibraryPath(const std::string& file) {
 
 void* LoadProgramLibrary(const std::string& file, const char* entry, const std::string& what) {
   const fs::path path = ProgramLibraryPath(file);
+  const std::string where = "cannot load " + what + " ('" + path.string() + "'): ";
   // RTLD_NOW: a library that cannot be fully linked fails here, not at a later call
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
-    throw IoError("cannot load " + what + " ('" + path.string() + "'): " + dlerror() +
-                  " (build all targets, or install with cmake --install)");
+    throw IoError(where + dlerror() + " (build all targets, or install with cmake --install)");
   }
-  const std::string where = "cannot load " + what + " ('" + path.string() + "'): ";
   using VersionFn = const char* (*)();
   const auto version = reinterpret_cast<VersionFn>(dlsym(handle, "ft_library_version"));
   if (version == nullptr) throw IoError(where + dlerror());

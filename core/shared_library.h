@@ -21,10 +21,11 @@ namespace ft {
 // <exe dir>/../<libdir>/futuretracks/<file>
 std::filesystem::path ProgramLibraryPath(const std::string& file);
 
-// Loads ProgramLibraryPath(file) (once; later calls reuse it) and returns the address of its
-// exported symbol `entry`. `what` names the library in errors ("the LibTorch methods"). Throws
-// ft::IoError (exit 2) naming the library's path and the loader's message (dlerror()) when it
-// cannot be loaded or lacks the symbol, and naming both versions when it is of another version.
+// Loads ProgramLibraryPath(file) (a library already loaded is not loaded again) and returns the
+// address of its exported symbol `entry`. `what` names the library in errors ("the LibTorch
+// methods"). Throws ft::IoError (exit 2) naming the library's path and the loader's message
+// (dlerror()) when it cannot be loaded or lacks the symbol, and naming both versions when it is of
+// another version.
 void* LoadProgramLibrary(const std::string& file, const char* entry, const std::string& what);
 
 // The table of functions returned by the library's entry `const Api* entry()`.
