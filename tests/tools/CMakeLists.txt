@@ -49,3 +49,10 @@ if(TARGET run-benchmark)
   ft_add_test(hostile_files_test LIBS ft::core)
   add_dependencies(hostile_files_test run-benchmark generate-dataset)
 endif()
+
+# what the tools load at start-up, and the libraries they load on demand
+if(TARGET run-benchmark)
+  add_test(NAME tools_startup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_test.sh
+                                      ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(tools_startup PROPERTIES LABELS "fast" TIMEOUT 300)
+endif()
