@@ -86,6 +86,8 @@ void CheckGlError(const GlApi& gl, const char* where) {
   }
 }
 
+int RasterizerThreadsFor(int workers) { return workers > 1 ? workers : 0; }
+
 std::unique_ptr<OsmesaContext> OsmesaContext::Create(const OsmesaOptions& options) {
   std::lock_guard<std::mutex> lock(g_mutex);
   const OsmesaLibrary* library = LoadLibrary(options.library);

@@ -25,12 +25,19 @@ struct OsmesaOptions {
   // Requested core-profile version (the renderer needs 3.3).
   int gl_major = 3;
   int gl_minor = 3;
-  // llvmpipe rasteriser threads per context (Mesa's LP_NUM_THREADS). 0 rasterises on the
-  // calling thread, which is fastest when there already is one worker thread per core; -1
-  // keeps Mesa's default (one per core). Process-wide: Mesa reads it once, when the first
-  // context of the process is created, and an LP_NUM_THREADS already in the environment wins.
+  // llvmpipe rasteriser threads (Mesa's LP_NUM_THREADS). Process-wide: every context of the
+  // process shares one llvmpipe screen and its one rasteriser, and Mesa reads the setting
+  // once, when the first context is created; an LP_NUM_THREADS already in the environment
+  // wins. 0 rasterises on the calling thread, under the screen's lock: the fastest for one
+  // worker thread, but contexts used on several threads then rasterise one at a time. N > 0
+  // hands rasterisation to N threads of the screen, which serve every context; use
+  // RasterizerThreadsFor(workers) to pick the value. -1 keeps Mesa's default (one per core).
   int rasterizer_threads = 0;
 };
+
+// The rasteriser threads for `workers` threads that render at once: 0 for one (rasterise on
+// the caller), `workers` for more, so that their contexts rasterise in parallel.
+int RasterizerThreadsFor(int workers);
 
 // Owns one OSMesa context. Not copyable or movable; use it from one thread at a time, and call
 // MakeCurrent() on that thread before any GL work (Create() leaves it current on the creating
