@@ -2,14 +2,15 @@
 // Rasterises one scene, frame by frame, with OpenGL 3.3 on an OsmesaContext.
 //
 // Two kinds of pass per frame:
-// - RenderRgb(): the picture, into a 4x MSAA framebuffer, resolved and read back as sRGB
-//   bytes. Lambert + Blinn-Phong per light, hemisphere ambient, and an environment reflection
-//   that makes metal look shiny and rubber matte. The CLEVR rig: the sun is directional and
-//   casts the shadows, key, fill and back are unshadowed point lights. Shadows on objects come
-//   from a shadow map (orthographic, fitted to the objects every frame, bilinear PCF); shadows
-//   on the floor are the objects projected onto it along the sun's rays (exact, antialiased by
-//   the MSAA, and far cheaper on llvmpipe than a shadow-map lookup on every floor pixel).
-//   Floor #808080 (matte), background uniform grey.
+// - RenderRgb(): the picture, into a single-sample framebuffer (or an MSAA one, see
+//   RenderOptions::msaa_samples), read back as sRGB bytes with its edges smoothed. Lambert +
+//   Blinn-Phong per light, hemisphere ambient, and an environment reflection that makes metal look
+//   shiny and rubber matte. The CLEVR rig: the sun is directional and casts the shadows, key, fill
+//   and back are unshadowed point lights. Shadows on objects come from a shadow map (orthographic,
+//   fitted to the objects every frame, bilinear PCF); shadows on the floor are the objects
+//   projected onto it along the sun's rays (exact, smoothed with the silhouettes, and far cheaper
+//   on llvmpipe than a shadow-map lookup on every floor pixel). Floor #808080 (matte), background
+//   uniform grey.
 // - RenderLabels(): no anti-aliasing, no shading. Per pixel the instance id (0 = floor or
 //   background, i = scene.objects[i - 1]) and the linear depth (camera z in metres of the
 //   surface at the pixel centre; 0 where nothing is drawn). This is the cheap pass that
@@ -35,7 +36,11 @@
 namespace ft::render {
 
 struct RenderOptions {
-  int msaa_samples = 4;       // shaded pass; 1 disables multisampling
+  // Shaded pass. 1 (no multisampling) with smooth_edges: edges are smoothed on the CPU after
+  // readback (a 2:1:1 blend across high-contrast edges), at a small part of the cost of 4x
+  // MSAA on llvmpipe, which shades every sample's depth and colour.
+  int msaa_samples = 1;
+  bool smooth_edges = true;   // with msaa_samples = 1 only
   int shadow_map_size = 256;  // px per side (fitted to the objects each frame); 0: no shadows
   // Spacing (px) of the image-space grid the sunlit floor is lit at per vertex (shaders.h,
   // kFloorLitVertexHead); 0 shades it per pixel. Views that reach the horizon always use
@@ -115,6 +120,7 @@ class Renderer {
   ObjectDraw floor_;
   Eigen::Matrix4f view_projection_ = Eigen::Matrix4f::Identity();
   std::vector<std::uint8_t> rgba_;                                       // readback scratch
+  std::vector<std::uint8_t> luma_;                                       // edge smoothing
   Eigen::Matrix3d light_from_world_ = Eigen::Matrix3d::Identity();       // sun's view rotation
   Eigen::Matrix4f light_view_projection_ = Eigen::Matrix4f::Identity();  // per frame
 };

@@ -1,8 +1,10 @@
-// The Renderer's picture: the shaded pass into the multisampled target, its resolve and
-// readback.
+// The Renderer's picture: the shaded pass into the (multisampled) target, its resolve and
+// readback, and the edge smoothing that replaces multisampling when it is off.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "core/error.h"
@@ -10,6 +12,100 @@
 #include "render/renderer_gl.h"
 
 namespace ft::render {
+namespace {
+
+constexpr int kEdgeMinContrast = 12;  // luma range (of 255) below which nothing is smoothed
+constexpr int kEdgeSearch = 10;       // pixels searched along an edge, each way
+
+// How far (in 1/256) pixel i, at an edge, is blended towards its neighbour across the edge:
+// the coverage that pixel's share of an aliased step would have had, estimated from its
+// distance to the nearer end of the step (found by walking along the edge while the pair of
+// pixels straddling it keeps its luma), at least a sub-pixel term for features a pixel wide.
+int EdgeBlend(const std::uint8_t* luma, int width, int height, int x, int y, bool along_x,
+              int across, int range) {
+  const std::size_t i = static_cast<std::size_t>(y) * width + x;
+  const int c = luma[i];
+  const int other = luma[i + across];
+  const int pair = c + other;  // twice the luma at the edge
+  const int grad = std::abs(other - c);
+  const std::ptrdiff_t along = along_x ? 1 : width;
+  const int limit[2] = {along_x ? x : y, along_x ? width - 1 - x : height - 1 - y};
+  int distance[2] = {kEdgeSearch + 1, kEdgeSearch + 1};
+  int end_pair[2] = {pair, pair};
+  for (int side = 0; side < 2; ++side) {
+    const std::ptrdiff_t dir = side == 0 ? -along : along;
+    for (int d = 1; d <= std::min(kEdgeSearch, limit[side]); ++d) {
+      const std::size_t p = i + dir * d;
+      const int here = luma[p] + luma[p + across];
+      if (2 * std::abs(here - pair) >= grad) {
+        distance[side] = d;
+        end_pair[side] = here;
+        break;
+      }
+    }
+  }
+  const int near = distance[0] <= distance[1] ? 0 : 1;
+  int blend = 0;
+  // the nearer end must turn the edge towards the centre pixel's side for the step to cover it
+  if (distance[near] <= kEdgeSearch && ((2 * c - pair < 0) != (end_pair[near] - pair < 0))) {
+    blend = 128 - 256 * distance[near] / (distance[0] + distance[1]);
+  }
+  // sub-pixel term from the 3x3 neighbourhood (weights 2 at the sides, 1 at the corners)
+  const std::uint8_t* m = luma + i;
+  const int average12 = 2 * (m[-width] + m[width] + m[-1] + m[1]) + m[-width - 1] + m[-width + 1] +
+                        m[width - 1] + m[width + 1];
+  const int sub = std::min(256, std::abs(average12 - 12 * c) * 256 / (12 * range));
+  const int smooth = (768 - 2 * sub) * sub / 256 * sub / 256;  // smoothstep, 1/256
+  return std::max(blend, smooth * smooth / 256 * 3 / 4);
+}
+
+// Drops the alpha bytes of `rgba` (width * height pixels) into `rgb`, smoothing edges where
+// `smooth` (the single-sample picture's stand-in for multisampling): at each pixel whose
+// 4-neighbourhood spans a luma range of at least kEdgeMinContrast, the edge's orientation is
+// taken from the larger second difference of luma, and the pixel is blended towards its
+// neighbour across the edge by EdgeBlend(). Integer arithmetic only, reading the unsmoothed
+// picture: the bytes depend on the input alone. Border pixels are copied.
+void ResolveRgb(const std::uint8_t* rgba, int width, int height, bool smooth,
+                std::vector<std::uint8_t>* luma_scratch, std::uint8_t* rgb) {
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    rgb[3 * i] = rgba[4 * i];
+    rgb[3 * i + 1] = rgba[4 * i + 1];
+    rgb[3 * i + 2] = rgba[4 * i + 2];
+  }
+  if (!smooth || width < 3 || height < 3) return;
+  std::vector<std::uint8_t>& luma = *luma_scratch;
+  luma.resize(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    luma[i] = static_cast<std::uint8_t>(
+        (77 * rgba[4 * i] + 150 * rgba[4 * i + 1] + 29 * rgba[4 * i + 2]) >> 8);
+  }
+  for (int y = 1; y + 1 < height; ++y) {
+    for (int x = 1; x + 1 < width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      const int c = luma[i], n = luma[i - width], s = luma[i + width], w = luma[i - 1],
+                e = luma[i + 1];
+      const int range = std::max({c, n, s, w, e}) - std::min({c, n, s, w, e});
+      if (range < kEdgeMinContrast) continue;
+      // an edge along x (rows differ) blends with the row above or below, else a column
+      const bool along_x = std::abs(n + s - 2 * c) >= std::abs(w + e - 2 * c);
+      const int a = along_x ? n : w, b = along_x ? s : e;
+      const std::ptrdiff_t step = along_x ? width : 1;
+      const std::ptrdiff_t across = std::abs(a - c) >= std::abs(b - c) ? -step : step;
+      const int blend =
+          EdgeBlend(luma.data(), width, height, x, y, along_x, static_cast<int>(across), range);
+      if (blend <= 0) continue;
+      const std::uint8_t* m = rgba + 4 * i;
+      const std::uint8_t* o = rgba + 4 * (i + across);
+      for (int k = 0; k < 3; ++k) {
+        rgb[3 * i + k] =
+            static_cast<std::uint8_t>((m[k] * (256 - blend) + o[k] * blend + 128) >> 8);
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_t>* rgb) {
   CheckPoses(poses, "RenderRgb()");
@@ -79,15 +175,18 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
   ReadBackRgb(rgb);
 }
 
-// Resolves the multisampled target and reads it back (row 0 = top image row, see Camera).
+// Resolves the multisampled target (if it is) and reads it back (row 0 = top image row, see
+// Camera).
 void Renderer::ReadBackRgb(std::vector<std::uint8_t>* rgb) {
   const GlApi& gl = context_.gl();
   const Gl& g = *gl_;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
-  gl.BlitFramebuffer(0, 0, g.width, g.height, 0, 0, g.width, g.height, GL_COLOR_BUFFER_BIT,
-                     GL_NEAREST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+  if (options_.msaa_samples > 1) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    gl.BlitFramebuffer(0, 0, g.width, g.height, 0, 0, g.width, g.height, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+  }  // single-sampled: read the target itself
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   // RGBA matches the buffer's format (a plain copy in Mesa, where GL_RGB takes a generic
   // conversion path); the alpha bytes are dropped here
@@ -95,13 +194,8 @@ void Renderer::ReadBackRgb(std::vector<std::uint8_t>* rgb) {
   rgba_.resize(pixels * 4);
   gl.ReadPixels(0, 0, g.width, g.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
   rgb->resize(pixels * 3);
-  std::uint8_t* out = rgb->data();
-  const std::uint8_t* in = rgba_.data();
-  for (std::size_t i = 0; i < pixels; ++i) {
-    out[3 * i] = in[4 * i];
-    out[3 * i + 1] = in[4 * i + 1];
-    out[3 * i + 2] = in[4 * i + 2];
-  }
+  ResolveRgb(rgba_.data(), g.width, g.height, options_.msaa_samples == 1 && options_.smooth_edges,
+             &luma_, rgb->data());
   CheckGlError(gl, "Renderer::RenderRgb()");
 }
 

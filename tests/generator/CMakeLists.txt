@@ -18,3 +18,6 @@ ft_add_test(outputs_test LIBS ft::generator ft::engines ft::dataset)
 # the preview helpers take OpenCV images
 find_package(OpenCV REQUIRED COMPONENTS core)
 ft_add_test(preview_overlays_test LIBS ft::generator ft::engines opencv_core)
+# separate runs of the tool: llvmpipe's rasteriser threads are fixed once per process
+ft_add_test(rasterizer_threads_test LIBS ft::core)
+add_dependencies(rasterizer_threads_test generate-dataset)

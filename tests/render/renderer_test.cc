@@ -160,7 +160,7 @@ TEST_F(RendererTest, MetalAndRubberLookDifferent) {
   EXPECT_GT(mean_diff / n, 20.0);
 }
 
-// 4x MSAA: a silhouette edge gets blended colours, the id buffer stays hard (exact ids only).
+// Edge smoothing: a silhouette edge gets blended colours, the id buffer stays hard (exact ids).
 TEST_F(RendererTest, RgbIsAntialiasedIdsAreNot) {
   const auto scene = SingleObject(scenes::Shape::kCube, false, {0.0, 0.0, 1.0});
   renderer_->BeginScene(scene);
