@@ -15,12 +15,13 @@
 #                   2 workers
 #   tracks-only     frames first + tracks, 2 workers
 #   full 1 worker   as full, 1 worker
-# and from render_bench (rendering, tracks and PNG encoding without file output):
+# and, with FT_COMPARE_RENDER=1, from render_bench (rendering, tracks and PNG encoding without
+# file output; its threads share llvmpipe's rasteriser as LP_NUM_THREADS leaves it):
 #   render full t1 / t2   BM_FullRollout on 1 and 2 threads (rollouts/s)
 #
 # Environment: FT_COMPARE_DIR (cache folder, default ~/.cache/futuretracks-compare),
 # FT_COMPARE_TREE_BUILD (the tree's build dir), FT_COMPARE_JOBS (build jobs, default 2),
-# FT_COMPARE_RENDER=0 to skip the render_bench rows.
+# FT_COMPARE_RENDER=1 to add the render_bench rows.
 set -euo pipefail
 
 usage() {
@@ -101,7 +102,7 @@ bin[tree,render]=$(find_bench "$tree_build" render_bench)
 rows=("full|pipeline|^BM_FullPipeline/|2|rollouts/s"
   "tracks-only|pipeline|^BM_TracksOnly/|2|rollouts/s"
   "full 1 worker|pipeline|^BM_FullPipeline/|1|rollouts/s")
-if [[ "${FT_COMPARE_RENDER:-1}" != 0 ]]; then
+if [[ "${FT_COMPARE_RENDER:-0}" != 0 ]]; then
   rows+=("render full t1|render|^BM_FullRollout/real_time/threads:1$|0|rollouts/s"
     "render full t2|render|^BM_FullRollout/real_time/threads:2$|0|rollouts/s")
 fi
