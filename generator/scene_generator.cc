@@ -8,7 +8,6 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/npy.h"
-#include "core/parallel_for.h"
 #include "core/png.h"
 #include "core/rng.h"
 #include "dataset/layout.h"
@@ -45,9 +44,6 @@ SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfi
     : config_(config), preset_(preset), pool_(pool), engine_(sim::MakeEngine(config.engine)) {
   render::RolloutRendererOptions options;
   options.tracks.grid_x = options.tracks.grid_y = config.grid;
-  // the workers' contexts share llvmpipe's rasteriser: with several workers it needs as many
-  // threads, or the workers rasterise one at a time
-  options.osmesa.rasterizer_threads = render::RasterizerThreadsFor(ResolveThreads(config.threads));
   renderer_ = std::make_unique<render::RolloutRenderer>(options);
   depth_flow_ = std::make_unique<render::DepthFlow>();
 }

@@ -1,11 +1,19 @@
 #include "render/osmesa_context.h"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <link.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "render/gl_api.h"
@@ -38,33 +46,38 @@ struct OsmesaLibrary {
   GetProcAddressFn get_proc = nullptr;
 };
 
-std::mutex g_mutex;  // guards library loading and context creation
-// loaded libraries by the name they were asked for; never unloaded (Mesa does not support it)
-std::map<std::string, OsmesaLibrary>* g_libraries = new std::map<std::string, OsmesaLibrary>();
+// guards library loading, copy assignment and context creation; recursive: a Create() that
+// fails destroys its half-made context (which releases its copy) with the lock held
+std::recursive_mutex g_mutex;
+
+// The loaded copies of each library, by the name they were asked for; never unloaded (Mesa
+// does not support it). Copy 0 is `name` itself; the others are byte copies of its file in
+// anonymous memory files, which the loader maps as libraries of their own (their
+// dependencies, libglapi and LLVM among them, are shared). Each copy has its own llvmpipe
+// screen, so its own rasteriser and lock.
+struct LoadedCopies {
+  std::deque<OsmesaLibrary> copies;  // stable addresses
+  std::vector<int> users;            // live contexts per copy
+  std::string path;                  // the file copy 0 was loaded from
+  bool no_more = false;              // a copy failed once: share the copies there are
+};
+std::map<std::string, LoadedCopies>* g_libraries = new std::map<std::string, LoadedCopies>();
 bool g_any_context = false;  // a context was created: LP_NUM_THREADS is fixed from now on
 
 [[noreturn]] void Fail(const std::string& what) {
   throw Error("render::OsmesaContext::Create(): " + what);
 }
 
-// Loads `name` and its entry points (once); call with g_mutex held.
-const OsmesaLibrary* LoadLibrary(const std::string& name) {
-  const auto it = g_libraries->find(name);
-  if (it != g_libraries->end()) return &it->second;
-  dlerror();
-  void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* err = dlerror();
-    Fail("cannot load OSMesa library '" + name + "' (" + (err ? err : "unknown error") +
-         "); install Mesa's off-screen renderer (Debian/Ubuntu: apt-get install libosmesa6)");
-  }
+// The entry points of a loaded copy; nullopt (and the handle kept) if one is missing.
+std::optional<OsmesaLibrary> EntryPoints(void* handle, std::string* missing) {
   OsmesaLibrary lib;
   lib.handle = handle;
+  bool ok = true;
   auto sym = [&](const char* symbol) {
     void* p = dlsym(handle, symbol);
-    if (p == nullptr) {
-      dlclose(handle);
-      Fail("'" + name + "' has no " + symbol + " (OSMesa older than 11.2?)");
+    if (p == nullptr && ok) {
+      ok = false;
+      *missing = symbol;
     }
     return p;
   };
@@ -72,7 +85,80 @@ const OsmesaLibrary* LoadLibrary(const std::string& name) {
   lib.destroy = reinterpret_cast<DestroyContextFn>(sym("OSMesaDestroyContext"));
   lib.make_current = reinterpret_cast<MakeCurrentFn>(sym("OSMesaMakeCurrent"));
   lib.get_proc = reinterpret_cast<GetProcAddressFn>(sym("OSMesaGetProcAddress"));
-  return &g_libraries->emplace(name, lib).first->second;
+  if (!ok) return std::nullopt;
+  return lib;
+}
+
+// Loads `name` as copy 0; throws on failure.
+OsmesaLibrary LoadFirst(const std::string& name, std::string* path) {
+  dlerror();
+  void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* err = dlerror();
+    Fail("cannot load OSMesa library '" + name + "' (" + (err ? err : "unknown error") +
+         "); install Mesa's off-screen renderer (Debian/Ubuntu: apt-get install libosmesa6)");
+  }
+  std::string missing;
+  std::optional<OsmesaLibrary> lib = EntryPoints(handle, &missing);
+  if (!lib) {
+    dlclose(handle);
+    Fail("'" + name + "' has no " + missing + " (OSMesa older than 11.2?)");
+  }
+  link_map* map = nullptr;
+  if (dlinfo(handle, RTLD_DI_LINKMAP, &map) == 0 && map != nullptr && map->l_name != nullptr) {
+    *path = map->l_name;
+  }
+  return *lib;
+}
+
+// Loads another copy of the file at `path` from an anonymous memory file; nullopt if that
+// is not possible here.
+std::optional<OsmesaLibrary> LoadCopy(const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  const int in = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) return std::nullopt;
+  const int fd = memfd_create("ft-osmesa-copy", MFD_CLOEXEC);
+  bool copied = fd >= 0;
+  char buffer[1 << 16];
+  while (copied) {
+    const ssize_t n = read(in, buffer, sizeof(buffer));
+    if (n == 0) break;
+    copied = n > 0 && write(fd, buffer, static_cast<std::size_t>(n)) == n;
+  }
+  close(in);
+  void* handle = nullptr;
+  if (copied)
+    handle = dlopen(("/proc/self/fd/" + std::to_string(fd)).c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (fd >= 0) close(fd);  // the mapping keeps the file alive
+  if (handle == nullptr) return std::nullopt;
+  std::string missing;
+  return EntryPoints(handle, &missing);
+}
+
+// The copy of `name` a new context uses: one no live context uses, loading another when
+// every copy is in use and `own_rasterizer` asks for it, else the least used. Call with
+// g_mutex held.
+std::pair<const OsmesaLibrary*, int> AcquireCopy(const std::string& name, bool own_rasterizer) {
+  LoadedCopies& loaded = (*g_libraries)[name];
+  if (loaded.copies.empty()) {
+    loaded.copies.push_back(LoadFirst(name, &loaded.path));
+    loaded.users.push_back(0);
+  }
+  int pick = 0;
+  for (int i = 0; i < static_cast<int>(loaded.copies.size()); ++i) {
+    if (loaded.users[i] < loaded.users[pick]) pick = i;
+  }
+  if (loaded.users[pick] > 0 && own_rasterizer && !loaded.no_more) {
+    if (std::optional<OsmesaLibrary> copy = LoadCopy(loaded.path)) {
+      loaded.copies.push_back(*copy);
+      loaded.users.push_back(0);
+      pick = static_cast<int>(loaded.copies.size()) - 1;
+    } else {
+      loaded.no_more = true;
+    }
+  }
+  ++loaded.users[pick];
+  return {&loaded.copies[pick], pick};
 }
 
 }  // namespace
@@ -86,17 +172,18 @@ void CheckGlError(const GlApi& gl, const char* where) {
   }
 }
 
-int RasterizerThreadsFor(int workers) { return workers > 1 ? workers : 0; }
-
 std::unique_ptr<OsmesaContext> OsmesaContext::Create(const OsmesaOptions& options) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  const OsmesaLibrary* library = LoadLibrary(options.library);
-
-  // llvmpipe reads LP_NUM_THREADS when the process's first context creates its screen
+  std::lock_guard<std::recursive_mutex> lock(g_mutex);
+  // llvmpipe reads LP_NUM_THREADS when a copy's first context creates its screen
   if (!g_any_context && options.rasterizer_threads >= 0 &&
       std::getenv("LP_NUM_THREADS") == nullptr) {
     setenv("LP_NUM_THREADS", std::to_string(options.rasterizer_threads).c_str(), 0);
   }
+  const auto [library, copy] = AcquireCopy(options.library, options.own_rasterizer);
+  std::unique_ptr<OsmesaContext> ctx(new OsmesaContext());
+  ctx->library_ = library;
+  ctx->library_name_ = options.library;
+  ctx->library_copy_ = copy;
 
   // a core-profile context without window-system depth/stencil (we render to FBOs)
   const int attribs[] = {kOsmesaFormat,
@@ -114,8 +201,6 @@ std::unique_ptr<OsmesaContext> OsmesaContext::Create(const OsmesaOptions& option
                          kOsmesaContextMinorVersion,
                          options.gl_minor,
                          0};
-  std::unique_ptr<OsmesaContext> ctx(new OsmesaContext());
-  ctx->library_ = library;
   ctx->context_ = library->create(attribs, nullptr);
   if (ctx->context_ == nullptr) {
     Fail("OSMesaCreateContextAttribs failed for an OpenGL " + std::to_string(options.gl_major) +
@@ -148,6 +233,8 @@ std::unique_ptr<OsmesaContext> OsmesaContext::Create(const OsmesaOptions& option
 
 OsmesaContext::~OsmesaContext() {
   if (context_ != nullptr) static_cast<const OsmesaLibrary*>(library_)->destroy(context_);
+  std::lock_guard<std::recursive_mutex> lock(g_mutex);
+  if (library_copy_ >= 0) --(*g_libraries)[library_name_].users[library_copy_];
 }
 
 void OsmesaContext::MakeCurrent() {

@@ -9,6 +9,14 @@
 // working, instead of the whole executable failing at load time with a loader message. GL entry
 // points are then fetched with OSMesaGetProcAddress, so no libGL is involved either.
 //
+// llvmpipe rasterises all contexts of one loaded library through one screen, one at a time
+// (its rasteriser runs under a screen-wide lock), so worker threads with a context each would
+// take turns. A context created while every loaded copy already has a live context therefore
+// gets a copy of its own: the library file copied into an anonymous memory file and loaded
+// from there (the loader maps it as a separate library with its own globals; its
+// dependencies, libglapi and LLVM among them, are shared). Copies are reused once their
+// contexts are gone.
+//
 // Verified on Mesa 22.3 (Debian 12): OSMesaCreateContextAttribs gives OpenGL 4.5 core-profile
 // contexts; framebuffer objects with 4x MSAA colour/depth renderbuffers, R8UI and R32F colour
 // attachments and 32-bit float depth buffers all work.
@@ -25,19 +33,18 @@ struct OsmesaOptions {
   // Requested core-profile version (the renderer needs 3.3).
   int gl_major = 3;
   int gl_minor = 3;
-  // llvmpipe rasteriser threads (Mesa's LP_NUM_THREADS). Process-wide: every context of the
-  // process shares one llvmpipe screen and its one rasteriser, and Mesa reads the setting
-  // once, when the first context is created; an LP_NUM_THREADS already in the environment
-  // wins. 0 rasterises on the calling thread, under the screen's lock: the fastest for one
-  // worker thread, but contexts used on several threads then rasterise one at a time. N > 0
-  // hands rasterisation to N threads of the screen, which serve every context; use
-  // RasterizerThreadsFor(workers) to pick the value. -1 keeps Mesa's default (one per core).
+  // llvmpipe rasteriser threads per loaded copy of the library (Mesa's LP_NUM_THREADS; every
+  // context of one copy shares its screen and rasteriser). 0 rasterises on the calling thread
+  // under the screen's lock, the fastest with one context per copy (see own_rasterizer);
+  // -1 keeps Mesa's default (one per core). Process-wide: read once, when the first context
+  // is created; an LP_NUM_THREADS already in the environment wins.
   int rasterizer_threads = 0;
+  // Give the context a rasteriser of its own: a context created while every loaded copy of
+  // the library has a live context loads another copy (see the file comment), so contexts
+  // used at once on several threads rasterise in parallel on their own threads; when no
+  // copy can be loaded, it shares the least used one.
+  bool own_rasterizer = true;
 };
-
-// The rasteriser threads for `workers` threads that render at once: 0 for one (rasterise on
-// the caller), `workers` for more, so that their contexts rasterise in parallel.
-int RasterizerThreadsFor(int workers);
 
 // Owns one OSMesa context. Not copyable or movable; use it from one thread at a time, and call
 // MakeCurrent() on that thread before any GL work (Create() leaves it current on the creating
@@ -69,6 +76,8 @@ class OsmesaContext {
   OsmesaContext() = default;
 
   const void* library_ = nullptr;                 // the loaded library's entry points
+  std::string library_name_;                      // OsmesaOptions::library
+  int library_copy_ = -1;                         // which loaded copy of it
   void* context_ = nullptr;                       // OSMesaContext
   unsigned char dummy_buffer_[4] = {0, 0, 0, 0};  // the 1x1 RGBA window-system buffer
   std::unique_ptr<GlApi> gl_;
