@@ -21,7 +21,10 @@
 #
 # Environment: FT_COMPARE_DIR (cache folder, default ~/.cache/futuretracks-compare),
 # FT_COMPARE_TREE_BUILD (the tree's build dir), FT_COMPARE_JOBS (build jobs, default 2),
-# FT_COMPARE_RENDER=1 to add the render_bench rows.
+# FT_COMPARE_RENDER=1 to add the render_bench rows, FT_COMPARE_NICE=N (e.g. -15, as root) to
+# run the benchmarks at that niceness and scheduling-group niceness, which on a machine that
+# other jobs share comes close to an idle machine's figures (scaling included; without it a
+# busy machine's fair share per group hides what a second worker gives).
 set -euo pipefail
 
 usage() {
@@ -107,9 +110,15 @@ if [[ "${FT_COMPARE_RENDER:-0}" != 0 ]]; then
     "render full t2|render|^BM_FullRollout/real_time/threads:2$|0|rollouts/s")
 fi
 
+runner=()
+if [[ -n "${FT_COMPARE_NICE:-}" ]]; then
+  echo "$FT_COMPARE_NICE" >"/proc/$$/autogroup" 2>/dev/null ||
+    echo "compare.sh: cannot set the scheduling group's niceness" >&2
+  runner=(nice -n "$FT_COMPARE_NICE")
+fi
 results=$(mktemp -d)
 trap 'rm -rf "$results"' EXIT
-echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+echo "niceness: ${FT_COMPARE_NICE:-0}; load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 for ((r = 1; r <= reps; ++r)); do
   for row in "${rows[@]}"; do
     IFS='|' read -r label prog filter threads counter <<<"$row"
@@ -118,7 +127,7 @@ for ((r = 1; r <= reps; ++r)); do
       out="$results/${side}.${label// /_}.$r.json"
       [[ -n "$exe" ]] || continue
       echo "rep $r/$reps: $side $label" >&2
-      FT_BENCH_THREADS=$threads "$exe" --benchmark_filter="$filter" \
+      FT_BENCH_THREADS=$threads "${runner[@]}" "$exe" --benchmark_filter="$filter" \
         --benchmark_out="$out" --benchmark_out_format=json >/dev/null 2>&1 || rm -f "$out"
     done
   done
