@@ -1,10 +1,10 @@
 // Per-stage cost of rendering movi-a rollouts at 256x256, T = 24, and the whole pipeline in
 // rollouts/s (targets on a 2-core machine: >= 10 full rollouts/s, >= 30 tracks-only).
 //
-// Stages: physics (every compiled-in engine), shaded frame (shadow + 4x MSAA shaded pass +
-// resolve + readback), label frame (ids + depth), frame-0 ray casts, tracks of a 24-frame
-// rollout, PNG encoding at compression 1 (RGB frame and mask). Pipelines: "full" = physics +
-// RGB and labels on every frame + tracks + PNG of every frame and mask; "tracks-only" (frames
+// Stages: physics (every compiled-in engine), shaded frame (shadow + shaded pass + resolve or
+// edge smoothing + readback), label frame (ids + depth), frame-0 ray casts, tracks of a
+// 24-frame rollout, PNG encoding at compression 1 (RGB frame and mask). Pipelines: "full" = physics
+// + RGB and labels on every frame + tracks + PNG of every frame and mask; "tracks-only" (frames
 // "first") = physics + labels on every frame + RGB of frame 0 + tracks + PNG of frame 0.
 // A "/threads:2" row runs one RolloutRenderer per thread (one context each), as the dataset
 // generator's workers do; its rollouts/s is the machine's throughput.
@@ -113,7 +113,7 @@ void BM_Physics(benchmark::State& state, const std::string& engine_name) {
 BENCHMARK_CAPTURE(BM_Physics, bullet, std::string("bullet"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Physics, ode, std::string("ode"))->Unit(benchmark::kMillisecond);
 
-// One frame of a scene: with `rgb`, the shadow pass, 4x MSAA shaded pass, resolve and
+// One frame of a scene: with `rgb`, the shadow pass, shaded pass, resolve or smoothing and
 // readback plus the label pass; without, the label pass alone (ids + depth, no shading, no
 // MSAA), what tracks-only frames cost.
 void BM_Frame(benchmark::State& state, bool rgb) {

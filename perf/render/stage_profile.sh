@@ -39,8 +39,10 @@ def medians(name):
     with open(path) as f:
         data = json.load(f)
     scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+    rows = data["benchmarks"]
+    medians = [b for b in rows if b.get("aggregate_name") == "median"]
     return {b["run_name"]: b["cpu_time"] * scale[b["time_unit"]]
-            for b in data["benchmarks"] if b.get("aggregate_name") == "median"}
+            for b in (medians or [b for b in rows if b.get("run_type") == "iteration"])}
 
 d, ns, m4, m1 = (medians(n) for n in ("default", "noshadow", "msaa4", "msaa1"))
 rgb, labels = "BM_Frame/RgbAndLabels", "BM_Frame/LabelsOnly"
