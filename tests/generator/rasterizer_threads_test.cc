@@ -1,6 +1,6 @@
-// llvmpipe's rasteriser thread count is fixed once per process (OsmesaOptions), so the
-// generator's outputs for one worker (rasterising on the worker's thread) and for several
-// (rasterising on llvmpipe's own threads) are compared across separate runs of the tool.
+// llvmpipe's rasteriser thread count (LP_NUM_THREADS) is fixed once per process, so the
+// generator's outputs for one worker, for two (each with its own copy of OSMesa) and for one
+// worker rasterising on four llvmpipe threads are compared across separate runs of the tool.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
