@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(FtOptions)
 include(FtHelpers)
+include(FtSanitize)  # FT_SANITIZE=address,undefined or thread
 
 # core/config.h: the backends compiled into this build (one header, 1 or 0 each)
 configure_file(cmake/config.h.in ${CMAKE_BINARY_DIR}/generated/core/config.h @ONLY)

@@ -3,6 +3,7 @@
 # then configures and builds the project in ./build (Release).
 #   FT_BUILD_DIR   build folder (default: build)
 #   FT_JOBS        parallel build jobs (default: number of cores)
+#   FT_CMAKE_ARGS  extra configure arguments, split at spaces (e.g. -DFT_SANITIZE=thread)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,7 +14,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev libminizip-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-numpy chromium clang-format
+  python3-numpy chromium clang-format clang-14 llvm-14
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch python3-pil python3-venv
   slurm-wlm munge
 )
@@ -32,5 +33,6 @@ fi
 
 BUILD_DIR=${FT_BUILD_DIR:-build}
 JOBS=${FT_JOBS:-$(nproc)}
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+# shellcheck disable=SC2086
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${FT_CMAKE_ARGS:-}
 cmake --build "$BUILD_DIR" -j "$JOBS"
