@@ -4,6 +4,7 @@
 #   FT_BUILD_DIR   build folder (default: build)
 #   FT_JOBS        parallel build jobs (default: number of cores)
 #   FT_CMAKE_ARGS  extra configure arguments, split at spaces (e.g. -DFT_SANITIZE=thread)
+#   FT_BUILD_TARGETS  the targets to build, split at spaces (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,4 +36,5 @@ BUILD_DIR=${FT_BUILD_DIR:-build}
 JOBS=${FT_JOBS:-$(nproc)}
 # shellcheck disable=SC2086
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${FT_CMAKE_ARGS:-}
-cmake --build "$BUILD_DIR" -j "$JOBS"
+# shellcheck disable=SC2086
+cmake --build "$BUILD_DIR" -j "$JOBS" ${FT_BUILD_TARGETS:+--target $FT_BUILD_TARGETS}

@@ -2,6 +2,7 @@
 # Sets up (installs packages, builds), runs the whole CTest suite, then checks the formatting
 # of every C++ file (scripts/check_format.sh).
 #   FT_TEST_LABELS   a CTest label regex to restrict the run (default: everything)
+#   FT_CMAKE_ARGS    extra configure arguments (scripts/setup.sh), e.g. -DFT_WITH_TORCH=OFF
 #
 # scripts/test.sh --sanitize address,undefined
 #   builds build-asan (clang, cmake/FtSanitize.cmake: our code instrumented, -O1 -g, no perf/
@@ -35,12 +36,27 @@ if [ -z "$sanitize" ]; then
   exit $status
 fi
 
-# The test suites the TSan run covers: every suite of these test files.
-tsan_files=(tests/core/parallel_for_test.cc tests/generator/*.cc tests/benchmarks/*.cc
-            tests/metrics/*.cc tests/model/trainer_test.cc)
-tsan_suites() {
-  grep -ohE '^(TYPED_)?TEST(_F|_P)?\([A-Za-z0-9_]+' "${tsan_files[@]}" 2>/dev/null |
-    sed -E 's/.*\(//' | sort -u | paste -sd'|'
+# The TSan run: these test programs (the parallel loop, the generator, the benchmark runner
+# and methods, the metrics, the trainer), every test case of them.
+tsan_targets=(parallel_for_test generator_test velocity_law_test mesh_dir_test preview_test
+              write_faults_test outputs_test preview_overlays_test
+              benchmarks_default_benchmark_test benchmarks_forecaster_registry_test
+              benchmarks_prediction_cache_test benchmarks_score_arrays_test
+              benchmarks_video_mapping_test trainer_test)
+for m in track_set frechet_distance fvmd_features fvmd pairwise_mse best_of_k mse_min mse_mean \
+         mse_meant kappa lrtl metric_suite point_tracks occlusion_accuracy points_within jaccard \
+         tapvid_metrics; do
+  tsan_targets+=("metrics_${m}_test")
+done
+# a CTest regex matching the test cases of those programs (their gtest suites)
+tsan_regex() {
+  local t suites=()
+  for t in "${tsan_targets[@]}"; do
+    while IFS= read -r line; do
+      case "$line" in " "* | "") ;; *) suites+=("${line%%.*}") ;; esac
+    done < <("$BUILD_DIR/tests/$t" --gtest_list_tests)
+  done
+  printf '^(%s)\\.' "$(printf '%s\n' "${suites[@]}" | sort -u | paste -sd'|')"
 }
 
 case "$sanitize" in
@@ -52,8 +68,10 @@ BUILD_DIR=${FT_BUILD_DIR:-$dir}
 # clang: about half gcc's compile time on this code base, and its runtimes work with Debian's
 # uninstrumented libraries
 export CC=${CC:-clang-14} CXX=${CXX:-clang++-14}
-FT_CMAKE_ARGS="-DFT_SANITIZE=$sanitize -DFT_BUILD_PERF=OFF -DFT_WITH_PYTHON=OFF" \
-  FT_BUILD_DIR="$BUILD_DIR" scripts/setup.sh
+targets=
+if [ "$sanitize" = thread ]; then targets="${tsan_targets[*]}"; fi
+FT_CMAKE_ARGS="-DFT_SANITIZE=$sanitize -DFT_BUILD_PERF=OFF -DFT_WITH_PYTHON=OFF ${FT_CMAKE_ARGS:-}" \
+  FT_BUILD_DIR="$BUILD_DIR" FT_BUILD_TARGETS="$targets" scripts/setup.sh
 # the symbolizer gives file:line in every report
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && command -v llvm-symbolizer-14 >/dev/null; then
   export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer-14)
@@ -65,7 +83,7 @@ if [ "$sanitize" = thread ]; then
   # cannot see their synchronisation and would report races inside them, so both run on the
   # calling thread (LP_NUM_THREADS=0, OMP_NUM_THREADS=1); our own threads are all checked.
   export LP_NUM_THREADS=0 OMP_NUM_THREADS=1
-  args+=(-L '^fast$' -R "(^|/)($(tsan_suites))\\.")
+  args+=(-L '^fast$' -R "$(tsan_regex)")
 else
   # the fast tests; slow (long kill-and-rerun loops), python (an uninstrumented interpreter
   # loading an instrumented module), browser, install, build and slurm run in the plain suite
