@@ -15,7 +15,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libopencv-dev libassimp-dev libqhull-dev libminizip-dev
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-numpy chromium clang-format clang-14 llvm-14 libclang-rt-14-dev
+  python3-numpy chromium clang-format clang clang-14 llvm-14 libclang-rt-14-dev
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch python3-pil python3-venv
   slurm-wlm munge
 )
