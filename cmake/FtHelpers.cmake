@@ -25,7 +25,12 @@ function(ft_add_module name)
   set_target_properties(${name} PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${FT_MODULE_DIR})
-  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,--as-needed)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed)
+  # every symbol resolved at link time, except in sanitizer and fuzz builds: there clang's
+  # runtimes live in the executable that loads the library
+  if(NOT FT_SANITIZE AND NOT FT_FUZZ)
+    target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  endif()
   install(TARGETS ${name} LIBRARY DESTINATION ${FT_MODULE_DIR})
 endfunction()
 

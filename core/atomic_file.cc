@@ -22,6 +22,26 @@ fs::path TemporarySibling(const fs::path& path) {
   return path.parent_path() / name.str();
 }
 
+void RemoveTemporarySiblings(const fs::path& path) {
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::error_code ec;
+  for (fs::directory_iterator it(path.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    // the rest is "<pid>.<counter>"
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dot = rest.find('.');
+    const auto digits = [](const std::string& t) {
+      return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (dot == std::string::npos || !digits(rest.substr(0, dot)) || !digits(rest.substr(dot + 1))) {
+      continue;
+    }
+    std::error_code rm;
+    if (it->is_regular_file(rm)) fs::remove(it->path(), rm);
+  }
+}
+
 namespace {
 std::atomic<WriteFaultHook> g_write_fault_hook{nullptr};
 }  // namespace

@@ -24,6 +24,12 @@ std::string ReadFile(const std::filesystem::path& path);
 // A unique temporary sibling name for `path` (same folder, so rename() is atomic).
 std::filesystem::path TemporarySibling(const std::filesystem::path& path);
 
+// Removes the temporary siblings of `path` (TemporarySibling's names, from any process) that a
+// writer killed before its rename left behind. Only for files written by one process at a time
+// (a scene's record, a manifest): their next writer calls it, so that a rerun leaves the folder
+// as an uninterrupted run does.
+void RemoveTemporarySiblings(const std::filesystem::path& path);
+
 // A seam for fault-injection tests: when a hook is set, WriteFileAtomic calls it before each
 // write with the final path; a non-zero return is an errno value (ENOSPC, EIO, ...) with which
 // that write then fails halfway, as the system would fail it. Only tests set a hook; nullptr

@@ -271,6 +271,7 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
                      {"format_version", manifest["format_version"]},
                      {"generator", manifest["generator"]},
                      {"splits", sorted}};
+  RemoveTemporarySiblings(path);  // what a killed earlier writer left
   WriteJsonFile(path, out);
 }
 

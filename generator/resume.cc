@@ -48,6 +48,7 @@ std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {
 
 void ResumeState::RecordScene(const OrderedJson& entry) const {
   const std::string id = entry.at("id").get<std::string>();
+  RemoveTemporarySiblings(dataset::SceneRecordPath(out_, split_, id));  // from a killed run
   WriteJsonFile(dataset::SceneRecordPath(out_, split_, id),
                 OrderedJson{{"identity", IdentityJson()}, {"entry", entry}});
 }

@@ -37,6 +37,29 @@ TEST_F(AtomicFileTest, WritesAndReplacesLeavingNoTemporaries) {
   EXPECT_EQ(entries, 1);
 }
 
+// a writer killed between its write and its rename leaves "<name>.tmp.<pid>.<n>"; the next
+// writer of that file removes it, and nothing else
+TEST_F(AtomicFileTest, RemoveTemporarySiblingsTakesOnlyAKilledWritersLeftovers) {
+  const fs::path path = dir_ / "dataset.json";
+  WriteFileAtomic(path, "{}");
+  const fs::path left = dir_ / "dataset.json.tmp.4242.7";
+  WriteFileAtomic(left, "{\"half\":");
+  for (const char* keep : {"dataset.json.tmp.x", "dataset.json.tmp.12", "other.json.tmp.1.2",
+                           "dataset.jsonx.tmp.1.2"}) {
+    WriteFileAtomic(dir_ / keep, "keep");
+  }
+  RemoveTemporarySiblings(path);
+  EXPECT_FALSE(fs::exists(left));
+  EXPECT_EQ(ReadFile(path), "{}");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 5);
+  RemoveTemporarySiblings(dir_ / "missing" / "x.json");  // no folder: nothing to do
+}
+
 TEST_F(AtomicFileTest, FailureNamesTheFileAndLeavesNothing) {
   EXPECT_THAT([&] { WriteFileAtomic(dir_ / "missing" / "a.txt", "x"); },
               ThrowsMessage<IoError>(HasSubstr("missing/a.txt")));

@@ -38,4 +38,27 @@ inline std::map<std::string, std::string> ReadTree(const std::filesystem::path& 
   return files;
 }
 
+// The relative paths that differ between two trees read by ReadTree(): missing on either side
+// or with other bytes, at most `limit` of them, one per line ("" when the trees are equal).
+inline std::string TreeDifferences(const std::map<std::string, std::string>& a,
+                                   const std::map<std::string, std::string>& b, int limit = 10) {
+  std::string out;
+  int n = 0;
+  auto note = [&](const std::string& path, const char* what) {
+    if (n++ < limit) out += path + ": " + what + "\n";
+  };
+  for (const auto& [path, bytes] : a) {
+    const auto it = b.find(path);
+    if (it == b.end()) {
+      note(path, "only in the first");
+    } else if (it->second != bytes) {
+      note(path, "differs");
+    }
+  }
+  for (const auto& [path, bytes] : b) {
+    if (a.count(path) == 0) note(path, "only in the second");
+  }
+  return out;
+}
+
 }  // namespace ft::test_support

@@ -47,6 +47,16 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   EXPECT_THAT(again.output, HasSubstr("nothing generated"));
   EXPECT_EQ(ft::test_support::ReadTree(reference), expected);
 
+  // a run killed between writing a temporary and renaming it leaves the temporary; the rerun
+  // removes it (here: a scene's record and the manifest, the scene itself gone)
+  fs::remove_all(reference / "eval-id" / "00002");
+  ft::WriteFileAtomic(reference / "eval-id" / ".00002.record.json.tmp.999999.0", "{\"half");
+  ft::WriteFileAtomic(reference / "dataset.json.tmp.999999.1", "{\"half");
+  const ft::testing::ToolResult cleaned =
+      ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(Args(reference)));
+  EXPECT_EQ(cleaned.code, 0) << cleaned.output;
+  EXPECT_EQ(ft::test_support::TreeDifferences(expected, ft::test_support::ReadTree(reference)), "");
+
   // 20 kill moments spread over the run, from the first scene to the manifest write. The
   // run's length is estimated from the uninterrupted run; a run that ends before its kill
   // moment (the machine got faster) shortens the estimate and the moment is tried again.
@@ -65,7 +75,7 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
         ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(Args(out)));
     const double rerun_seconds = Seconds(t0);
     ASSERT_EQ(rerun.code, 0) << rerun.output;
-    EXPECT_TRUE(ft::test_support::ReadTree(out) == expected)
+    EXPECT_EQ(ft::test_support::TreeDifferences(expected, ft::test_support::ReadTree(out)), "")
         << "killed after " << delay.count() << " ms";
     std::printf("kill at %5lld ms (%4.0f%% of %.2f s): rerun took %.2f s\n",
                 static_cast<long long>(delay.count()), 100.0 * (2 * m + 1) / (2 * kMoments),
