@@ -9,8 +9,10 @@
 #   programs, no Python module) and runs the fast tests under AddressSanitizer, LeakSanitizer
 #   and UndefinedBehaviorSanitizer; any finding fails its test.
 # scripts/test.sh --sanitize thread
-#   builds build-tsan and runs the threaded parts under ThreadSanitizer: the parallel loop, the
-#   generator, the benchmark runner and methods, the metrics (see tsan_suites below).
+#   builds build-tsan and runs the threaded parts under ThreadSanitizer: the fast test cases of
+#   the programs declared THREADED in tests/ (the parallel loop, the generator, the benchmark
+#   runner and methods, the metrics, the trainer; CMake target `threaded_tests`, listed in
+#   build-tsan/threaded_tests.txt).
 # The suppression files are tests/sanitizers/*.supp (third-party libraries only).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,26 +38,14 @@ if [ -z "$sanitize" ]; then
   exit $status
 fi
 
-# The TSan run: these test programs (the parallel loop, the generator, the benchmark runner
-# and methods, the metrics, the trainer), every test case of them.
-tsan_targets=(parallel_for_test generator_test velocity_law_test mesh_dir_test preview_test
-              write_faults_test outputs_test preview_overlays_test
-              benchmarks_default_benchmark_test benchmarks_forecaster_registry_test
-              benchmarks_prediction_cache_test benchmarks_score_arrays_test
-              benchmarks_video_mapping_test trainer_test)
-for m in track_set frechet_distance fvmd_features fvmd pairwise_mse best_of_k mse_min mse_mean \
-         mse_meant kappa lrtl metric_suite point_tracks occlusion_accuracy points_within jaccard \
-         tapvid_metrics; do
-  tsan_targets+=("metrics_${m}_test")
-done
-# a CTest regex matching the test cases of those programs (their gtest suites)
-tsan_regex() {
-  local t suites=()
-  for t in "${tsan_targets[@]}"; do
+# a CTest regex matching the test cases of the THREADED programs (their gtest suites)
+threaded_regex() {
+  local program line suites=()
+  while IFS= read -r program; do
     while IFS= read -r line; do
-      case "$line" in " "* | "") ;; *) suites+=("${line%%.*}") ;; esac
-    done < <("$BUILD_DIR/tests/$t" --gtest_list_tests)
-  done
+      case "$line" in " "* | "" | "Running main()"*) ;; *) suites+=("${line%%.*}") ;; esac
+    done < <("$program" --gtest_list_tests)
+  done <"$BUILD_DIR/threaded_tests.txt"
   printf '^(%s)\\.' "$(printf '%s\n' "${suites[@]}" | sort -u | paste -sd'|')"
 }
 
@@ -69,7 +59,7 @@ BUILD_DIR=${FT_BUILD_DIR:-$dir}
 # uninstrumented libraries
 export CC=${CC:-clang-14} CXX=${CXX:-clang++-14}
 targets=
-if [ "$sanitize" = thread ]; then targets="${tsan_targets[*]}"; fi
+if [ "$sanitize" = thread ]; then targets=threaded_tests; fi
 FT_CMAKE_ARGS="-DFT_SANITIZE=$sanitize -DFT_BUILD_PERF=OFF -DFT_WITH_PYTHON=OFF ${FT_CMAKE_ARGS:-}" \
   FT_BUILD_DIR="$BUILD_DIR" FT_BUILD_TARGETS="$targets" scripts/setup.sh
 # the symbolizer gives file:line in every report
@@ -83,7 +73,7 @@ if [ "$sanitize" = thread ]; then
   # cannot see their synchronisation and would report races inside them, so both run on the
   # calling thread (LP_NUM_THREADS=0, OMP_NUM_THREADS=1); our own threads are all checked.
   export LP_NUM_THREADS=0 OMP_NUM_THREADS=1
-  args+=(-L '^fast$' -R "$(tsan_regex)")
+  args+=(-L '^fast$' -R "$(threaded_regex)")
 else
   # the fast tests; slow (long kill-and-rerun loops), python (an uninstrumented interpreter
   # loading an instrumented module), browser, install, build and slurm run in the plain suite

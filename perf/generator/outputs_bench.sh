@@ -5,12 +5,14 @@
 #     with --outputs all, runs alternating, median of REPS each, and their ratio;
 #  2. the bytes per rollout of each output, from the --outputs all dataset.
 #   perf/generator/outputs_bench.sh [BIN_DIR] [REPS]    (defaults: build/bin, 5)
-# Environment: FT_BENCH_SCENES (2), FT_BENCH_FUTURES (8), FT_BENCH_THREADS (2).
+# Environment: FT_BENCH_SCENES (2), FT_BENCH_FUTURES (8), FT_BENCH_THREADS (2), FT_BENCH_DIR
+# (the file system the datasets are written to, default /tmp: --outputs all writes about 30 MB
+# per rollout, so the ratio depends on how fast that file system takes new data).
 set -euo pipefail
 bin=${1:-build/bin}
 reps=${2:-5}
 scenes=${FT_BENCH_SCENES:-2} futures=${FT_BENCH_FUTURES:-8} threads=${FT_BENCH_THREADS:-2}
-work=$(mktemp -d /tmp/ft_outputs_bench.XXXXXX)
+work=$(mktemp -d "${FT_BENCH_DIR:-/tmp}/ft_outputs_bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 flags=(--split eval-id --scenes "$scenes" --futures "$futures" --seed 11 --frames all
        --threads "$threads")
@@ -38,7 +40,8 @@ done
 d=$(median <"$work/default.s")
 a=$(median <"$work/all.s")
 echo "$rollouts rollouts per run ($scenes scenes x $futures futures, 256 x 256, T = 24," \
-  "frames all, $threads threads), median of $reps runs each, alternating:"
+  "frames all, $threads threads, written to $(df --output=fstype "$work" | tail -1) at" \
+  "${FT_BENCH_DIR:-/tmp}), median of $reps runs each, alternating:"
 awk -v d="$d" -v a="$a" -v r="$rollouts" 'BEGIN {
   printf "  default (rgb,mask): %7.3f s  %6.2f rollouts/s\n", d, r / d
   printf "  --outputs all:      %7.3f s  %6.2f rollouts/s\n", a, r / a

@@ -1,8 +1,8 @@
-ft_add_test(generator_test LIBS ft::generator ft::engines)
-ft_add_test(velocity_law_test LIBS ft::generator ft::engines)
-ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes)
-ft_add_test(preview_test LIBS ft::generator ft::engines)
-ft_add_test(write_faults_test LIBS ft::generator ft::engines)
+ft_add_test(generator_test LIBS ft::generator ft::engines THREADED)
+ft_add_test(velocity_law_test LIBS ft::generator ft::engines THREADED)
+ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes THREADED)
+ft_add_test(preview_test LIBS ft::generator ft::engines THREADED)
+ft_add_test(write_faults_test LIBS ft::generator ft::engines THREADED)
 
 # export-tapvid read back with numpy.load and compared with the dataset (label: python)
 ft_find_numpy_python(_ft_export_python)
@@ -14,10 +14,10 @@ if(_ft_export_python)
   set_tests_properties(generator_tapvid_export_numpy PROPERTIES
                        LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
-ft_add_test(outputs_test LIBS ft::generator ft::engines ft::dataset)
+ft_add_test(outputs_test LIBS ft::generator ft::engines ft::dataset THREADED)
 # the preview helpers take OpenCV images
 find_package(OpenCV REQUIRED COMPONENTS core)
-ft_add_test(preview_overlays_test LIBS ft::generator ft::engines opencv_core)
+ft_add_test(preview_overlays_test LIBS ft::generator ft::engines opencv_core THREADED)
 # separate runs of the tool: llvmpipe's rasteriser threads are fixed once per process
 ft_add_test(rasterizer_threads_test LIBS ft::core)
 add_dependencies(rasterizer_threads_test generate-dataset)

@@ -2,7 +2,7 @@
 foreach(_test track_set frechet_distance fvmd_features fvmd pairwise_mse best_of_k
               mse_min mse_mean mse_meant kappa lrtl metric_suite point_tracks occlusion_accuracy
               points_within jaccard tapvid_metrics)
-  ft_add_test(metrics_${_test}_test SOURCES ${_test}_test.cc LIBS ft::metrics)
+  ft_add_test(metrics_${_test}_test SOURCES ${_test}_test.cc LIBS ft::metrics THREADED)
 endforeach()
 
 # Independent NumPy re-implementation compared with `run-benchmark score` (label: python).
