@@ -43,8 +43,22 @@ std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o) {
   FT_CHECK(false);
 }
 
+// Bullet's pools for contact manifolds and collision algorithms, sized for `bodies` bodies
+// (the floor included): one of each per pair at most, with room to spare; Bullet takes more
+// from the heap should a rollout need it. (Its default, 4096 of each, is megabytes that every
+// rollout would allocate and touch for a scene of a few objects.)
+btDefaultCollisionConstructionInfo PoolSizes(int bodies) {
+  btDefaultCollisionConstructionInfo info;
+  const int pairs = std::max(1, bodies * (bodies - 1) / 2);
+  info.m_defaultMaxPersistentManifoldPoolSize = 2 * pairs;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 4 * pairs;
+  return info;
+}
+
 // Everything one rollout owns, destroyed in reverse order of creation.
 struct World {
+  explicit World(int bodies) : config(PoolSizes(bodies)) {}
+
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
@@ -103,7 +117,7 @@ std::string BulletEngine::version() const {
 void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
                               const scenes::InitialVelocities& velocities, scenes::Trajectory* out,
                               RolloutDiagnostics* diagnostics, ContactLog* contacts) {
-  World w;
+  World w(static_cast<int>(scene.objects.size()) + 1);
   w.world.setGravity(ToBt(scene.gravity));
   // Contact solver settings (see tests/sim/conformance_test.cc for what they buy):
   // - Penetration is always removed by split impulse, a position-only correction, so it
