@@ -46,6 +46,7 @@ SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfi
   options.tracks.grid_x = options.tracks.grid_y = config.grid;
   renderer_ = std::make_unique<render::RolloutRenderer>(options);
   depth_flow_ = std::make_unique<render::DepthFlow>();
+  rendered_ = std::make_unique<render::RenderedRollout>();
 }
 
 SceneWorker::~SceneWorker() = default;
@@ -119,7 +120,7 @@ SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
   out.tracks.reserve(static_cast<std::size_t>(futures) * frames * g * g * 2);
   out.visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
   OrderedJson future_records = OrderedJson::array();
-  render::RenderedRollout rendered;
+  render::RenderedRollout& rendered = *rendered_;
   const Outputs& outputs = config_.outputs;
   for (int f = 0; f < futures; ++f) {
     const sim::FutureRollout r = sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{},

@@ -84,6 +84,9 @@ class SceneWorker {
   std::unique_ptr<sim::Engine> engine_;
   std::unique_ptr<render::RolloutRenderer> renderer_;
   std::unique_ptr<render::DepthFlow> depth_flow_;  // reused buffers of the optional outputs
+  // a rollout's frames and tracks, reused by every future of every scene (its buffers are
+  // written over, not allocated again)
+  std::unique_ptr<render::RenderedRollout> rendered_;
 };
 
 // The manifest's entry of a finished scene (dataset::MergeIntoManifest).

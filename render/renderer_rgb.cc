@@ -65,8 +65,10 @@ int EdgeBlend(const std::uint8_t* luma, int width, int height, int x, int y, boo
 // taken from the larger second difference of luma, and the pixel is blended towards its
 // neighbour across the edge by EdgeBlend(). Integer arithmetic only, reading the unsmoothed
 // picture: the bytes depend on the input alone. Border pixels are copied.
-void ResolveRgb(const std::uint8_t* rgba, int width, int height, bool smooth,
-                std::vector<std::uint8_t>* luma_scratch, std::uint8_t* rgb) {
+// (The byte arrays are declared not to overlap, __restrict, so that the compiler vectorises
+// the per-pixel loops: uint8_t pointers may otherwise alias anything.)
+void ResolveRgb(const std::uint8_t* __restrict rgba, int width, int height, bool smooth,
+                std::vector<std::uint8_t>* luma_scratch, std::uint8_t* __restrict rgb) {
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
   for (std::size_t i = 0; i < pixels; ++i) {
     rgb[3 * i] = rgba[4 * i];
@@ -74,19 +76,32 @@ void ResolveRgb(const std::uint8_t* rgba, int width, int height, bool smooth,
     rgb[3 * i + 2] = rgba[4 * i + 2];
   }
   if (!smooth || width < 3 || height < 3) return;
-  std::vector<std::uint8_t>& luma = *luma_scratch;
-  luma.resize(pixels);
+  // the luma image, then one row of 4-neighbourhood ranges (branch-free: vectorised), which
+  // picks the few edge pixels the blend below visits
+  luma_scratch->resize(pixels + width);
+  std::uint8_t* __restrict luma_out = luma_scratch->data();
   for (std::size_t i = 0; i < pixels; ++i) {
-    luma[i] = static_cast<std::uint8_t>(
+    luma_out[i] = static_cast<std::uint8_t>(
         (77 * rgba[4 * i] + 150 * rgba[4 * i + 1] + 29 * rgba[4 * i + 2]) >> 8);
   }
+  const std::vector<std::uint8_t>& luma = *luma_scratch;
+  std::uint8_t* ranges = luma_scratch->data() + pixels;
   for (int y = 1; y + 1 < height; ++y) {
+    const std::uint8_t* row = luma.data() + static_cast<std::size_t>(y) * width;
+    const std::uint8_t* up = row - width;
+    const std::uint8_t* down = row + width;
     for (int x = 1; x + 1 < width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * width + x;
-      const int c = luma[i], n = luma[i - width], s = luma[i + width], w = luma[i - 1],
-                e = luma[i + 1];
-      const int range = std::max({c, n, s, w, e}) - std::min({c, n, s, w, e});
+      const std::uint8_t hi =
+          std::max(std::max(std::max(row[x], up[x]), std::max(down[x], row[x - 1])), row[x + 1]);
+      const std::uint8_t lo =
+          std::min(std::min(std::min(row[x], up[x]), std::min(down[x], row[x - 1])), row[x + 1]);
+      ranges[x] = static_cast<std::uint8_t>(hi - lo);
+    }
+    for (int x = 1; x + 1 < width; ++x) {
+      const int range = ranges[x];
       if (range < kEdgeMinContrast) continue;
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      const int c = row[x], n = up[x], s = down[x], w = row[x - 1], e = row[x + 1];
       // an edge along x (rows differ) blends with the row above or below, else a column
       const bool along_x = std::abs(n + s - 2 * c) >= std::abs(w + e - 2 * c);
       const int a = along_x ? n : w, b = along_x ? s : e;
