@@ -1,7 +1,9 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -52,27 +54,93 @@ void WriteFileAtomic(const fs::path& path, const void* data, std::size_t size) {
   WriteFileAtomic(path, {std::string_view(static_cast<const char*>(data), size)});
 }
 
+namespace {
+
+// Blocks of the file (at multiples of kSparseBlock) that hold only zero bytes are not written:
+// they are left as holes, which read back as zeros. Dense arrays that are mostly zero (the
+// optional flow outputs: zero on the floor and the background) then cost neither the copy
+// into the page cache nor the disk space. kSparseBlock is the file system block size of
+// ext4, XFS, btrfs and tmpfs on x86-64; on a file system without holes the skipped ranges
+// read as zeros all the same.
+constexpr std::size_t kSparseBlock = 4096;
+
+bool AllZero(const char* p, std::size_t n) {
+  static const char kZeros[kSparseBlock] = {};
+  return std::memcmp(p, kZeros, n) == 0;
+}
+
+// pwrite() of all `size` bytes at `offset`; false with errno set on failure.
+bool WriteAt(int fd, const char* data, std::size_t size, off_t offset) {
+  while (size > 0) {
+    const ssize_t n = ::pwrite(fd, data, size, offset);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+    offset += n;
+  }
+  return true;
+}
+
+// Writes `part` at file offset `offset`, skipping its whole zero blocks; false with errno set.
+bool WriteSparse(int fd, std::string_view part, off_t offset) {
+  const char* p = part.data();
+  std::size_t left = part.size();
+  // up to the first block boundary: written as it is
+  const std::size_t head = std::min(left, (kSparseBlock - offset % kSparseBlock) % kSparseBlock);
+  if (head > 0 && !WriteAt(fd, p, head, offset)) return false;
+  p += head;
+  left -= head;
+  offset += static_cast<off_t>(head);
+  // whole blocks, runs of non-zero blocks in one write each, then the tail
+  while (left > 0) {
+    std::size_t run = 0;
+    while (run < left) {
+      const std::size_t n = std::min(kSparseBlock, left - run);
+      if (n == kSparseBlock && AllZero(p + run, n)) break;
+      run += n;
+    }
+    if (run > 0 && !WriteAt(fd, p, run, offset)) return false;
+    std::size_t zeros = 0;
+    while (run + zeros + kSparseBlock <= left && AllZero(p + run + zeros, kSparseBlock)) {
+      zeros += kSparseBlock;
+    }
+    p += run + zeros;
+    left -= run + zeros;
+    offset += static_cast<off_t>(run + zeros);
+  }
+  return true;
+}
+
+}  // namespace
+
 void WriteFileAtomic(const fs::path& path, std::initializer_list<std::string_view> parts) {
   const WriteFaultHook hook = g_write_fault_hook.load();
   const int injected = hook != nullptr ? hook(path) : 0;
   const fs::path tmp = TemporarySibling(path);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) {
     throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   }
   int err = 0;
+  off_t offset = 0;
   for (const std::string_view part : parts) {
     if (injected != 0) {
-      std::fwrite(part.data(), 1, part.size() / 2, f);  // a write that fails partway
+      WriteAt(fd, part.data(), part.size() / 2, offset);  // a write that fails partway
       err = injected;
       break;
     }
-    if (std::fwrite(part.data(), 1, part.size(), f) != part.size()) {
+    if (!WriteSparse(fd, part, offset)) {
       err = errno;
       break;
     }
+    offset += static_cast<off_t>(part.size());
   }
-  if (std::fclose(f) != 0 && err == 0) err = errno;
+  // the length, should the file end in skipped zero blocks
+  if (err == 0 && ::ftruncate(fd, offset) != 0) err = errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
   if (err != 0) {
     std::remove(tmp.c_str());
     throw IoError("cannot write '" + path.string() + "': " + std::strerror(err));

@@ -11,7 +11,8 @@
 namespace ft {
 
 // Writes `size` bytes to `path` atomically (temporary "<path>.tmp.<pid>.<n>" then rename).
-// Throws ft::IoError naming the file on failure; the temporary is removed.
+// Whole 4096-byte blocks of zeros are left as holes of a sparse file (they read back as
+// zeros). Throws ft::IoError naming the file on failure; the temporary is removed.
 void WriteFileAtomic(const std::filesystem::path& path, const void* data, std::size_t size);
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
 // The same for the concatenation of `parts`, written one after the other without a copy.

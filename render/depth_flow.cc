@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "render/pose.h"
@@ -19,19 +20,43 @@ void CheckLabels(const LabelView& labels, const char* fn) {
   }
 }
 
-// The camera-frame direction ((u - cx) / fx, (v - cy) / fy, 1) of pixel (i, j)'s centre: its
-// multiple by the camera z is the surface point in the camera frame.
-Eigen::Vector3d PixelDirection(const Camera& camera, int i, int j) {
-  return {(i + 0.5 - camera.cx()) / camera.fx(), (j + 0.5 - camera.cy()) / camera.fy(), 1.0};
-}
-
 }  // namespace
 
-void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const LabelView& labels,
-                   double* out) {
+void PixelRays::Make(const Camera& cam) {
+  const Eigen::Matrix3d& r = cam.world_from_camera();
+  std::vector<double> k = {static_cast<double>(cam.width()),
+                           static_cast<double>(cam.height()),
+                           cam.fx(),
+                           cam.fy(),
+                           cam.cx(),
+                           cam.cy()};
+  k.insert(k.end(), r.data(), r.data() + 9);
+  if (k == key) return;
+  key = std::move(k);
+  const int w = cam.width(), h = cam.height();
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+  camera.resize(pixels);
+  norm.resize(pixels);
+  world.resize(pixels);
+  world_z.resize(pixels);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t p = static_cast<std::size_t>(j) * w + i;
+      const Eigen::Vector3d d((i + 0.5 - cam.cx()) / cam.fx(), (j + 0.5 - cam.cy()) / cam.fy(),
+                              1.0);
+      camera[p] = d;
+      norm[p] = d.norm();
+      world[p] = r * d / d.norm();
+      world_z[p] = (r * d).z() / d.norm();
+    }
+  }
+}
+
+void DistanceDepth(const Camera& camera, const PixelRays& rays, const SceneRayCaster& caster,
+                   const LabelView& labels, double* out) {
   CheckLabels(labels, "DistanceDepth()");
   const int w = camera.width(), h = camera.height();
-  const Eigen::Matrix3d& r = camera.world_from_camera();
+  FT_CHECK(rays.norm.size() == static_cast<std::size_t>(w) * h);
   const double cz = camera.position().z();
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
@@ -42,11 +67,10 @@ void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const Lab
         out[p] = std::numeric_limits<double>::infinity();
         continue;
       }
-      const Eigen::Vector3d d = PixelDirection(camera, i, j);
-      double distance = z * d.norm();  // the label pass's, where no exact cast applies
+      double distance = z * rays.norm[p];  // the label pass's, where no exact cast applies
       if (id == kFloorId) {
         // the floor plane z = 0, exactly: camera centre + s * (R d / |d|)
-        const double dz = (r * d).z() / d.norm();
+        const double dz = rays.world_z[p];
         if (dz < 0.0) distance = -cz / dz;
       } else {
         if (id > caster.objects()) {
@@ -56,7 +80,7 @@ void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const Lab
         }
         Ray ray;
         ray.origin = camera.position();
-        ray.direction = r * d / d.norm();
+        ray.direction = rays.world[p];
         const RayHit hit = caster.CastObject(ray, id);
         if (hit.object == id) distance = hit.distance;
       }
@@ -65,10 +89,11 @@ void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const Lab
   }
 }
 
-void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int from, int to,
-                 const LabelView& labels, const double* distance, float* out) {
+void SurfaceFlow(const Camera& camera, const PixelRays& rays, const scenes::Trajectory& trajectory,
+                 int from, int to, const LabelView& labels, const double* distance, float* out) {
   CheckLabels(labels, "SurfaceFlow()");
   FT_CHECK(distance != nullptr);
+  FT_CHECK(rays.norm.size() == static_cast<std::size_t>(camera.width()) * camera.height());
   if (from < 0 || to < 0 || from >= trajectory.frames() || to >= trajectory.frames()) {
     throw InputError("render::SurfaceFlow(): frames " + std::to_string(from) + " -> " +
                      std::to_string(to) + " of a " + std::to_string(trajectory.frames()) +
@@ -106,8 +131,8 @@ void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int
                          std::to_string(j) + ") has id " + std::to_string(id) + " of a " +
                          std::to_string(n) + "-object trajectory");
       }
-      const Eigen::Vector3d d = PixelDirection(camera, i, j);
-      const Eigen::Vector3d moved = a[id - 1] * ((distance[p] / d.norm()) * d) + b[id - 1];
+      const Eigen::Vector3d& d = rays.camera[p];
+      const Eigen::Vector3d moved = a[id - 1] * ((distance[p] / rays.norm[p]) * d) + b[id - 1];
       double dx = nan, dy = nan;
       if (moved.z() > 0.0) {
         dx = camera.fx() * moved.x() / moved.z() + camera.cx() - (i + 0.5);
@@ -136,19 +161,20 @@ void ComputeDepthFlow(const Camera& camera, const scenes::SceneSpec& scene,
   out->backward_flow.resize(flow ? frames * pixels * 2 : 0);
   if (!depth && !flow) return;
   out->distance.resize(pixels);
+  out->rays.Make(camera);
   for (int t = 0; t < frames; ++t) {
     const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
-    DistanceDepth(camera, caster, labels[t], out->distance.data());
+    DistanceDepth(camera, out->rays, caster, labels[t], out->distance.data());
     if (depth) {
       float* d = &out->depth[t * pixels];
       for (std::size_t p = 0; p < pixels; ++p) d[p] = static_cast<float>(out->distance[p]);
     }
     if (flow) {
       // from = to gives the zeros of the last forward and the first backward frame
-      SurfaceFlow(camera, trajectory, t, std::min(t + 1, frames - 1), labels[t],
+      SurfaceFlow(camera, out->rays, trajectory, t, std::min(t + 1, frames - 1), labels[t],
                   out->distance.data(), &out->forward_flow[t * pixels * 2]);
-      SurfaceFlow(camera, trajectory, t, std::max(t - 1, 0), labels[t], out->distance.data(),
-                  &out->backward_flow[t * pixels * 2]);
+      SurfaceFlow(camera, out->rays, trajectory, t, std::max(t - 1, 0), labels[t],
+                  out->distance.data(), &out->backward_flow[t * pixels * 2]);
     }
   }
 }

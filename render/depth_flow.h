@@ -27,18 +27,33 @@
 
 namespace ft::render {
 
+// The per-pixel rays of a camera, the same for every frame: pixel p = j * W + i's centre
+// direction d = ((i + 0.5 - cx) / fx, (j + 0.5 - cy) / fy, 1) in the camera frame (its multiple
+// by the camera z is the surface point), |d|, the unit world direction R d / |d| and its z.
+struct PixelRays {
+  std::vector<Eigen::Vector3d> camera;
+  std::vector<double> norm;
+  std::vector<Eigen::Vector3d> world;
+  std::vector<double> world_z;
+  // the camera they were made for (Make() redoes them only for another one)
+  std::vector<double> key;
+
+  void Make(const Camera& camera);
+};
+
 // Exact distance depth of one frame (see above): out[j * W + i] (m, double), W * H values,
-// +inf where nothing is hit. `caster` holds the frame's scene at its poses. Throws
-// ft::InputError if the label view lacks its buffers or an id names no object of the caster.
-void DistanceDepth(const Camera& camera, const SceneRayCaster& caster, const LabelView& labels,
-                   double* out);
+// +inf where nothing is hit. `caster` holds the frame's scene at its poses, `rays` are the
+// camera's (PixelRays::Make). Throws ft::InputError if the label view lacks its buffers or an
+// id names no object of the caster.
+void DistanceDepth(const Camera& camera, const PixelRays& rays, const SceneRayCaster& caster,
+                   const LabelView& labels, double* out);
 
 // Flow of the pixels of frame `from` to frame `to` of `trajectory`, whose label buffers
 // `labels` and distance depth `distance` (DistanceDepth) are: out[(j * W + i) * 2 + {0, 1}] =
 // (dx, dy) px. from == to gives zeros. Throws ft::InputError if a frame index is out of range,
 // the buffers are missing, or an id names no object of the trajectory.
-void SurfaceFlow(const Camera& camera, const scenes::Trajectory& trajectory, int from, int to,
-                 const LabelView& labels, const double* distance, float* out);
+void SurfaceFlow(const Camera& camera, const PixelRays& rays, const scenes::Trajectory& trajectory,
+                 int from, int to, const LabelView& labels, const double* distance, float* out);
 
 // The per-future arrays: depth [T, H, W], forward and backward flow [T, H, W, 2], the
 // forward flow at t mapping frame t to t + 1 (zeros at T - 1), the backward flow at t mapping
@@ -50,6 +65,7 @@ struct DepthFlow {
   std::vector<float> forward_flow;
   std::vector<float> backward_flow;
   std::vector<double> distance;  // scratch: one frame's exact distances
+  PixelRays rays;                // scratch: the camera's pixel rays
 };
 void ComputeDepthFlow(const Camera& camera, const scenes::SceneSpec& scene,
                       const MeshLibrary& meshes, const scenes::Trajectory& trajectory,

@@ -47,13 +47,15 @@ awk -v d="$d" -v a="$a" -v r="$rollouts" 'BEGIN {
   printf "  --outputs all:      %7.3f s  %6.2f rollouts/s\n", a, r / a
   printf "  throughput ratio all / default: %.3f\n", d / a }'
 
-# bytes per rollout of each output, over every future of the --outputs all dataset
+# bytes per rollout of each output, over every future of the --outputs all dataset: the files'
+# lengths, and the space they take on disk (less where whole zero blocks were left as holes)
 bytes() { find "$work/all" -path '*/frames/f*' -name "$1" -printf '%s\n' | awk '{s += $1} END {print s + 0}'; }
-echo "bytes per rollout (one future):"
+disk() { find "$work/all" -path '*/frames/f*' -name "$1" -printf '%b\n' | awk '{s += $1 * 512} END {print s + 0}'; }
+echo "bytes per rollout (one future):      length      on disk"
 for kind in "rgb:rgb_*.png" "mask:mask_*.png" "depth:depth.npy" "flow:*_flow.npy" \
   "events:events.json"; do
-  awk -v k="${kind%%:*}" -v b="$(bytes "${kind#*:}")" -v r="$rollouts" \
-    'BEGIN {printf "  %-7s %12.0f\n", k, b / r}'
+  awk -v k="${kind%%:*}" -v b="$(bytes "${kind#*:}")" -v d="$(disk "${kind#*:}")" -v r="$rollouts" \
+    'BEGIN {printf "  %-7s %27.0f %12.0f\n", k, b / r, d / r}'
 done
 shared=$(find "$work/all"/eval-id -maxdepth 2 -type f -printf '%s\n' | awk '{s += $1} END {print s}')
 awk -v b="$shared" -v r="$rollouts" \

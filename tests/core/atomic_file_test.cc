@@ -1,11 +1,16 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
 
 #include "core/error.h"
 #include "tests/support/temp_tree.h"
@@ -35,6 +40,45 @@ TEST_F(AtomicFileTest, WritesAndReplacesLeavingNoTemporaries) {
     ++entries;
   }
   EXPECT_EQ(entries, 1);
+}
+
+// Zero blocks of every alignment and length around the 4096-byte boundaries, split over two
+// parts at an odd offset (as a .npy header and its payload are): the bytes read back are the
+// bytes given, and the whole zero blocks became holes where the file system has them.
+TEST_F(AtomicFileTest, ZeroBlocksBecomeHolesAndReadBackAsZeros) {
+  const std::size_t kBlock = 4096;
+  std::string header(131, 'h');
+  std::string payload(40 * kBlock + 77, '\0');
+  // data at the start, in the middle (one byte in a block, a block's last byte) and at the end
+  for (std::size_t i = 0; i < 3 * kBlock; ++i) payload[i] = static_cast<char>(1 + i % 251);
+  payload[10 * kBlock + 5] = 'x';
+  payload[20 * kBlock - 1 - header.size()] = 'y';
+  payload[payload.size() - 1] = 'z';
+  const std::string whole = header + payload;
+  WriteFileAtomic(dir_ / "sparse.bin", {header, payload});
+  EXPECT_EQ(ReadFile(dir_ / "sparse.bin"), whole);
+  // all zeros after the header, ending in zeros: the length is kept
+  const std::string zeros(8 * kBlock, '\0');
+  WriteFileAtomic(dir_ / "zeros.bin", {header, zeros});
+  EXPECT_EQ(ReadFile(dir_ / "zeros.bin"), header + zeros);
+  EXPECT_EQ(fs::file_size(dir_ / "zeros.bin"), header.size() + zeros.size());
+  // only whole zero blocks are skipped: a file of one zero block less a byte is all data
+  WriteFileAtomic(dir_ / "short.bin", std::string(kBlock - 1, '\0'));
+  EXPECT_EQ(ReadFile(dir_ / "short.bin"), std::string(kBlock - 1, '\0'));
+
+  const int fd = ::open((dir_ / "sparse.bin").c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  const off_t hole = ::lseek(fd, 0, SEEK_HOLE);
+  ::close(fd);
+  if (hole >= 0 && static_cast<std::size_t>(hole) < whole.size()) {
+    // a file system with holes: the first one starts at the first whole zero block
+    EXPECT_EQ(hole, static_cast<off_t>(3 * kBlock + header.size() + (kBlock - header.size())));
+    struct stat st {};
+    ASSERT_EQ(::stat((dir_ / "sparse.bin").c_str(), &st), 0);
+    EXPECT_LT(static_cast<std::size_t>(st.st_blocks) * 512, whole.size() / 2);
+  } else {
+    std::printf("note: %s has no holes; only the bytes were checked\n", dir_.c_str());
+  }
 }
 
 // a writer killed between its write and its rename leaves "<name>.tmp.<pid>.<n>"; the next
