@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -69,6 +70,7 @@ TEST(WriteFaultsTest, EveryFailedWriteIsReportedAndARerunEndsIdentical) {
   }
   const auto expected = ReadTree(reference);
   ASSERT_GT(total, 3 * 7);  // seven files per scene, records, the manifest
+  std::printf("a run makes %d writes; each fails once, then the run is repeated\n", total);
 
   for (int n = 1; n <= total; ++n) {
     const int err = n % 2 == 0 ? ENOSPC : EIO;
