@@ -77,6 +77,10 @@ bool WriteAt(int fd, const char* data, std::size_t size, off_t offset) {
       if (errno == EINTR) continue;
       return false;
     }
+    if (n == 0) {  // no progress on a regular file: report it rather than retry forever
+      errno = EIO;
+      return false;
+    }
     data += n;
     size -= static_cast<std::size_t>(n);
     offset += n;
