@@ -38,7 +38,6 @@ void PixelRays::Make(const Camera& cam) {
   camera.resize(pixels);
   norm.resize(pixels);
   world.resize(pixels);
-  world_z.resize(pixels);
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const std::size_t p = static_cast<std::size_t>(j) * w + i;
@@ -47,7 +46,6 @@ void PixelRays::Make(const Camera& cam) {
       camera[p] = d;
       norm[p] = d.norm();
       world[p] = r * d / d.norm();
-      world_z[p] = (r * d).z() / d.norm();
     }
   }
 }
@@ -70,7 +68,7 @@ void DistanceDepth(const Camera& camera, const PixelRays& rays, const SceneRayCa
       double distance = z * rays.norm[p];  // the label pass's, where no exact cast applies
       if (id == kFloorId) {
         // the floor plane z = 0, exactly: camera centre + s * (R d / |d|)
-        const double dz = rays.world_z[p];
+        const double dz = rays.world[p].z();
         if (dz < 0.0) distance = -cz / dz;
       } else {
         if (id > caster.objects()) {

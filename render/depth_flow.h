@@ -29,12 +29,11 @@ namespace ft::render {
 
 // The per-pixel rays of a camera, the same for every frame: pixel p = j * W + i's centre
 // direction d = ((i + 0.5 - cx) / fx, (j + 0.5 - cy) / fy, 1) in the camera frame (its multiple
-// by the camera z is the surface point), |d|, the unit world direction R d / |d| and its z.
+// by the camera z is the surface point), |d| and the unit world direction R d / |d|.
 struct PixelRays {
   std::vector<Eigen::Vector3d> camera;
   std::vector<double> norm;
   std::vector<Eigen::Vector3d> world;
-  std::vector<double> world_z;
   // the camera they were made for (Make() redoes them only for another one)
   std::vector<double> key;
 
