@@ -32,6 +32,7 @@
 // and floor-grid buffers), renderer_shadow.cc (shadow map), renderer_rgb.cc (shaded pass,
 // resolve, readback), renderer_labels.cc (label pass); the GL objects are in renderer_gl.h.
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -129,6 +130,21 @@ class Renderer {
     Eigen::Matrix3f normal_matrix = Eigen::Matrix3f::Identity();
   };
   std::vector<ObjectDraw> objects_;
+  // The shaded and label passes' draw order, one program per kind (ObjectDraw::impostor):
+  // meshes, then spheres, then cylinders. For each kind with objects, bind(kind) once, then
+  // draw(i) for each of its objects_[i] in scene order.
+  template <typename Bind, typename Draw>
+  void ForEachObjectByKind(Bind&& bind, Draw&& draw) const {
+    for (int kind = 0; kind < 3; ++kind) {
+      bool bound = false;
+      for (std::size_t i = 0; i < objects_.size(); ++i) {
+        if (objects_[i].impostor != kind) continue;
+        if (!bound) bind(kind);
+        bound = true;
+        draw(i);
+      }
+    }
+  }
   ObjectDraw floor_;
   Eigen::Matrix4f view_projection_ = Eigen::Matrix4f::Identity();
   std::vector<std::uint8_t> rgba_;                                       // readback scratch

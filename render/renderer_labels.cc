@@ -34,16 +34,13 @@ void Renderer::RenderLabels(const std::vector<Pose>& poses, std::vector<std::uin
     if (p.u_eye >= 0) gl.Uniform3fv(p.u_eye, 1, d.eye.data());
     g.Draw(d.proxy);
   };
-  for (int kind = 0; kind < 3; ++kind) {
-    const Gl::Label& p = g.LabelFor(kind);
-    bool bound = false;
-    for (std::size_t i = 0; i < objects_.size(); ++i) {
-      if (objects_[i].impostor != kind) continue;
-      if (!bound) gl.UseProgram(p.program);
-      bound = true;
-      draw(p, objects_[i], static_cast<unsigned>(i + 1));
-    }
-  }
+  const Gl::Label* program = nullptr;
+  ForEachObjectByKind(
+      [&](int kind) {
+        program = &g.LabelFor(kind);
+        gl.UseProgram(program->program);
+      },
+      [&](std::size_t i) { draw(*program, objects_[i], static_cast<unsigned>(i + 1)); });
   gl.UseProgram(g.label.program);
   draw(g.label, floor_, 0);
 

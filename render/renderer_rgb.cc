@@ -157,19 +157,14 @@ void Renderer::RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_
   shadow_matrix.topRightCorner<3, 1>().setConstant(0.5f);
   shadow_matrix = shadow_matrix * light_view_projection_;  // world -> [0, 1]^3 of the map
   // meshes, then the sphere and cylinder impostors (renderer_gl.h, Gl::ShadedFor)
-  for (int kind = 0; kind < 3; ++kind) {
-    const Gl::Shaded& p = g.ShadedFor(kind);
-    bool bound = false;
-    for (const ObjectDraw& d : objects_) {
-      if (d.impostor != kind) continue;
-      if (!bound) {
-        gl.UseProgram(p.program);
-        gl.UniformMatrix4fv(p.u_shadow_matrix, 1, GL_FALSE, shadow_matrix.data());
-      }
-      bound = true;
-      draw_shaded(p, d);
-    }
-  }
+  const Gl::Shaded* program = nullptr;
+  ForEachObjectByKind(
+      [&](int kind) {
+        program = &g.ShadedFor(kind);
+        gl.UseProgram(program->program);
+        gl.UniformMatrix4fv(program->u_shadow_matrix, 1, GL_FALSE, shadow_matrix.data());
+      },
+      [&](std::size_t i) { draw_shaded(*program, objects_[i]); });
   // the sun's shadows on the floor: the objects flattened onto it along the sun's rays, drawn
   // in the floor's colour without sunlight, just in front of the floor (both sides: the
   // flattened mesh has no orientation); objects hide them by depth. Drawn before the floor and
