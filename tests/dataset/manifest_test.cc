@@ -20,6 +20,7 @@ using generator::GenerateConfig;
 using generator::GenerateDataset;
 using test_support::ReadTree;
 using test_support::TempDir;
+using test_support::TreeDifferences;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -46,10 +47,10 @@ TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
   EXPECT_TRUE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
   EXPECT_EQ(MergeShardManifests(sharded.path()), 3);
   EXPECT_FALSE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
-  EXPECT_TRUE(ReadTree(one.path()) == ReadTree(sharded.path()));
+  EXPECT_EQ(TreeDifferences(ReadTree(one.path()), ReadTree(sharded.path())), "");
   // merging again (a rerun of a merge killed after its work) changes nothing
   EXPECT_EQ(MergeShardManifests(sharded.path()), 0);
-  EXPECT_TRUE(ReadTree(one.path()) == ReadTree(sharded.path()));
+  EXPECT_EQ(TreeDifferences(ReadTree(one.path()), ReadTree(sharded.path())), "");
   TempDir empty("manifest_merge_empty");
   EXPECT_THAT([&] { MergeShardManifests(empty.path()); },
               ThrowsMessage<InputError>(HasSubstr("no dataset.shard-")));

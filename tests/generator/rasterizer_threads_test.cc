@@ -13,6 +13,7 @@ namespace {
 
 using ft::test_support::ReadTree;
 using ft::test_support::TempDir;
+using ft::test_support::TreeDifferences;
 
 std::string Generate(const TempDir& out, int threads) {
   return "--out " + out.path().string() +
@@ -35,8 +36,8 @@ TEST(RasterizerThreadsTest, OutputsAreByteIdenticalForAnyRasteriserThreadCount) 
   const auto a = ReadTree(one.path()), b = ReadTree(two.path()), c = ReadTree(forced.path());
   // manifest + per scene 7 files and the RGB and mask PNGs of 2 futures x 6 frames
   EXPECT_EQ(a.size(), 1u + 3u * (7u + 2u * 6u * 2u));
-  EXPECT_TRUE(a == b);
-  EXPECT_TRUE(a == c);
+  EXPECT_EQ(TreeDifferences(a, b), "") << "one worker against two";
+  EXPECT_EQ(TreeDifferences(a, c), "") << "one worker against four rasteriser threads";
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::ReadTree;
 using test_support::TempDir;
+using test_support::TreeDifferences;
 using ::testing::HasSubstr;
 
 std::atomic<int> g_writes{0};
@@ -92,7 +93,7 @@ TEST(WriteFaultsTest, EveryFailedWriteIsReportedAndARerunEndsIdentical) {
       if (it != expected.end()) EXPECT_TRUE(it->second == bytes) << name << " after write " << n;
     }
     const GenerateSummary rerun = GenerateDataset(Config(out));
-    EXPECT_TRUE(ReadTree(out) == expected) << "rerun after a fault at write " << n;
+    EXPECT_EQ(TreeDifferences(expected, ReadTree(out)), "") << "rerun after a fault at write " << n;
     if (n == total) EXPECT_EQ(rerun.scenes_kept, 3);  // only the manifest was missing
     fs::remove_all(out);
   }

@@ -102,7 +102,7 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
       ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(merge_args(merged))).code,
       0);
   const double merge_seconds = Seconds(t0);
-  EXPECT_TRUE(ft::test_support::ReadTree(merged) == expected);
+  EXPECT_EQ(ft::test_support::TreeDifferences(expected, ft::test_support::ReadTree(merged)), "");
   // a merge with nothing left to do: the program's start-up, before the merge's own work
   t0 = Clock::now();
   const ft::testing::ToolResult noop =
@@ -110,7 +110,7 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
   const double startup_seconds = Seconds(t0);
   EXPECT_EQ(noop.code, 0) << noop.output;
   EXPECT_THAT(noop.output, HasSubstr("nothing to merge"));
-  EXPECT_TRUE(ft::test_support::ReadTree(merged) == expected);
+  EXPECT_EQ(ft::test_support::TreeDifferences(expected, ft::test_support::ReadTree(merged)), "");
 
   const int kMergeMoments = 8;
   int merges_killed = 0;
@@ -128,7 +128,8 @@ TEST(GenerateDatasetResumeTest, KilledRunsResumeByteIdentical) {
     const ft::testing::ToolResult rerun =
         ft::testing::RunBuiltTool("generate-dataset", ft::testing::JoinArgs(merge_args(out)));
     ASSERT_EQ(rerun.code, 0) << rerun.output;
-    EXPECT_TRUE(ft::test_support::ReadTree(out) == expected) << "merge killed after " << at << " s";
+    EXPECT_EQ(ft::test_support::TreeDifferences(expected, ft::test_support::ReadTree(out)), "")
+        << "merge killed after " << at << " s";
     fs::remove_all(out);
   }
   std::printf("merge: %.3f s (start-up %.3f s); %d of %d killed merges resumed identically\n",
