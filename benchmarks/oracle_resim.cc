@@ -46,14 +46,13 @@ std::vector<float> OracleResimForecaster::DoPredict(const ForecastInput& input) 
   const std::uint64_t offset = kOracleStreamBase * (1 + input.seed % 1024);
   std::vector<float> out;
   out.reserve(static_cast<std::size_t>(input.OutputFloats()));
-  render::RenderedRollout rendered;
   for (int k = 0; k < input.samples; ++k) {
     const sim::FutureRollout r =
         sim::RollOutFuture(*engine_, scene, k, sim::RolloutLimits{}, 100, offset);
-    renderer.RenderRollout(r.trajectory, render::RgbFrames::kNone, &rendered);
-    FT_CHECK(rendered.tracks.xy.size() ==
+    const render::Tracks tracks = renderer.ComputeTracks(r.trajectory);  // nothing rendered
+    FT_CHECK(tracks.xy.size() ==
              static_cast<std::size_t>(input.frames) * input.grid_y * input.grid_x * 2);
-    out.insert(out.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
+    out.insert(out.end(), tracks.xy.begin(), tracks.xy.end());
   }
   return out;
 }

@@ -16,16 +16,23 @@
 //   is that image position minus the pixel centre, (dx, dy) px. Floor and background pixels
 //   have zero flow (the camera is static); a point that lands at or behind the camera centre
 //   has NaN flow.
+#include <cstdint>
 #include <vector>
 
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/ray_cast.h"
-#include "render/tracks.h"
 #include "scenes/scene_spec.h"
 #include "scenes/trajectory.h"
 
 namespace ft::render {
+
+// The label buffers of one frame (render::Renderer::RenderLabels), width * height each,
+// row-major from the top row. Non-owning.
+struct LabelView {
+  const std::uint8_t* ids = nullptr;
+  const float* depth = nullptr;
+};
 
 // The per-pixel rays of a camera, the same for every frame: pixel p = j * W + i's centre
 // direction d = ((i + 0.5 - cx) / fx, (j + 0.5 - cy) / fy, 1) in the camera frame (its multiple

@@ -58,35 +58,48 @@ void RolloutRenderer::KeyFrameZeroCache(const scenes::Trajectory& trajectory) {
 }
 
 void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb,
-                                  Frame* out) {
+                                  bool labels, Frame* out) {
   CheckTrajectory(trajectory, "RenderFrame()");
   if (t < 0 || t >= trajectory.frames()) {
     throw InputError("render::RolloutRenderer::RenderFrame(): frame " + std::to_string(t) +
                      " of a " + std::to_string(trajectory.frames()) + "-frame trajectory");
   }
   FT_CHECK(out != nullptr);
-  // frame 0 of a scene is shared by all its futures: reuse it when the poses match bit for bit
+  if (!rgb) out->rgb.clear();
+  if (!labels) {
+    out->ids.clear();
+    out->depth.clear();
+  }
+  if (!rgb && !labels) return;
+  // frame 0 of a scene is shared by all its futures: reuse what the cache holds of it when
+  // the poses match bit for bit
+  bool need_rgb = rgb, need_labels = labels;
   if (t == 0) {
     KeyFrameZeroCache(trajectory);
-    if (frame0_frame_ && (!rgb || !frame0_frame_->rgb.empty())) {
-      out->ids = frame0_frame_->ids;
-      out->depth = frame0_frame_->depth;
-      if (rgb) {
+    if (frame0_frame_) {
+      if (rgb && !frame0_frame_->rgb.empty()) {
         out->rgb = frame0_frame_->rgb;
-      } else {
-        out->rgb.clear();
+        need_rgb = false;
       }
-      return;
+      if (labels && !frame0_frame_->ids.empty()) {
+        out->ids = frame0_frame_->ids;
+        out->depth = frame0_frame_->depth;
+        need_labels = false;
+      }
     }
+    if (!need_rgb && !need_labels) return;
   }
   const std::vector<Pose> poses = PosesAt(trajectory, t);
-  if (rgb) {
-    renderer_->RenderRgb(poses, &out->rgb);
-  } else {
-    out->rgb.clear();
+  if (need_rgb) renderer_->RenderRgb(poses, &out->rgb);
+  if (need_labels) renderer_->RenderLabels(poses, &out->ids, &out->depth);
+  if (t == 0) {
+    if (!frame0_frame_) frame0_frame_.emplace();
+    if (need_rgb) frame0_frame_->rgb = out->rgb;
+    if (need_labels) {
+      frame0_frame_->ids = out->ids;
+      frame0_frame_->depth = out->depth;
+    }
   }
-  renderer_->RenderLabels(poses, &out->ids, &out->depth);
-  if (t == 0) frame0_frame_ = *out;
 }
 
 const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const scenes::Trajectory& trajectory) {
@@ -99,36 +112,27 @@ const QueryPoints& RolloutRenderer::FrameZeroQueryPoints(const scenes::Trajector
   return *frame0_points_;
 }
 
-Tracks RolloutRenderer::ComputeTracks(const scenes::Trajectory& trajectory,
-                                      const std::vector<Frame>& frames) {
+Tracks RolloutRenderer::ComputeTracks(const scenes::Trajectory& trajectory) {
   CheckTrajectory(trajectory, "ComputeTracks()");
-  const std::size_t pixels = static_cast<std::size_t>(camera().width()) * camera().height();
-  std::vector<LabelView> labels;
-  labels.reserve(frames.size());
-  for (std::size_t t = 0; t < frames.size(); ++t) {
-    if (frames[t].ids.size() != pixels || frames[t].depth.size() != pixels) {
-      throw InputError("render::RolloutRenderer::ComputeTracks(): frame " + std::to_string(t) +
-                       " has no label buffers of the camera's size");
-    }
-    labels.push_back(frames[t].labels());
-  }
-  return render::ComputeTracks(camera(), FrameZeroQueryPoints(trajectory), trajectory, labels,
-                               options_.tracks);
+  const QueryPoints& points = FrameZeroQueryPoints(trajectory);
+  return render::ComputeTracks(camera(), *scene_, *meshes_, points, trajectory, options_.tracks);
 }
 
-void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, RgbFrames rgb,
-                                    RenderedRollout* out) {
+void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, FrameSet rgb,
+                                    FrameSet labels, RenderedRollout* out) {
   CheckTrajectory(trajectory, "RenderRollout()");
   FT_CHECK(out != nullptr);
   ValidateTracks(options_.tracks, camera().width(), camera().height(), trajectory.frames());
   out->width = camera().width();
   out->height = camera().height();
   out->frames.resize(trajectory.frames());
+  auto selects = [](FrameSet set, int t) {
+    return set == FrameSet::kAll || (set == FrameSet::kFirst && t == 0);
+  };
   for (int t = 0; t < trajectory.frames(); ++t) {
-    const bool want_rgb = rgb == RgbFrames::kAll || (rgb == RgbFrames::kFirst && t == 0);
-    RenderFrame(trajectory, t, want_rgb, &out->frames[t]);
+    RenderFrame(trajectory, t, selects(rgb, t), selects(labels, t), &out->frames[t]);
   }
-  out->tracks = ComputeTracks(trajectory, out->frames);
+  out->tracks = ComputeTracks(trajectory);
 }
 
 const scenes::SceneSpec& RolloutRenderer::scene() const {

@@ -8,16 +8,19 @@
 //   for (scene ...) {
 //     renderer.BeginScene(scene);                        // validates grid/resolution
 //     for (future ...) {
-//       renderer.RenderRollout(rollout.trajectory, render::RgbFrames::kAll, &out);
-//       // out.frames[t].rgb (if rendered), out.frames[t].ids, out.tracks
+//       renderer.RenderRollout(rollout.trajectory, render::FrameSet::kAll,
+//                              render::FrameSet::kAll, &out);
+//       // out.frames[t].rgb, out.frames[t].ids (where rendered), out.tracks
 //     }
 //   }
 //
-// Per frame RenderRollout() runs the cheap label pass (ids + depth; needed for visibility on
-// every frame) and, for the frames `rgb` selects, the shaded pass. Frame 0 is identical for
-// every future of a scene (the same initial placement), so its RGB, labels and ray-cast query
-// points are computed once per scene and reused while the next trajectory's frame-0 poses are
-// bit-identical. Outputs are deterministic: the same scene and trajectory give the same bytes.
+// RenderRollout() runs the shaded pass for the frames its `rgb` set selects and the label pass
+// (ids + depth: the masks) for the frames its `labels` set selects; the tracks and their
+// visibility come from exact ray casts (render/tracks.h) and need neither. Frame 0 is
+// identical for every future of a scene (the same initial placement), so its RGB, labels and
+// ray-cast query points are computed once per scene and reused while the next trajectory's
+// frame-0 poses are bit-identical. Outputs are deterministic: the same scene and trajectory
+// give the same bytes.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/depth_flow.h"
 #include "render/mesh.h"
 #include "render/osmesa_context.h"
 #include "render/renderer.h"
@@ -41,18 +45,20 @@ struct RolloutRendererOptions {
   TrackOptions tracks;
 };
 
-// Which frames get the shaded RGB picture (ids and depth are rendered for all of them).
-enum class RgbFrames {
+// The frames a pass renders: the shaded RGB picture or the label buffers (ids + depth).
+enum class FrameSet {
   kAll,    // every frame (dataset frames "all")
-  kFirst,  // frame 0 only (frames "first": image.png)
+  kFirst,  // frame 0 only (frames "first": image.png, mask.png)
   kNone,   // none (tracks only)
 };
 
 // One rendered frame. Buffers are height * width (* 3 for rgb), row-major from the top row.
 struct Frame {
   std::vector<std::uint8_t> rgb;  // sRGB bytes; empty when not rendered
-  std::vector<std::uint8_t> ids;  // instance ids: 0 floor/background, i = scene.objects[i-1]
-  std::vector<float> depth;       // camera z of the surface at each pixel centre (m); 0 = none
+  std::vector<std::uint8_t> ids;  // instance ids: 0 floor/background, i = scene.objects[i-1];
+                                  // empty when the labels were not rendered
+  std::vector<float> depth;       // camera z of the surface at each pixel centre (m); 0 = none;
+                                  // empty with ids
 
   LabelView labels() const { return {ids.data(), depth.data()}; }
 };
@@ -80,18 +86,20 @@ class RolloutRenderer {
   // that does not divide the resolution, or more than 255 objects.
   void BeginScene(const scenes::SceneSpec& scene);
 
-  // Renders future `trajectory` of the current scene: label buffers for all T frames, RGB for
-  // the frames `rgb` selects, and the tracks. `out` is overwritten (its buffers are reused).
-  // Throws ft::InputError if T < 2 or the trajectory's object count differs from the scene's.
-  void RenderRollout(const scenes::Trajectory& trajectory, RgbFrames rgb, RenderedRollout* out);
+  // Renders future `trajectory` of the current scene: RGB for the frames `rgb` selects, label
+  // buffers for the frames `labels` selects (the other frames' buffers are left empty), and
+  // the tracks. `out` is overwritten (its buffers are reused). Throws ft::InputError if T < 2
+  // or the trajectory's object count differs from the scene's.
+  void RenderRollout(const scenes::Trajectory& trajectory, FrameSet rgb, FrameSet labels,
+                     RenderedRollout* out);
 
   // Building blocks, for callers that stream frames themselves.
-  // Frame t with RGB (rgb = true) or labels only.
-  void RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb, Frame* out);
+  // Frame t with RGB and/or labels (what is not asked for is left empty).
+  void RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb, bool labels, Frame* out);
   // The frame-0 query points of `trajectory` (cached per scene, see the file comment).
   const QueryPoints& FrameZeroQueryPoints(const scenes::Trajectory& trajectory);
-  // Tracks from the rendered label buffers of every frame (frames.size() == T).
-  Tracks ComputeTracks(const scenes::Trajectory& trajectory, const std::vector<Frame>& frames);
+  // The tracks of `trajectory` and their visibility (render/tracks.h: no rendering).
+  Tracks ComputeTracks(const scenes::Trajectory& trajectory);
 
   const Camera& camera() const { return renderer_->camera(); }
   // The current scene (requires BeginScene()) and the meshes it is drawn and ray cast with.

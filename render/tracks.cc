@@ -74,18 +74,18 @@ QueryPoints CastQueryPoints(const Camera& camera, const scenes::SceneSpec& scene
   return points;
 }
 
-Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
-                     const scenes::Trajectory& trajectory, const std::vector<LabelView>& labels,
-                     const TrackOptions& options) {
+Tracks ComputeTracks(const Camera& camera, const scenes::SceneSpec& scene,
+                     const MeshLibrary& meshes, const QueryPoints& points,
+                     const scenes::Trajectory& trajectory, const TrackOptions& options) {
   const std::string fn = "render::ComputeTracks(): ";
   const int w = camera.width(), h = camera.height(), frames = trajectory.frames();
   ValidateTracks(options, w, h, frames);
   if (points.grid_x != options.grid_x || points.grid_y != options.grid_y) {
     throw InputError(fn + "query points were cast for a different grid");
   }
-  if (static_cast<int>(labels.size()) != frames) {
-    throw InputError(fn + std::to_string(labels.size()) + " label frames for a " +
-                     std::to_string(frames) + "-frame trajectory");
+  if (trajectory.objects() != static_cast<int>(scene.objects.size())) {
+    throw InputError(fn + "a trajectory of " + std::to_string(trajectory.objects()) +
+                     " objects for a scene of " + std::to_string(scene.objects.size()));
   }
   for (std::size_t q = 0; q < points.object.size(); ++q) {
     if (points.object[q] > trajectory.objects()) {
@@ -108,14 +108,12 @@ Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
   std::vector<Eigen::Matrix3d> rotations(trajectory.objects());
   std::vector<Eigen::Vector3d> positions(trajectory.objects());
   for (int t = 0; t < frames; ++t) {
-    const LabelView& view = labels[t];
-    if (view.ids == nullptr || view.depth == nullptr) {
-      throw InputError(fn + "frame " + std::to_string(t) + " has no id or depth buffer");
-    }
-    // this frame's poses
+    const std::vector<Pose> poses = PosesAt(trajectory, t);
+    const SceneRayCaster caster(scene, meshes, poses);
+    // this frame's poses, as the caster's
     for (int i = 0; i < trajectory.objects(); ++i) {
-      rotations[i] = trajectory.Rotation(t, i).normalized().toRotationMatrix();
-      positions[i] = trajectory.Position(t, i);
+      rotations[i] = poses[i].rotation.toRotationMatrix();
+      positions[i] = poses[i].position;
     }
     float* xy = &tracks.xy[static_cast<std::size_t>(t) * n * 2];
     std::uint8_t* visible = &tracks.visible[static_cast<std::size_t>(t) * n];
@@ -129,32 +127,33 @@ Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
       const Projection p = camera.Project(world);
       xy[2 * q] = static_cast<float>(p.pixel.x());
       xy[2 * q + 1] = static_cast<float>(p.pixel.y());
-      // visibility: in front, inside, and the rendered surface at its pixel is this point's
-      if (object == kNoHit || !(p.depth > camera.near_clip())) continue;
+      // visibility: in the clip range, inside the image, and the first surface along the ray
+      // through its pixel's centre is this point's
+      if (object == kNoHit || !(p.depth > camera.near_clip() && p.depth < camera.far_clip())) {
+        continue;
+      }
       // the pixel is taken from the stored float32 position, so a reader of tracks.npy finds
       // the same pixel (a double 3.9999999 stored as 4.0f must look up pixel 4, not 3)
       const double fx = std::floor(xy[2 * q]), fy = std::floor(xy[2 * q + 1]);
       if (fx < 0 || fy < 0 || fx >= w || fy >= h) continue;
-      const std::size_t pixel = static_cast<std::size_t>(fy) * w + static_cast<std::size_t>(fx);
-      if (view.ids[pixel] != object) continue;
+      const RayHit hit = caster.Cast(camera.RayThrough({fx + 0.5, fy + 0.5}));
+      if (hit.object != object) continue;
       // the depth of the point's surface plane at the pixel centre, along that pixel's ray
       // d = ((u - cx) / fx, (v - cy) / fy, 1) in the camera frame (so its parameter is depth)
-      const Eigen::Vector3d n =
+      const Eigen::Vector3d nc =
           camera_from_world *
           (moves ? Eigen::Vector3d(rotations[object - 1] * points.normal[q]) : points.normal[q]);
       const Eigen::Vector3d pc = camera.WorldToCamera(world);
       const Eigen::Vector3d d((fx + 0.5 - camera.cx()) / camera.fx(),
                               (fy + 0.5 - camera.cy()) / camera.fy(), 1.0);
       double expected = p.depth;
-      const double nd = n.dot(d);
+      const double nd = nc.dot(d);
       if (std::abs(nd) > 1e-9 * d.norm()) {
-        const double s = n.dot(pc) / nd;
+        const double s = nc.dot(pc) / nd;
         if (s > 0) expected = s;
       }
-      if (std::abs(static_cast<double>(view.depth[pixel]) - expected) >
-          options.depth_tolerance * expected) {
-        continue;
-      }
+      const double seen = camera.WorldToCamera(hit.world_point).z();
+      if (std::abs(seen - expected) > options.depth_tolerance * expected) continue;
       visible[q] = 1;
     }
   }

@@ -11,14 +11,17 @@
 //    floor plane z = 0. The surface point and its normal are kept in the hit object's local
 //    frame; floor points are static in the world.
 // 3. ComputeTracks(): every frame, each point is moved with its object's pose and projected
-//    with the camera; it is visible when it is in front of the camera (depth > near clip),
-//    inside the image, and the rendered label buffers at its pixel (floor(x), floor(y)) hold
-//    its object id with a depth within `depth_tolerance` (relative) of its own surface's.
-//    The depth buffer holds the surface depth at the pixel *centre*, up to 0.7 px away from
-//    the point; on a floor seen at a grazing angle that difference alone exceeds 1%. So the
-//    rendered depth is compared with the depth at the pixel centre of the plane through the
-//    point with its surface normal (exact for flat faces and the floor, second-order close on
-//    spheres and cylinders), not with the point's own depth.
+//    with the camera; it is visible when it is within the clip range (near < depth < far),
+//    inside the image, and the first surface along the ray through the centre of its pixel
+//    (floor(x), floor(y)), cast exactly against the frame's posed surfaces as in 2, is its
+//    own object (the floor for a floor point) at a camera depth within `depth_tolerance`
+//    (relative) of its own surface's. The pixel centre lies up to 0.7 px from the point; on a
+//    floor seen at a grazing angle that offset alone changes the depth by more than 1%. So the
+//    cast depth is compared with the depth at the pixel centre of the plane through the point
+//    with its surface normal (exact for flat faces and the floor, second-order close on
+//    spheres and cylinders), not with the point's own depth. The label pass draws the same
+//    surfaces at the same pixel centres (render/ray_cast.h), so visibility agrees with the
+//    masks up to the GPU's float rounding on silhouettes, and needs no rendering.
 // A ray that hits nothing (possible only for a camera that sees the sky) gives a point that
 // stays at its grid position and is never visible; its query object is 0.
 #include <Eigen/Core>
@@ -65,13 +68,6 @@ QueryPoints CastQueryPoints(const Camera& camera, const scenes::SceneSpec& scene
                             const MeshLibrary& meshes, const std::vector<Pose>& poses,
                             const TrackOptions& options);
 
-// The rendered label buffers of one frame (render::Renderer::RenderLabels), width * height
-// each, row-major from the top row. Non-owning.
-struct LabelView {
-  const std::uint8_t* ids = nullptr;
-  const float* depth = nullptr;
-};
-
 // Tracks of one future, as tracks.npy / visible.npy / query_objects.npy hold them.
 struct Tracks {
   int frames = 0;
@@ -82,13 +78,13 @@ struct Tracks {
   std::vector<std::uint8_t> query_objects;  // uint8 [Gy][Gx]
 };
 
-// Moves `points` with `trajectory` (frame t uses its poses at t) and projects them with
-// `camera`; labels[t] gives frame t's rendered buffers for visibility (labels.size() must be
-// trajectory.frames()). Points behind the camera get (x, y) = (0, 0) and are not visible.
+// Moves `points` with `trajectory` (frame t uses its poses at t), projects them with `camera`
+// and decides their visibility by ray casts against `scene`'s surfaces (drawn with `meshes`)
+// posed at each frame. Points behind the camera get (x, y) = (0, 0) and are not visible.
 // Throws ft::InputError on inconsistent sizes, T < 2, or a grid that does not divide the
 // resolution.
-Tracks ComputeTracks(const Camera& camera, const QueryPoints& points,
-                     const scenes::Trajectory& trajectory, const std::vector<LabelView>& labels,
-                     const TrackOptions& options);
+Tracks ComputeTracks(const Camera& camera, const scenes::SceneSpec& scene,
+                     const MeshLibrary& meshes, const QueryPoints& points,
+                     const scenes::Trajectory& trajectory, const TrackOptions& options);
 
 }  // namespace ft::render

@@ -5,7 +5,7 @@
 // edge smoothing + readback), label frame (ids + depth), frame-0 ray casts, tracks of a
 // 24-frame rollout, PNG encoding at compression 1 (RGB frame and mask). Pipelines: "full" = physics
 // + RGB and labels on every frame + tracks + PNG of every frame and mask; "tracks-only" (frames
-// "first") = physics + labels on every frame + RGB of frame 0 + tracks + PNG of frame 0.
+// "first") = physics + RGB and labels of frame 0 + tracks (their visibility by ray casts).
 // A "/threads:2" row runs one RolloutRenderer per thread (one context each), as the dataset
 // generator's workers do; its rollouts/s is the machine's throughput.
 //
@@ -115,7 +115,7 @@ BENCHMARK_CAPTURE(BM_Physics, ode, std::string("ode"))->Unit(benchmark::kMillise
 
 // One frame of a scene: with `rgb`, the shadow pass, shaded pass, resolve or smoothing and
 // readback plus the label pass; without, the label pass alone (ids + depth, no shading, no
-// MSAA), what tracks-only frames cost.
+// MSAA), what a mask costs.
 void BM_Frame(benchmark::State& state, bool rgb) {
   RolloutRenderer& r = ThreadRenderer();
   Frame frame;
@@ -125,7 +125,7 @@ void BM_Frame(benchmark::State& state, bool rgb) {
     state.PauseTiming();
     r.BeginScene(c.scene);
     state.ResumeTiming();
-    r.RenderFrame(c.trajectory, kT - 1, rgb, &frame);
+    r.RenderFrame(c.trajectory, kT - 1, rgb, true, &frame);
   }
 }
 BENCHMARK_CAPTURE(BM_Frame, RgbAndLabels, true)->Unit(benchmark::kMillisecond);
@@ -144,21 +144,15 @@ void BM_FrameZeroRayCasts(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameZeroRayCasts)->Unit(benchmark::kMillisecond);
 
-// Projection and visibility of the 32x32 grid over 24 frames (label buffers given).
-void BM_TracksFromLabels(benchmark::State& state) {
+// Projection and visibility (ray casts) of the 32x32 grid over 24 frames.
+void BM_Tracks(benchmark::State& state) {
   RolloutRenderer& r = ThreadRenderer();
   const Case& c = Cases()[0];
   r.BeginScene(c.scene);
-  RenderedRollout out;
-  r.RenderRollout(c.trajectory, RgbFrames::kNone, &out);
-  const QueryPoints& points = r.FrameZeroQueryPoints(c.trajectory);
-  std::vector<LabelView> labels;
-  for (const auto& f : out.frames) labels.push_back(f.labels());
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(ComputeTracks(r.camera(), points, c.trajectory, labels, {}));
-  }
+  r.FrameZeroQueryPoints(c.trajectory);  // cached: the frame-0 casts are measured above
+  for (auto _ : state) benchmark::DoNotOptimize(r.ComputeTracks(c.trajectory));
 }
-BENCHMARK(BM_TracksFromLabels)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Tracks)->Unit(benchmark::kMillisecond);
 
 // PNG encoding of one rendered frame's RGB image (`rgb`) or its instance mask, as the
 // generator writes them (zlib level 1); reports the encoded size.
@@ -167,7 +161,7 @@ void BM_Png(benchmark::State& state, bool rgb) {
   const Case& c = Cases()[1];
   r.BeginScene(c.scene);
   Frame frame;
-  r.RenderFrame(c.trajectory, kT - 1, rgb, &frame);
+  r.RenderFrame(c.trajectory, kT - 1, rgb, true, &frame);
   const std::uint8_t* pixels = rgb ? frame.rgb.data() : frame.ids.data();
   std::size_t bytes = 0;
   for (auto _ : state) {
@@ -179,7 +173,7 @@ BENCHMARK_CAPTURE(BM_Png, Rgb, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Png, Mask, false)->Unit(benchmark::kMillisecond);
 
 // The generator's per-future work; `physics` adds the simulation of the future.
-void Pipeline(benchmark::State& state, RgbFrames rgb, bool physics) {
+void Pipeline(benchmark::State& state, FrameSet frames, bool physics) {
   RolloutRenderer& r = ThreadRenderer();
   std::unique_ptr<sim::Engine> engine;
   if (physics && !EngineName().empty()) engine = sim::MakeEngine(EngineName());
@@ -191,7 +185,7 @@ void Pipeline(benchmark::State& state, RgbFrames rgb, bool physics) {
     r.BeginScene(c.scene);
     const scenes::Trajectory trajectory =
         engine ? sim::RollOutFuture(*engine, c.scene, future++).trajectory : c.trajectory;
-    r.RenderRollout(trajectory, rgb, &out);
+    r.RenderRollout(trajectory, frames, frames, &out);
     for (int t = 0; t < kT; ++t) {
       if (!out.frames[t].rgb.empty()) {
         bytes += EncodePng(out.frames[t].rgb.data(), 256, 256, 3, {1}).size();
@@ -203,11 +197,11 @@ void Pipeline(benchmark::State& state, RgbFrames rgb, bool physics) {
       benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
   state.counters["png_kB"] = benchmark::Counter(bytes / 1e3 / state.iterations());
 }
-void BM_FullRollout(benchmark::State& state) { Pipeline(state, RgbFrames::kAll, true); }
-void BM_TracksOnlyRollout(benchmark::State& state) { Pipeline(state, RgbFrames::kFirst, true); }
-void BM_FullRolloutNoPhysics(benchmark::State& state) { Pipeline(state, RgbFrames::kAll, false); }
+void BM_FullRollout(benchmark::State& state) { Pipeline(state, FrameSet::kAll, true); }
+void BM_TracksOnlyRollout(benchmark::State& state) { Pipeline(state, FrameSet::kFirst, true); }
+void BM_FullRolloutNoPhysics(benchmark::State& state) { Pipeline(state, FrameSet::kAll, false); }
 void BM_TracksOnlyRolloutNoPhysics(benchmark::State& state) {
-  Pipeline(state, RgbFrames::kFirst, false);
+  Pipeline(state, FrameSet::kFirst, false);
 }
 BENCHMARK(BM_FullRolloutNoPhysics)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TracksOnlyRolloutNoPhysics)->Unit(benchmark::kMillisecond)->UseRealTime();

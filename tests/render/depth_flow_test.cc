@@ -54,7 +54,7 @@ class DepthFlowTest : public ::testing::TestWithParam<std::string> {
   }
   // The label buffers of `trajectory` (of the current scene), its depth and flow.
   static void Render(const scenes::Trajectory& trajectory, RenderedRollout* out, DepthFlow* df) {
-    renderer_->RenderRollout(trajectory, RgbFrames::kNone, out);
+    renderer_->RenderRollout(trajectory, FrameSet::kNone, FrameSet::kAll, out);
     std::vector<LabelView> labels;
     for (const Frame& f : out->frames) labels.push_back(f.labels());
     ComputeDepthFlow(renderer_->camera(), renderer_->scene(), renderer_->meshes(), trajectory,
@@ -105,7 +105,7 @@ TEST_P(DepthFlowTest, FlowIsTheTrackDisplacementAndDepthTheRayDistance) {
       for (int to : {t - 1, t + 1}) {
         if (to < 0 || to >= frames) continue;
         const scenes::Trajectory pair = TwoFrames(trajectory, t, to);
-        const Tracks tracks = renderer_->ComputeTracks(pair, {out.frames[t], out.frames[to]});
+        const Tracks tracks = renderer_->ComputeTracks(pair);
         const QueryPoints& points = renderer_->FrameZeroQueryPoints(pair);
         const std::vector<float>& flow = to > t ? df.forward_flow : df.backward_flow;
         const int n = kGrid * kGrid;

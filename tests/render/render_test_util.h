@@ -85,33 +85,50 @@ inline void ExpectConsistent(const RolloutRenderer& renderer, const scenes::Scen
     }
   }
   // floor points are constant over time; visible points carry their object's id in the mask
-  // at their projected pixel (>= 99.5%), and are the first surface hit along the camera ray
-  // through their projection (an independent, exact check against the posed meshes)
+  // at their projected pixel (>= 99.9%), and are the first surface hit along the camera ray
+  // through their projection (an independent, exact check against the posed meshes); at the
+  // pixel of every point inside the image the label pass shows the surface a pixel-centre ray
+  // cast finds (the premise that visibility, decided by casts, agrees with the masks)
   const MeshLibrary meshes(renderer.options().mesh);
-  long visible = 0, mask_ok = 0, ray_ok = 0;
+  const Camera& camera = renderer.camera();
+  long visible = 0, mask_ok = 0, ray_ok = 0, looked_up = 0, label_ok = 0;
   for (int t = 0; t < tr.frames; ++t) {
     const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
     const auto& ids = out.frames[t].ids;
+    const auto& depth = out.frames[t].depth;
+    ASSERT_EQ(ids.size(), static_cast<std::size_t>(out.width) * out.height) << "frame " << t;
     for (int q = 0; q < n; ++q) {
       const float x = tr.xy[(t * n + q) * 2], y = tr.xy[(t * n + q) * 2 + 1];
       if (tr.query_objects[q] == 0 && t > 0) {
         ASSERT_EQ(x, tr.xy[2 * q]);
         ASSERT_EQ(y, tr.xy[2 * q + 1]);
       }
+      const double px = std::floor(x), py = std::floor(y);
+      if (px >= 0 && py >= 0 && px < out.width && py < out.height) {
+        ++looked_up;
+        const int pixel = static_cast<int>(py) * w + static_cast<int>(px);
+        const RayHit hit = caster.Cast(camera.RayThrough({px + 0.5, py + 0.5}));
+        const double z = hit.object == kNoHit ? 0.0 : camera.WorldToCamera(hit.world_point).z();
+        label_ok += ids[pixel] == std::max(hit.object, 0) &&
+                    std::abs(depth[pixel] - z) <= 1e-4 * std::max(z, 1.0);
+      }
       if (!tr.visible[t * n + q]) continue;
       ++visible;
-      const int pixel = static_cast<int>(std::floor(y)) * w + static_cast<int>(std::floor(x));
+      const int pixel = static_cast<int>(py) * w + static_cast<int>(px);
       mask_ok += ids[pixel] == tr.query_objects[q];
-      const RayHit hit = caster.Cast(renderer.camera().RayThrough({x, y}));
+      const RayHit hit = caster.Cast(camera.RayThrough({x, y}));
       ray_ok += hit.object == tr.query_objects[q];
     }
   }
-  std::printf("[consistency] %ld visible points: mask id agrees %.3f%%, first ray hit %.3f%%\n",
-              visible, 100.0 * mask_ok / std::max(visible, 1L),
-              100.0 * ray_ok / std::max(visible, 1L));
+  std::printf(
+      "[consistency] %ld visible points: mask id agrees %.3f%%, first ray hit %.3f%%; label "
+      "pass = pixel-centre cast at %.3f%% of %ld looked-up pixels\n",
+      visible, 100.0 * mask_ok / std::max(visible, 1L), 100.0 * ray_ok / std::max(visible, 1L),
+      100.0 * label_ok / std::max(looked_up, 1L), looked_up);
   ASSERT_GT(visible, n * tr.frames / 2);
-  EXPECT_GE(mask_ok, 0.995 * visible);
+  EXPECT_GE(mask_ok, 0.999 * visible);
   EXPECT_GE(ray_ok, 0.99 * visible);
+  EXPECT_GE(label_ok, 0.999 * looked_up);
 }
 
 }  // namespace ft::render::testing

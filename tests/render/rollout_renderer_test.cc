@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -24,21 +25,35 @@ constexpr int kT = 24;
 
 class RolloutRendererTest : public testing::SharedRolloutRendererTest<::testing::Test> {};
 
-TEST_F(RolloutRendererTest, RgbFramesSelectsWhichFramesAreShaded) {
+// The frame sets choose which frames get RGB and which label buffers; the tracks and their
+// visibility (ray cast, not rendered) are the same bytes whatever is rendered.
+TEST_F(RolloutRendererTest, FrameSetsSelectWhatIsRenderedAndNeverChangeTheTracks) {
   const auto scene = testing::MoviScene(5);
   const auto trajectory = testing::SyntheticTrajectory(scene, 4);
   renderer_->BeginScene(scene);
+  const FrameSet sets[] = {FrameSet::kAll, FrameSet::kFirst, FrameSet::kNone};
+  auto selects = [](FrameSet set, int t) {
+    return set == FrameSet::kAll || (set == FrameSet::kFirst && t == 0);
+  };
+  std::optional<Tracks> reference;
   RenderedRollout out;
-  for (RgbFrames mode : {RgbFrames::kAll, RgbFrames::kFirst, RgbFrames::kNone}) {
-    renderer_->RenderRollout(trajectory, mode, &out);
-    ASSERT_EQ(out.frames.size(), 4u);
-    for (int t = 0; t < 4; ++t) {
-      const bool want = mode == RgbFrames::kAll || (mode == RgbFrames::kFirst && t == 0);
-      EXPECT_EQ(out.frames[t].rgb.size(), want ? 256u * 256 * 3 : 0u);
-      EXPECT_EQ(out.frames[t].ids.size(), 256u * 256);
-      EXPECT_EQ(out.frames[t].depth.size(), 256u * 256);
+  for (FrameSet rgb : sets) {
+    for (FrameSet labels : sets) {
+      SCOPED_TRACE(std::to_string(static_cast<int>(rgb)) + "/" +
+                   std::to_string(static_cast<int>(labels)));
+      renderer_->RenderRollout(trajectory, rgb, labels, &out);
+      ASSERT_EQ(out.frames.size(), 4u);
+      for (int t = 0; t < 4; ++t) {
+        EXPECT_EQ(out.frames[t].rgb.size(), selects(rgb, t) ? 256u * 256 * 3 : 0u);
+        EXPECT_EQ(out.frames[t].ids.size(), selects(labels, t) ? 256u * 256 : 0u);
+        EXPECT_EQ(out.frames[t].depth.size(), selects(labels, t) ? 256u * 256 : 0u);
+      }
+      EXPECT_EQ(out.tracks.frames, 4);
+      if (!reference) reference = out.tracks;
+      EXPECT_EQ(out.tracks.xy, reference->xy);
+      EXPECT_EQ(out.tracks.visible, reference->visible);
+      EXPECT_EQ(out.tracks.query_objects, reference->query_objects);
     }
-    EXPECT_EQ(out.tracks.frames, 4);
   }
 }
 
@@ -48,7 +63,7 @@ TEST_F(RolloutRendererTest, TracksAndMasksAreConsistentOnSyntheticRollouts) {
     const auto trajectory = testing::SyntheticTrajectory(scene, kT, 0.1 * seed);
     renderer_->BeginScene(scene);
     RenderedRollout out;
-    renderer_->RenderRollout(trajectory, RgbFrames::kNone, &out);
+    renderer_->RenderRollout(trajectory, FrameSet::kNone, FrameSet::kAll, &out);
     SCOPED_TRACE("scene " + std::to_string(seed));
     ExpectConsistent(*renderer_, scene, trajectory, out);
   }
@@ -60,10 +75,13 @@ TEST_F(RolloutRendererTest, FrameZeroIsIdenticalAcrossFutures) {
   const auto scene = testing::MoviScene(7);
   renderer_->BeginScene(scene);
   RenderedRollout a, b, c;
-  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 0.0), RgbFrames::kFirst, &a);
-  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 1.0), RgbFrames::kFirst, &b);
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 0.0), FrameSet::kFirst,
+                           FrameSet::kAll, &a);
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 1.0), FrameSet::kFirst,
+                           FrameSet::kAll, &b);
   renderer_->BeginScene(scene);  // drops the cache
-  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 2.0), RgbFrames::kAll, &c);
+  renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 6, 2.0), FrameSet::kAll,
+                           FrameSet::kAll, &c);
   for (const RenderedRollout* o : {&b, &c}) {
     EXPECT_EQ(o->frames[0].rgb, a.frames[0].rgb);
     EXPECT_EQ(o->frames[0].ids, a.frames[0].ids);
@@ -83,14 +101,14 @@ TEST_F(RolloutRendererTest, ThreadsGiveIdenticalBytes) {
   const auto trajectory = testing::SyntheticTrajectory(scene, 6);
   renderer_->BeginScene(scene);
   RenderedRollout reference;
-  renderer_->RenderRollout(trajectory, RgbFrames::kAll, &reference);
+  renderer_->RenderRollout(trajectory, FrameSet::kAll, FrameSet::kAll, &reference);
   RenderedRollout outs[2];
   std::thread threads[2];
   for (int i = 0; i < 2; ++i) {
     threads[i] = std::thread([&, i] {
       RolloutRenderer local;
       local.BeginScene(scene);
-      local.RenderRollout(trajectory, RgbFrames::kAll, &outs[i]);
+      local.RenderRollout(trajectory, FrameSet::kAll, FrameSet::kAll, &outs[i]);
     });
   }
   for (auto& t : threads) t.join();
@@ -110,14 +128,14 @@ TEST_F(RolloutRendererTest, BadInputs) {
   renderer_->BeginScene(scene);
   EXPECT_THAT(
       [&] {
-        renderer_->RenderRollout(scenes::Trajectory(1, scene.objects.size()), RgbFrames::kAll,
-                                 &out);
+        renderer_->RenderRollout(scenes::Trajectory(1, scene.objects.size()), FrameSet::kAll,
+                                 FrameSet::kAll, &out);
       },
       ThrowsMessage<InputError>(HasSubstr("T >= 2")));
   EXPECT_THAT(
       [&] {
-        renderer_->RenderRollout(scenes::Trajectory(4, 1 + scene.objects.size()), RgbFrames::kAll,
-                                 &out);
+        renderer_->RenderRollout(scenes::Trajectory(4, 1 + scene.objects.size()), FrameSet::kAll,
+                                 FrameSet::kAll, &out);
       },
       ThrowsMessage<InputError>(HasSubstr("trajectory has")));
   scene.camera.width = scene.camera.height = 250;  // 32 does not divide 250
@@ -128,7 +146,8 @@ TEST_F(RolloutRendererTest, BadInputs) {
               ThrowsMessage<InputError>(HasSubstr("outside 1..2048")));
   EXPECT_THAT(
       [&] {
-        renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 4), RgbFrames::kAll, &out);
+        renderer_->RenderRollout(testing::SyntheticTrajectory(scene, 4), FrameSet::kAll,
+                                 FrameSet::kAll, &out);
       },
       ThrowsMessage<InputError>(HasSubstr("call BeginScene() first")));
 }

@@ -65,51 +65,16 @@ TEST(TrackValidation, AcceptsGoodConfigs) {
   EXPECT_NO_THROW(ValidateTracks(options, 512, 256, 2));
 }
 
-// Tracks from label buffers made by ray casting at pixel centres (no GL): checks the
-// geometry of ComputeTracks independently of the rasteriser.
-struct RayCastLabels {
-  std::vector<std::vector<std::uint8_t>> ids;
-  std::vector<std::vector<float>> depth;
-  std::vector<LabelView> views;
-};
-
-RayCastLabels CastLabels(const Camera& camera, const scenes::SceneSpec& scene,
-                         const MeshLibrary& meshes, const scenes::Trajectory& trajectory) {
-  RayCastLabels out;
-  const int w = camera.width(), h = camera.height();
-  for (int t = 0; t < trajectory.frames(); ++t) {
-    const SceneRayCaster caster(scene, meshes, PosesAt(trajectory, t));
-    std::vector<std::uint8_t> ids(w * h);
-    std::vector<float> depth(w * h);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const RayHit hit = caster.Cast(camera.RayThrough({x + 0.5, y + 0.5}));
-        ids[y * w + x] = static_cast<std::uint8_t>(std::max(hit.object, 0));
-        depth[y * w + x] = hit.object == kNoHit
-                               ? 0.0f
-                               : static_cast<float>(camera.WorldToCamera(hit.world_point).z());
-      }
-    }
-    out.ids.push_back(std::move(ids));
-    out.depth.push_back(std::move(depth));
-  }
-  for (int t = 0; t < trajectory.frames(); ++t) {
-    out.views.push_back({out.ids[t].data(), out.depth[t].data()});
-  }
-  return out;
-}
-
 class TracksGeometryTest : public ::testing::Test {
  protected:
   void SetUp() override {
     scene_ = testing::MoviScene(11);
-    scene_.camera.width = scene_.camera.height = 64;  // small: labels by ray casting
+    scene_.camera.width = scene_.camera.height = 64;
     options_.grid_x = options_.grid_y = 16;
     trajectory_ = testing::SyntheticTrajectory(scene_, 4);
     camera_ = std::make_unique<Camera>(scene_.camera);
     points_ = CastQueryPoints(*camera_, scene_, meshes_, PosesAt(trajectory_, 0), options_);
-    labels_ = CastLabels(*camera_, scene_, meshes_, trajectory_);
-    tracks_ = ComputeTracks(*camera_, points_, trajectory_, labels_.views, options_);
+    tracks_ = ComputeTracks(*camera_, scene_, meshes_, points_, trajectory_, options_);
   }
 
   scenes::SceneSpec scene_;
@@ -118,7 +83,6 @@ class TracksGeometryTest : public ::testing::Test {
   scenes::Trajectory trajectory_;
   std::unique_ptr<Camera> camera_;
   QueryPoints points_;
-  RayCastLabels labels_;
   Tracks tracks_;
 };
 
@@ -225,16 +189,54 @@ TEST_F(TracksGeometryTest, FrameZeroVisibilityMatchesTheQueryHit) {
   EXPECT_GE(visible, 0.95 * hits);
 }
 
+// Visibility follows the scene's geometry at each frame, with nothing rendered: object 1 moved
+// in front of the camera at frame 1 hides every other point whose pixel it covers (the first
+// surface along the pixel-centre ray), and the points it covers in neither frame keep their
+// frame-0 visibility (nothing else moves).
+TEST_F(TracksGeometryTest, AnOccluderHidesExactlyThePixelsItCovers) {
+  const int n_objects = trajectory_.objects();
+  scenes::Trajectory two(2, n_objects);
+  for (int i = 0; i < n_objects; ++i) {
+    for (int t = 0; t < 2; ++t) {
+      two.SetPose(t, i, trajectory_.Position(0, i), trajectory_.Rotation(0, i));
+    }
+  }
+  const Eigen::Vector3d forward = camera_->world_from_camera().col(2);
+  two.SetPose(1, 0, camera_->position() + 4.0 * forward, trajectory_.Rotation(0, 0));
+  const Tracks tracks = ComputeTracks(*camera_, scene_, meshes_, points_, two, options_);
+  const SceneRayCaster before(scene_, meshes_, PosesAt(two, 0));
+  const SceneRayCaster moved(scene_, meshes_, PosesAt(two, 1));
+  int hidden = 0, kept = 0;
+  for (int q = 0; q < 256; ++q) {
+    if (points_.object[q] == 1) continue;
+    // the points of the other objects and the floor do not move: the same pixel in both frames
+    ASSERT_EQ(tracks.xy[2 * (256 + q)], tracks.xy[2 * q]);
+    ASSERT_EQ(tracks.xy[2 * (256 + q) + 1], tracks.xy[2 * q + 1]);
+    const Eigen::Vector2d centre(std::floor(tracks.xy[2 * q]) + 0.5,
+                                 std::floor(tracks.xy[2 * q + 1]) + 0.5);
+    if (moved.Cast(camera_->RayThrough(centre)).object == 1) {
+      EXPECT_EQ(tracks.visible[256 + q], 0) << "query " << q;
+      hidden += tracks.visible[q];
+    } else if (before.Cast(camera_->RayThrough(centre)).object != 1) {
+      EXPECT_EQ(tracks.visible[256 + q], tracks.visible[q]) << "query " << q;
+      kept += tracks.visible[q];
+    }
+  }
+  EXPECT_GT(hidden, 10);  // visible at frame 0, covered at frame 1
+  EXPECT_GT(kept, 10);
+}
+
 TEST_F(TracksGeometryTest, RejectsInconsistentInputs) {
-  std::vector<LabelView> short_labels(labels_.views.begin(), labels_.views.begin() + 2);
-  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, trajectory_, short_labels, options_); },
-              ThrowsMessage<InputError>(HasSubstr("2 label frames for a 4-frame trajectory")));
+  scenes::SceneSpec fewer = scene_;
+  fewer.objects.pop_back();
+  EXPECT_THAT([&] { ComputeTracks(*camera_, fewer, meshes_, points_, trajectory_, options_); },
+              ThrowsMessage<InputError>(HasSubstr("for a scene of")));
   TrackOptions other = options_;
   other.grid_x = 8;
-  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, trajectory_, labels_.views, other); },
+  EXPECT_THAT([&] { ComputeTracks(*camera_, scene_, meshes_, points_, trajectory_, other); },
               ThrowsMessage<InputError>(HasSubstr("different grid")));
   const scenes::Trajectory one(1, trajectory_.objects());
-  EXPECT_THAT([&] { ComputeTracks(*camera_, points_, one, {labels_.views[0]}, options_); },
+  EXPECT_THAT([&] { ComputeTracks(*camera_, scene_, meshes_, points_, one, options_); },
               ThrowsMessage<InputError>(HasSubstr("T >= 2")));
 }
 
