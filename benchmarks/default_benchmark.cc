@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/parallel_for.h"
+#include "core/version.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/generate_config.h"
@@ -50,11 +51,13 @@ std::vector<generator::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig
   return {eval, ood, train};
 }
 
-// Whether `dir` holds every split, complete, made with exactly these settings.
+// Whether `dir` holds every split, complete, made with exactly these settings by this
+// generator version (a version is bumped whenever the outputs change).
 bool Complete(const fs::path& dir, const std::vector<generator::GenerateConfig>& configs) {
   if (!fs::is_regular_file(dataset::ManifestPath(dir))) return false;
   try {
     const dataset::Manifest m = dataset::Manifest::Read(dir);
+    if (m.json().at("generator").at("version") != kVersion) return false;
     for (const auto& c : configs) {
       if (!m.HasSplit(c.split)) return false;
       const dataset::SplitEntry& s = m.Split(c.split);

@@ -24,8 +24,8 @@ struct DefaultBenchmarkConfig {
   std::string engine;      // empty: bullet when compiled in, else the first engine
 };
 
-// Generates the cached data unless a complete copy made with the same settings is there
-// (its dataset.json records them); returns true if it generated. Writes into a staging folder
+// Generates the cached data unless a complete copy made with the same settings by this
+// generator version is there (its dataset.json records both); returns true if it generated. Writes into a staging folder
 // that replaces `config.cache` only when complete.
 bool EnsureDefaultData(const DefaultBenchmarkConfig& config);
 

@@ -8,7 +8,8 @@
 # the build multisamples by default, 4 when it does not), and prints medians of REPS
 # repetitions (default 3): per frame the shaded picture (shadow pass, shaded pass, resolve,
 # readback) and the label pass, per PNG the encoding, per rollout the physics, the frame-0 ray
-# casts and the tracks; the shadow and MSAA costs are differences of the shaded-frame figures.
+# casts and the tracks (with their visibility); the shadow and MSAA costs are differences of
+# the shaded-frame figures.
 set -euo pipefail
 [[ $# -ge 1 && $# -le 2 ]] || { echo "usage: perf/render/stage_profile.sh RENDER_BENCH [REPS]" >&2; exit 2; }
 bench=$1
@@ -17,7 +18,7 @@ reps=${2:-3}
 command -v python3 >/dev/null || { echo "stage_profile.sh: python3 is needed" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-filter='BM_Physics/bullet|BM_Frame/|BM_FrameZeroRayCasts|BM_TracksFromLabels|BM_Png/'
+filter='BM_Physics/bullet|BM_Frame/|BM_FrameZeroRayCasts|BM_Tracks$|BM_TracksFromLabels|BM_Png/'
 run() {  # run NAME [ENV=VALUE ...]
   local name=$1
   shift
@@ -63,5 +64,7 @@ row("PNG, RGB frame", d.get("BM_Png/Rgb"), "ms/frame")
 row("PNG, mask", d.get("BM_Png/Mask"), "ms/frame")
 row("physics (Bullet)", d.get("BM_Physics/bullet"), "ms/rollout")
 row("frame-0 ray casts", d.get("BM_FrameZeroRayCasts"), "ms/scene")
-row("tracks (24 frames)", d.get("BM_TracksFromLabels"), "ms/rollout")
+# BM_Tracks: projection and ray-cast visibility; older builds: BM_TracksFromLabels (projection,
+# visibility read from the label buffers)
+row("tracks (24 frames)", d.get("BM_Tracks", d.get("BM_TracksFromLabels")), "ms/rollout")
 EOF

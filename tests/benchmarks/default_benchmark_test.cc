@@ -13,6 +13,8 @@
 #include "benchmark_test_data.h"
 #include "benchmarks/benchmark_runner.h"
 #include "core/json_io.h"
+#include "core/version.h"
+#include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "reports/leaderboard.h"
 
@@ -68,6 +70,22 @@ TEST(DefaultBenchmark, DataHoldsEvalOodOnTheOodPreset) {
     }
   }
   EXPECT_GT(objects, 0);
+  fs::remove_all(root);
+}
+
+// Data made by another generator version (other outputs) is made again, not scored.
+TEST(DefaultBenchmark, DataOfAnotherGeneratorVersionIsRegenerated) {
+  const fs::path root = FreshTempDir("ft_default_version");
+  const DefaultBenchmarkConfig c = TinyDefault(root);
+  ASSERT_TRUE(EnsureDefaultData(c));
+  const fs::path manifest = dataset::ManifestPath(c.cache);
+  OrderedJson m = dataset::Manifest::Read(c.cache).json();
+  EXPECT_EQ(m.at("generator").at("version"), kVersion);
+  m["generator"]["version"] = "0.0.1";
+  WriteJsonFile(manifest, m);
+  EXPECT_TRUE(EnsureDefaultData(c)) << "data of generator 0.0.1 must not be reused";
+  EXPECT_EQ(dataset::Manifest::Read(c.cache).json().at("generator").at("version"), kVersion);
+  EXPECT_FALSE(EnsureDefaultData(c));
   fs::remove_all(root);
 }
 
