@@ -25,8 +25,8 @@ struct DefaultBenchmarkConfig {
 };
 
 // Generates the cached data unless a complete copy made with the same settings by this
-// generator version is there (its dataset.json records both); returns true if it generated. Writes into a staging folder
-// that replaces `config.cache` only when complete.
+// generator version is there (its dataset.json records both); returns true if it generated.
+// Writes into a staging folder that replaces `config.cache` only when complete.
 bool EnsureDefaultData(const DefaultBenchmarkConfig& config);
 
 // The runner's config for the default data.

@@ -130,14 +130,15 @@ SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
     future_records.push_back(FutureJson(f, r));
 
     // the frame-0 picture and mask once per scene; every frame's where frames "all" keeps
-    // them or the depth and flow (made from the label buffers) are asked for
+    // them or the depth and flow (made from the label buffers, camera z included) are asked for
     const bool all_frames = config_.frames == FramesKept::kAll;
+    const bool depth_flow = outputs.depth || outputs.flow;
     const render::FrameSet first = f == 0 ? render::FrameSet::kFirst : render::FrameSet::kNone;
-    const render::FrameSet rgb = all_frames && outputs.rgb ? render::FrameSet::kAll : first;
-    const render::FrameSet labels = (all_frames && outputs.mask) || outputs.depth || outputs.flow
-                                        ? render::FrameSet::kAll
-                                        : first;
-    renderer_->RenderRollout(r.trajectory, rgb, labels, &rendered);
+    render::RolloutPasses passes;
+    passes.rgb = all_frames && outputs.rgb ? render::FrameSet::kAll : first;
+    passes.labels = (all_frames && outputs.mask) || depth_flow ? render::FrameSet::kAll : first;
+    passes.label_depth = depth_flow;
+    renderer_->RenderRollout(r.trajectory, passes, &rendered);
     out.tracks.insert(out.tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
     out.visible.insert(out.visible.end(), rendered.tracks.visible.begin(),
                        rendered.tracks.visible.end());

@@ -12,9 +12,9 @@
 //   on llvmpipe than a shadow-map lookup on every floor pixel). Floor #808080 (matte), background
 //   uniform grey.
 // - RenderLabels(): no anti-aliasing, no shading. Per pixel the instance id (0 = floor or
-//   background, i = scene.objects[i - 1]) and the linear depth (camera z in metres of the
-//   surface at the pixel centre; 0 where nothing is drawn). This is the cheap pass that
-//   track visibility needs on every frame, with or without RGB.
+//   background, i = scene.objects[i - 1]: the masks) and, when asked for, the linear depth
+//   (camera z in metres of the surface at the pixel centre; 0 where nothing is drawn: the
+//   depth and flow outputs start from it).
 //
 // Surfaces: cubes and mesh shapes are drawn as their triangle meshes (render/mesh.h). Spheres
 // and cylinders are drawn in both passes as the exact shapes the physics simulates: ray-cast
@@ -79,7 +79,8 @@ class Renderer {
   void RenderRgb(const std::vector<Pose>& poses, std::vector<std::uint8_t>* rgb);
 
   // Instance ids (height * width bytes) and linear depth (height * width floats, m) of the
-  // scene with its objects at `poses`. Either output may be null.
+  // scene with its objects at `poses`. Either output may be null; without `depth` the pass
+  // writes no camera-z buffer (the ids are the same bytes either way).
   void RenderLabels(const std::vector<Pose>& poses, std::vector<std::uint8_t>* ids,
                     std::vector<float>* depth);
 

@@ -19,11 +19,14 @@ void Renderer::RenderLabels(const std::vector<Pose>& poses, std::vector<std::uin
   gl.BindVertexArray(g.vao);
   gl.BindFramebuffer(GL_FRAMEBUFFER, g.label_fbo);
   gl.Viewport(0, 0, g.width, g.height);
+  // the camera-z attachment is written only when asked for (the ids alone are the masks)
+  const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  gl.DrawBuffers(depth != nullptr ? 2 : 1, draw_buffers);
   const GLuint zero_id[4] = {0, 0, 0, 0};
   const float zero_depth[4] = {0, 0, 0, 0};
   const float one = 1.0f;
   gl.ClearBufferuiv(GL_COLOR, 0, zero_id);
-  gl.ClearBufferfv(GL_COLOR, 1, zero_depth);
+  if (depth != nullptr) gl.ClearBufferfv(GL_COLOR, 1, zero_depth);
   gl.ClearBufferfv(GL_DEPTH, 0, &one);
   gl.Enable(GL_CULL_FACE);
   // meshes, then sphere and cylinder impostors (exact surfaces, gl_FragDepth), then the floor

@@ -58,7 +58,7 @@ void RolloutRenderer::KeyFrameZeroCache(const scenes::Trajectory& trajectory) {
 }
 
 void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb,
-                                  bool labels, Frame* out) {
+                                  bool labels, bool label_depth, Frame* out) {
   CheckTrajectory(trajectory, "RenderFrame()");
   if (t < 0 || t >= trajectory.frames()) {
     throw InputError("render::RolloutRenderer::RenderFrame(): frame " + std::to_string(t) +
@@ -66,10 +66,8 @@ void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, b
   }
   FT_CHECK(out != nullptr);
   if (!rgb) out->rgb.clear();
-  if (!labels) {
-    out->ids.clear();
-    out->depth.clear();
-  }
+  if (!labels) out->ids.clear();
+  if (!labels || !label_depth) out->depth.clear();
   if (!rgb && !labels) return;
   // frame 0 of a scene is shared by all its futures: reuse what the cache holds of it when
   // the poses match bit for bit
@@ -81,9 +79,10 @@ void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, b
         out->rgb = frame0_frame_->rgb;
         need_rgb = false;
       }
-      if (labels && !frame0_frame_->ids.empty()) {
+      if (labels && !frame0_frame_->ids.empty() &&
+          (!label_depth || !frame0_frame_->depth.empty())) {
         out->ids = frame0_frame_->ids;
-        out->depth = frame0_frame_->depth;
+        if (label_depth) out->depth = frame0_frame_->depth;
         need_labels = false;
       }
     }
@@ -91,7 +90,7 @@ void RolloutRenderer::RenderFrame(const scenes::Trajectory& trajectory, int t, b
   }
   const std::vector<Pose> poses = PosesAt(trajectory, t);
   if (need_rgb) renderer_->RenderRgb(poses, &out->rgb);
-  if (need_labels) renderer_->RenderLabels(poses, &out->ids, &out->depth);
+  if (need_labels) renderer_->RenderLabels(poses, &out->ids, label_depth ? &out->depth : nullptr);
   if (t == 0) {
     if (!frame0_frame_) frame0_frame_.emplace();
     if (need_rgb) frame0_frame_->rgb = out->rgb;
@@ -118,8 +117,8 @@ Tracks RolloutRenderer::ComputeTracks(const scenes::Trajectory& trajectory) {
   return render::ComputeTracks(camera(), *scene_, *meshes_, points, trajectory, options_.tracks);
 }
 
-void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, FrameSet rgb,
-                                    FrameSet labels, RenderedRollout* out) {
+void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory,
+                                    const RolloutPasses& passes, RenderedRollout* out) {
   CheckTrajectory(trajectory, "RenderRollout()");
   FT_CHECK(out != nullptr);
   ValidateTracks(options_.tracks, camera().width(), camera().height(), trajectory.frames());
@@ -130,7 +129,8 @@ void RolloutRenderer::RenderRollout(const scenes::Trajectory& trajectory, FrameS
     return set == FrameSet::kAll || (set == FrameSet::kFirst && t == 0);
   };
   for (int t = 0; t < trajectory.frames(); ++t) {
-    RenderFrame(trajectory, t, selects(rgb, t), selects(labels, t), &out->frames[t]);
+    RenderFrame(trajectory, t, selects(passes.rgb, t), selects(passes.labels, t),
+                passes.label_depth, &out->frames[t]);
   }
   out->tracks = ComputeTracks(trajectory);
 }

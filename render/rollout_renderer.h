@@ -8,14 +8,15 @@
 //   for (scene ...) {
 //     renderer.BeginScene(scene);                        // validates grid/resolution
 //     for (future ...) {
-//       renderer.RenderRollout(rollout.trajectory, render::FrameSet::kAll,
-//                              render::FrameSet::kAll, &out);
+//       renderer.RenderRollout(rollout.trajectory,
+//                              {render::FrameSet::kAll, render::FrameSet::kAll}, &out);
 //       // out.frames[t].rgb, out.frames[t].ids (where rendered), out.tracks
 //     }
 //   }
 //
 // RenderRollout() runs the shaded pass for the frames its `rgb` set selects and the label pass
-// (ids + depth: the masks) for the frames its `labels` set selects; the tracks and their
+// (ids: the masks; camera z when asked for) for the frames its `labels` set selects; the
+// tracks and their
 // visibility come from exact ray casts (render/tracks.h) and need neither. Frame 0 is
 // identical for every future of a scene (the same initial placement), so its RGB, labels and
 // ray-cast query points are computed once per scene and reused while the next trajectory's
@@ -52,13 +53,20 @@ enum class FrameSet {
   kNone,   // none (tracks only)
 };
 
+// What RenderRollout() renders.
+struct RolloutPasses {
+  FrameSet rgb = FrameSet::kAll;     // the shaded picture
+  FrameSet labels = FrameSet::kAll;  // the label pass: instance ids (masks)
+  bool label_depth = true;           // and its camera-z buffer (depth and flow start from it)
+};
+
 // One rendered frame. Buffers are height * width (* 3 for rgb), row-major from the top row.
 struct Frame {
   std::vector<std::uint8_t> rgb;  // sRGB bytes; empty when not rendered
   std::vector<std::uint8_t> ids;  // instance ids: 0 floor/background, i = scene.objects[i-1];
                                   // empty when the labels were not rendered
   std::vector<float> depth;       // camera z of the surface at each pixel centre (m); 0 = none;
-                                  // empty with ids
+                                  // empty unless the labels were rendered with it
 
   LabelView labels() const { return {ids.data(), depth.data()}; }
 };
@@ -86,16 +94,18 @@ class RolloutRenderer {
   // that does not divide the resolution, or more than 255 objects.
   void BeginScene(const scenes::SceneSpec& scene);
 
-  // Renders future `trajectory` of the current scene: RGB for the frames `rgb` selects, label
-  // buffers for the frames `labels` selects (the other frames' buffers are left empty), and
-  // the tracks. `out` is overwritten (its buffers are reused). Throws ft::InputError if T < 2
-  // or the trajectory's object count differs from the scene's.
-  void RenderRollout(const scenes::Trajectory& trajectory, FrameSet rgb, FrameSet labels,
+  // Renders future `trajectory` of the current scene: what `passes` selects of each frame (the
+  // other buffers are left empty), and the tracks. `out` is overwritten (its buffers are
+  // reused). Throws ft::InputError if T < 2 or the trajectory's object count differs from
+  // the scene's.
+  void RenderRollout(const scenes::Trajectory& trajectory, const RolloutPasses& passes,
                      RenderedRollout* out);
 
   // Building blocks, for callers that stream frames themselves.
-  // Frame t with RGB and/or labels (what is not asked for is left empty).
-  void RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb, bool labels, Frame* out);
+  // Frame t with RGB and/or labels, these with or without their camera z (what is not asked
+  // for is left empty).
+  void RenderFrame(const scenes::Trajectory& trajectory, int t, bool rgb, bool labels,
+                   bool label_depth, Frame* out);
   // The frame-0 query points of `trajectory` (cached per scene, see the file comment).
   const QueryPoints& FrameZeroQueryPoints(const scenes::Trajectory& trajectory);
   // The tracks of `trajectory` and their visibility (render/tracks.h: no rendering).

@@ -114,9 +114,9 @@ BENCHMARK_CAPTURE(BM_Physics, bullet, std::string("bullet"))->Unit(benchmark::kM
 BENCHMARK_CAPTURE(BM_Physics, ode, std::string("ode"))->Unit(benchmark::kMillisecond);
 
 // One frame of a scene: with `rgb`, the shadow pass, shaded pass, resolve or smoothing and
-// readback plus the label pass; without, the label pass alone (ids + depth, no shading, no
-// MSAA), what a mask costs.
-void BM_Frame(benchmark::State& state, bool rgb) {
+// readback plus the label pass; without, the label pass alone (no shading, no MSAA): ids and
+// camera z (`depth`: what depth and flow need) or the ids alone (what a mask costs).
+void BM_Frame(benchmark::State& state, bool rgb, bool depth) {
   RolloutRenderer& r = ThreadRenderer();
   Frame frame;
   int i = 0;
@@ -125,11 +125,12 @@ void BM_Frame(benchmark::State& state, bool rgb) {
     state.PauseTiming();
     r.BeginScene(c.scene);
     state.ResumeTiming();
-    r.RenderFrame(c.trajectory, kT - 1, rgb, true, &frame);
+    r.RenderFrame(c.trajectory, kT - 1, rgb, true, depth, &frame);
   }
 }
-BENCHMARK_CAPTURE(BM_Frame, RgbAndLabels, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Frame, LabelsOnly, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, RgbAndLabels, true, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, LabelsOnly, false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Frame, IdsOnly, false, false)->Unit(benchmark::kMillisecond);
 
 void BM_FrameZeroRayCasts(benchmark::State& state) {
   const MeshLibrary meshes;
@@ -161,7 +162,7 @@ void BM_Png(benchmark::State& state, bool rgb) {
   const Case& c = Cases()[1];
   r.BeginScene(c.scene);
   Frame frame;
-  r.RenderFrame(c.trajectory, kT - 1, rgb, true, &frame);
+  r.RenderFrame(c.trajectory, kT - 1, rgb, true, true, &frame);
   const std::uint8_t* pixels = rgb ? frame.rgb.data() : frame.ids.data();
   std::size_t bytes = 0;
   for (auto _ : state) {
@@ -185,7 +186,7 @@ void Pipeline(benchmark::State& state, FrameSet frames, bool physics) {
     r.BeginScene(c.scene);
     const scenes::Trajectory trajectory =
         engine ? sim::RollOutFuture(*engine, c.scene, future++).trajectory : c.trajectory;
-    r.RenderRollout(trajectory, frames, frames, &out);
+    r.RenderRollout(trajectory, {frames, frames, false}, &out);  // as the generator: masks only
     for (int t = 0; t < kT; ++t) {
       if (!out.frames[t].rgb.empty()) {
         bytes += EncodePng(out.frames[t].rgb.data(), 256, 256, 3, {1}).size();

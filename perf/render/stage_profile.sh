@@ -60,6 +60,7 @@ row("  of which the shadow (map, lookups, floor shadows)",
 row("  4x MSAA minus single-sample with edge smoothing",
     m4[rgb] - m1[rgb] if rgb in m4 and rgb in m1 else None, "ms/frame")
 row("label pass (ids + depth, readback)", d.get(labels), "ms/frame")
+row("label pass, ids only (a mask)", d.get("BM_Frame/IdsOnly"), "ms/frame")
 row("PNG, RGB frame", d.get("BM_Png/Rgb"), "ms/frame")
 row("PNG, mask", d.get("BM_Png/Mask"), "ms/frame")
 row("physics (Bullet)", d.get("BM_Physics/bullet"), "ms/rollout")

@@ -28,7 +28,7 @@ TEST_P(EngineConsistencyTest, TracksMasksAndFrameZero) {
     RenderedRollout first, out;
     for (int future = 0; future < 3; ++future) {
       const sim::FutureRollout rollout = sim::RollOutFuture(*engine, scene, future);
-      renderer_->RenderRollout(rollout.trajectory, FrameSet::kFirst, FrameSet::kAll, &out);
+      renderer_->RenderRollout(rollout.trajectory, {FrameSet::kFirst, FrameSet::kAll}, &out);
       SCOPED_TRACE(GetParam() + " scene " + std::to_string(seed) + " future " +
                    std::to_string(future));
       ExpectConsistent(*renderer_, scene, rollout.trajectory, out);

@@ -54,7 +54,7 @@ class DepthFlowTest : public ::testing::TestWithParam<std::string> {
   }
   // The label buffers of `trajectory` (of the current scene), its depth and flow.
   static void Render(const scenes::Trajectory& trajectory, RenderedRollout* out, DepthFlow* df) {
-    renderer_->RenderRollout(trajectory, FrameSet::kNone, FrameSet::kAll, out);
+    renderer_->RenderRollout(trajectory, {FrameSet::kNone, FrameSet::kAll}, out);
     std::vector<LabelView> labels;
     for (const Frame& f : out->frames) labels.push_back(f.labels());
     ComputeDepthFlow(renderer_->camera(), renderer_->scene(), renderer_->meshes(), trajectory,

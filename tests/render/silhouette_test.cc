@@ -155,7 +155,7 @@ TEST_F(SilhouetteTest, MasksMatchTheAnalyticShapes) {
       for (int t : {0, 6, 12, 23}) {
         if (t >= trajectory.frames()) continue;
         Frame frame;
-        renderer_->RenderFrame(trajectory, t, false, true, &frame);
+        renderer_->RenderFrame(trajectory, t, false, true, false, &frame);
         const std::vector<int> reference = ReferenceIds(renderer_->camera(), scene, trajectory, t);
         const std::size_t n = scene.objects.size();
         std::vector<long> inter(n + 1, 0), rendered(n + 1, 0), expected(n + 1, 0);
