@@ -132,6 +132,22 @@ BENCHMARK_CAPTURE(BM_Frame, RgbAndLabels, true, true)->Unit(benchmark::kMillisec
 BENCHMARK_CAPTURE(BM_Frame, LabelsOnly, false, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Frame, IdsOnly, false, false)->Unit(benchmark::kMillisecond);
 
+// A worker's start: a new RolloutRenderer (an OSMesa context, once the library is loaded: its
+// screen, the GLSL programs) and its first frame with RGB and labels (the shader variants
+// llvmpipe makes on first use, from Mesa's shader cache when it has them). The generator pays
+// this once per worker and run.
+void BM_WorkerStart(benchmark::State& state) {
+  ThreadRenderer();  // the library loaded and its first copy in use, as in a running generator
+  const Case& c = Cases()[0];
+  Frame frame;
+  for (auto _ : state) {
+    RolloutRenderer r;
+    r.BeginScene(c.scene);
+    r.RenderFrame(c.trajectory, 1, true, true, false, &frame);
+  }
+}
+BENCHMARK(BM_WorkerStart)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 void BM_FrameZeroRayCasts(benchmark::State& state) {
   const MeshLibrary meshes;
   const TrackOptions options;
