@@ -143,6 +143,23 @@ OrderedJson ReadManifestJson(const fs::path& path) {
   return m;
 }
 
+// Throws unless `manifest` (read from `path`) was made by the generator version of `identity`.
+void CheckGeneratorVersion(const OrderedJson& manifest, const fs::path& path,
+                           const SplitIdentity& identity) {
+  const OrderedJson none;
+  const OrderedJson& had = manifest.contains("generator") && manifest["generator"].is_object()
+                               ? manifest["generator"].value("version", none)
+                               : none;
+  const OrderedJson& want = identity.generator.at("version");
+  if (had != want) {
+    throw InputError("'" + path.string() + "': generator.version is " +
+                     (had.is_string() ? had.get<std::string>() : had.dump()) +
+                     ", but the scenes to add are made by futuretracks " + want.get<std::string>() +
+                     " (a dataset holds the outputs of one generator version, and they change "
+                     "between versions); write them to a new --out");
+  }
+}
+
 // Throws unless the manifest entry `old` of `split` was made with `identity`.
 void CheckIdentity(const OrderedJson& old, const fs::path& path, const std::string& split,
                    const SplitIdentity& identity) {
@@ -176,6 +193,10 @@ OrderedJson Statistics(const OrderedJson& scenes) {
 }
 
 }  // namespace
+
+OrderedJson ThisGenerator() {
+  return {{"name", "futuretracks"}, {"version", kVersion}, {"git_commit", kGitCommit}};
+}
 
 std::string SceneEntry::Sha256(const std::string& file) const {
   const auto it = sha256.find(file);
@@ -224,6 +245,7 @@ void CheckSplitIdentity(const fs::path& path, const std::string& split,
                         const SplitIdentity& identity) {
   if (!fs::exists(path)) return;
   const OrderedJson manifest = ReadManifestJson(path);
+  CheckGeneratorVersion(manifest, path, identity);
   if (manifest["splits"].contains(split)) {
     CheckIdentity(manifest["splits"][split], path, split, identity);
   }
@@ -234,13 +256,13 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
   OrderedJson manifest;
   if (fs::exists(path)) {
     manifest = ReadManifestJson(path);
+    CheckGeneratorVersion(manifest, path, identity);
   } else {
     manifest = {{"format", "futuretracks-dataset"},
                 {"format_version", kManifestFormatVersion},
                 {"splits", OrderedJson::object()}};
   }
-  manifest["generator"] = {
-      {"name", "futuretracks"}, {"version", kVersion}, {"git_commit", kGitCommit}};
+  manifest["generator"] = identity.generator;
 
   OrderedJson& splits = manifest["splits"];
   std::map<int, OrderedJson> scenes;
@@ -293,11 +315,30 @@ int MergeShardManifests(const fs::path& dir) {
                      dir.string() + "'");
   }
   std::sort(shards.begin(), shards.end());
+  // every shard's generator version first: one that differs refuses the merge before any of
+  // it is written
+  std::vector<OrderedJson> manifests;
   for (const auto& shard : shards) {
-    const OrderedJson m = ReadManifestJson(shard);
+    manifests.push_back(ReadManifestJson(shard));
+    const OrderedJson& m = manifests.back();
+    if (!m.contains("generator") || !m["generator"].is_object() ||
+        !m["generator"].contains("version") || !m["generator"]["version"].is_string()) {
+      throw InputError("'" + shard.string() +
+                       "': generator.version: expected the version string of the "
+                       "futuretracks that made the shard");
+    }
+    // the first shard against the dataset it joins, the others against the first
+    const SplitIdentity made_by{{}, {}, {}, {}, m["generator"]};
+    if (manifests.size() > 1) {
+      CheckGeneratorVersion(manifests.front(), shards.front(), made_by);
+    } else if (fs::exists(ManifestPath(dir))) {
+      CheckGeneratorVersion(ReadManifestJson(ManifestPath(dir)), ManifestPath(dir), made_by);
+    }
+  }
+  for (const OrderedJson& m : manifests) {
     for (const auto& [split, entry] : m.at("splits").items()) {
       SplitIdentity identity{entry.at("config"), entry.at("preset"), entry.at("engine"),
-                             entry.value("render", OrderedJson::object())};
+                             entry.value("render", OrderedJson::object()), m.at("generator")};
       std::vector<OrderedJson> scenes(entry.at("scenes").begin(), entry.at("scenes").end());
       MergeIntoManifest(ManifestPath(dir), split, identity, scenes);
     }

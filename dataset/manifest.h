@@ -80,24 +80,32 @@ class Manifest {
   std::vector<SplitEntry> splits_;
 };
 
+// dataset.json's "generator" for this build: {"name", "version", "git_commit"}.
+OrderedJson ThisGenerator();
+
 // Everything that identifies how a split was made (must match to extend it).
 struct SplitIdentity {
   OrderedJson config;  // the generator's output-defining config
   OrderedJson preset;  // resolved preset config
   OrderedJson engine;  // {"name", "version"}
   OrderedJson render;  // {"renderer"}: recorded, not compared (a newer Mesa may extend a split)
+  // The generator that makes the scenes, as dataset.json's "generator" records it. A dataset
+  // holds the outputs of one generator version (the version changes whenever the outputs
+  // do): its version must match the manifest's; the commit is recorded, not compared.
+  OrderedJson generator = ThisGenerator();
 };
 
-// Throws ft::InputError, as MergeIntoManifest would, when the manifest at `path` lists `split`
-// with another identity (nothing to check when it does not exist or lacks the split). Run
-// before generating, so a refused extension touches no scene.
+// Throws ft::InputError, as MergeIntoManifest would, when the manifest at `path` was made by
+// another generator version or lists `split` with another identity (nothing to check when it
+// does not exist). Run before generating, so a refused extension touches no scene.
 void CheckSplitIdentity(const std::filesystem::path& path, const std::string& split,
                         const SplitIdentity& identity);
 
 // Merges scene entries (JSON objects with at least "index"; any order; an index already
 // present is replaced) into the manifest at `path` (created if missing) under `split` and
-// writes it atomically. Throws ft::InputError if the split exists with another identity,
-// naming the file and the field.
+// writes it atomically; its "generator" becomes `identity.generator`. Throws ft::InputError
+// if the manifest was made by another generator version or the split exists with another
+// identity, naming the file and the field.
 void MergeIntoManifest(const std::filesystem::path& path, const std::string& split,
                        const SplitIdentity& identity, const std::vector<OrderedJson>& scenes);
 

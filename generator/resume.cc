@@ -18,7 +18,10 @@ ResumeState::ResumeState(const fs::path& out, const std::string& split, const fs
 }
 
 OrderedJson ResumeState::IdentityJson() const {
-  return {{"config", identity_.config}, {"preset", identity_.preset}, {"engine", identity_.engine}};
+  return {{"config", identity_.config},
+          {"preset", identity_.preset},
+          {"engine", identity_.engine},
+          {"generator_version", identity_.generator.at("version")}};
 }
 
 std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {

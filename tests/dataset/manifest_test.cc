@@ -8,6 +8,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_io.h"
+#include "core/version.h"
+#include "dataset/layout.h"
 #include "generator/generator.h"
 #include "tests/support/temp_tree.h"
 
@@ -21,6 +24,7 @@ using generator::GenerateDataset;
 using test_support::ReadTree;
 using test_support::TempDir;
 using test_support::TreeDifferences;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -54,6 +58,58 @@ TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
   TempDir empty("manifest_merge_empty");
   EXPECT_THAT([&] { MergeShardManifests(empty.path()); },
               ThrowsMessage<InputError>(HasSubstr("no dataset.shard-")));
+}
+
+// Rewrites the generator.version of the manifest at `path`.
+void SetGeneratorVersion(const fs::path& path, const std::string& version) {
+  OrderedJson m = ParseOrderedJson(ReadFile(path), path.string());
+  m["generator"]["version"] = version;
+  WriteJsonFile(path, m);
+}
+
+// A dataset holds one generator version's outputs: extending (or resuming) one made by another
+// version is refused before any scene is written, and so is merging shards of two versions,
+// before any of them is merged; a merge keeps the shards' own generator entry.
+TEST(ManifestTest, ScenesOfAnotherGeneratorVersionAreRefused) {
+  TempDir dir("manifest_version");
+  GenerateDataset(Tiny(dir.path()));
+  SetGeneratorVersion(ManifestPath(dir.path()), "0.0.1");
+  const auto before = ReadTree(dir.path());
+  for (int start : {0, 5}) {  // a rerun of the same scenes, and further scenes
+    GenerateConfig c = Tiny(dir.path());
+    c.start = start;
+    EXPECT_THAT([&] { GenerateDataset(c); },
+                ThrowsMessage<InputError>(AllOf(HasSubstr("dataset.json': generator.version is "
+                                                          "0.0.1, but the scenes to add are made "
+                                                          "by futuretracks " +
+                                                          std::string(kVersion)),
+                                                HasSubstr("write them to a new --out"))));
+  }
+  GenerateConfig other = Tiny(dir.path());
+  other.split = "train";  // another split of the same dataset as well
+  EXPECT_THAT([&] { GenerateDataset(other); }, ThrowsMessage<InputError>(HasSubstr("0.0.1")));
+  EXPECT_EQ(TreeDifferences(before, ReadTree(dir.path())), "");
+
+  TempDir sharded("manifest_version_shards");
+  for (int i = 0; i < 2; ++i) {
+    GenerateConfig c = Tiny(sharded.path());
+    c.shard_index = i;
+    c.shard_count = 2;
+    GenerateDataset(c);
+  }
+  SetGeneratorVersion(sharded.path() / "dataset.shard-1-of-2.json", "0.0.1");
+  const auto shards = ReadTree(sharded.path());
+  EXPECT_THAT([&] { MergeShardManifests(sharded.path()); },
+              ThrowsMessage<InputError>(HasSubstr("dataset.shard-0-of-2.json': generator.version "
+                                                  "is " +
+                                                  std::string(kVersion))));
+  EXPECT_EQ(TreeDifferences(shards, ReadTree(sharded.path())), "");
+  // both shards of 0.0.1: merged, under 0.0.1, not under this build's version
+  SetGeneratorVersion(sharded.path() / "dataset.shard-0-of-2.json", "0.0.1");
+  EXPECT_EQ(MergeShardManifests(sharded.path()), 2);
+  const OrderedJson merged = Manifest::Read(sharded.path()).json();
+  EXPECT_EQ(merged.at("generator").at("version"), "0.0.1");
+  EXPECT_EQ(merged.at("generator").at("git_commit"), kGitCommit);
 }
 
 TEST(ManifestTest, VerifyFindsChangedMissingAndExtraFiles) {
