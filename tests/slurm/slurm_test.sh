@@ -116,8 +116,11 @@ final_state() {
 }
 
 # preemption: a running generation task is killed and put back in the queue (scontrol
-# requeue); it runs again, resumes, and the chain ends with the same dataset
-flags=(--split eval-id --scenes 8 --futures 6 --seed 4 --frames all)
+# requeue); it runs again, resumes, and the chain ends with the same dataset. The tasks run for
+# several seconds: SLURM judges the merge's afterok dependency failed (and cancels the merge)
+# when the other task of the array finishes while the requeued one is still being killed and
+# re-queued, which takes up to a few seconds
+flags=(--split eval-id --scenes 16 --futures 6 --seed 4 --frames all)
 "$bin/generate-dataset" --out "$work/single2" "${flags[@]}" >/dev/null
 ids=$("$src/scripts/slurm/submit.sh" --out "$work/requeued" --shards 2 --bin "$bin" -- "${flags[@]}")
 gen=$(echo "$ids" | sed -n 's/^generate: //p')
@@ -129,7 +132,7 @@ scontrol requeue "$task"
 for _ in $(seq 100); do [ "$(squeue -h -j "$task" -o %T)" = PENDING ] && break; sleep 0.1; done
 scontrol update JobId="$task" StartTime=now
 [ "$(final_state "$merge")" = COMPLETED ] ||
-  { echo "merge did not complete"; scontrol show job "$merge"; exit 1; }
+  { echo "merge did not complete"; scontrol show job "$merge"; tail -n 20 "$work"/requeued/slurm-logs/*; exit 1; }
 scontrol show job "$task" | grep -q "Restarts=1" ||
   { echo "task $task was not requeued"; scontrol show job "$task"; exit 1; }
 diff -r -x slurm-logs "$work/single2" "$work/requeued"
