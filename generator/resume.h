@@ -4,9 +4,9 @@
 //
 // A scene counts as complete when its folder holds exactly the files its manifest entry lists,
 // each with the recorded sha256, and the entry was made with the run's split identity (config,
-// preset, engine, generator version). Entries come from the manifest of an earlier complete run, or
-// from the record (dataset::SceneRecordPath) that a run writes beside each scene it finished before
-// it writes its manifest.
+// preset, engine, generator version). Entries come from the manifest of an earlier complete
+// run, or from the record (dataset::SceneRecordPath) that a run writes beside each scene it
+// finished before it writes its manifest.
 #include <filesystem>
 #include <map>
 #include <optional>

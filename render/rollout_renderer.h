@@ -16,12 +16,11 @@
 //
 // RenderRollout() runs the shaded pass for the frames its `rgb` set selects and the label pass
 // (ids: the masks; camera z when asked for) for the frames its `labels` set selects; the
-// tracks and their
-// visibility come from exact ray casts (render/tracks.h) and need neither. Frame 0 is
-// identical for every future of a scene (the same initial placement), so its RGB, labels and
-// ray-cast query points are computed once per scene and reused while the next trajectory's
-// frame-0 poses are bit-identical. Outputs are deterministic: the same scene and trajectory
-// give the same bytes.
+// tracks and their visibility come from exact ray casts (render/tracks.h) and need neither.
+// Frame 0 is identical for every future of a scene (the same initial placement), so its RGB,
+// labels and ray-cast query points are computed once per scene and reused while the next
+// trajectory's frame-0 poses are bit-identical. Outputs are deterministic: the same scene and
+// trajectory give the same bytes.
 #include <cstdint>
 #include <memory>
 #include <optional>
