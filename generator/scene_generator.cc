@@ -1,5 +1,7 @@
 #include "generator/scene_generator.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <vector>
 
@@ -55,35 +57,6 @@ std::string SceneWorker::renderer_info() const { return renderer_->renderer_info
 
 namespace {
 
-// Removes a staging directory unless it was committed.
-class StagingDir {
- public:
-  explicit StagingDir(fs::path path) : path_(std::move(path)) {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-    fs::create_directories(path_, ec);
-    if (ec) {
-      throw IoError("generator::SceneWorker: cannot create '" + path_.string() +
-                    "': " + ec.message());
-    }
-  }
-  ~StagingDir() {
-    if (!committed_) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  void CommitTo(const fs::path& final_path) {
-    CommitDirectory(path_, final_path);
-    committed_ = true;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-  bool committed_ = false;
-};
-
 OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
   OrderedJson velocities = OrderedJson::array();
   for (const auto& v : r.velocities) velocities.push_back({v.x(), v.y(), v.z()});
@@ -91,99 +64,131 @@ OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
       {"index", f}, {"seed", r.seed}, {"attempt", r.attempt}, {"initial_velocities", velocities}};
 }
 
+std::uint64_t NextSceneSerial() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 }  // namespace
 
-SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
-  SceneArrays out;
-  SceneRecord& record = out.record;
+SceneInProgress::SceneInProgress(const GenerateConfig& config, const scenes::PresetConfig& preset,
+                                 const std::vector<scenes::ShapeOption>& pool, int index)
+    : serial_(NextSceneSerial()) {
+  SceneRecord& record = arrays_.record;
   record.index = index;
   record.id = dataset::SceneId(index);
-  record.seed = SceneSeed(config_.seed, config_.split, static_cast<std::uint64_t>(index));
+  record.seed = SceneSeed(config.seed, config.split, static_cast<std::uint64_t>(index));
+  // the initial state shared by every future
+  scene_ = scenes::SampleScene(preset, pool, record.seed);
+  record.objects = static_cast<int>(scene_.objects.size());
+  record.placement_attempt = scene_.placement_attempt;
 
-  // sample the initial state shared by every future
-  const scenes::SceneSpec scene = scenes::SampleScene(preset_, pool_, record.seed);
-  record.objects = static_cast<int>(scene.objects.size());
-  record.placement_attempt = scene.placement_attempt;
-  renderer_->BeginScene(scene);
+  SceneArrays& a = arrays_;
+  a.futures = config.futures;
+  a.frames = scene_.timing.frames;
+  a.objects = record.objects;
+  a.grid = config.grid;
+  a.width = scene_.camera.width;
+  a.height = scene_.camera.height;
+  const std::size_t ft = static_cast<std::size_t>(a.futures) * a.frames;
+  const std::size_t gg = static_cast<std::size_t>(a.grid) * a.grid;
+  a.poses.resize(ft * a.objects * scenes::Trajectory::kPoseSize);
+  a.tracks.resize(ft * gg * 2);
+  a.visible.resize(ft * gg);
+  future_records_.resize(a.futures);
+  rejections_.resize(a.futures);
+}
 
-  const int frames = scene.timing.frames, n = record.objects, futures = config_.futures;
-  const int g = config_.grid;
-  out.futures = futures;
-  out.frames = frames;
-  out.objects = n;
-  out.grid = g;
-  out.width = scene.camera.width;
-  out.height = scene.camera.height;
-
-  // per future: roll out, render, keep tracks; frames go to the sink as they are made
-  out.poses.reserve(static_cast<std::size_t>(futures) * frames * n * 7);
-  out.tracks.reserve(static_cast<std::size_t>(futures) * frames * g * g * 2);
-  out.visible.reserve(static_cast<std::size_t>(futures) * frames * g * g);
-  OrderedJson future_records = OrderedJson::array();
-  render::RenderedRollout& rendered = *rendered_;
-  const Outputs& outputs = config_.outputs;
-  for (int f = 0; f < futures; ++f) {
-    const sim::FutureRollout r = sim::RollOutFuture(*engine_, scene, f, sim::RolloutLimits{},
-                                                    config_.max_future_attempts, 0, outputs.events);
-    for (int k = 0; k < sim::kRolloutFaultCount; ++k) record.rejections[k] += r.rejections[k];
-    for (double v : r.trajectory.data()) out.poses.push_back(static_cast<float>(v));
-    future_records.push_back(FutureJson(f, r));
-
-    // the frame-0 picture and mask once per scene; every frame's where frames "all" keeps
-    // them or the depth and flow (made from the label buffers, camera z included) are asked for
-    const bool all_frames = config_.frames == FramesKept::kAll;
-    const bool depth_flow = outputs.depth || outputs.flow;
-    const render::FrameSet first = f == 0 ? render::FrameSet::kFirst : render::FrameSet::kNone;
-    render::RolloutPasses passes;
-    passes.rgb = all_frames && outputs.rgb ? render::FrameSet::kAll : first;
-    passes.labels = (all_frames && outputs.mask) || depth_flow ? render::FrameSet::kAll : first;
-    passes.label_depth = depth_flow;
-    renderer_->RenderRollout(r.trajectory, passes, &rendered);
-    out.tracks.insert(out.tracks.end(), rendered.tracks.xy.begin(), rendered.tracks.xy.end());
-    out.visible.insert(out.visible.end(), rendered.tracks.visible.begin(),
-                       rendered.tracks.visible.end());
-    if (f == 0) {
-      // frame 0 is shared by every future: the conditioning image and its mask
-      out.image = rendered.frames[0].rgb;
-      out.mask = rendered.frames[0].ids;
-      out.query_objects = rendered.tracks.query_objects;
-    }
-    if (sink) sink(f, r, rendered);
+SceneArrays SceneInProgress::Finish() {
+  SceneArrays out = std::move(arrays_);
+  for (const auto& r : rejections_) {
+    for (int k = 0; k < sim::kRolloutFaultCount; ++k) out.record.rejections[k] += r[k];
   }
-  out.scene_json = scenes::ToJson(scene);
-  out.scene_json["futures"] = future_records;
+  out.scene_json = scenes::ToJson(scene_);
+  OrderedJson futures = OrderedJson::array();
+  for (OrderedJson& f : future_records_) futures.push_back(std::move(f));
+  out.scene_json["futures"] = std::move(futures);
   return out;
 }
 
-SceneRecord SceneWorker::Generate(int index) {
-  StagingDir staging(dataset::SceneStagingDir(config_.out, config_.split, dataset::SceneId(index)));
-  const fs::path& dir = staging.path();
+void SceneWorker::MakeFuture(SceneInProgress& s, int f, const FutureFramesSink& sink) {
+  if (renderer_scene_ != s.serial_) {
+    renderer_->BeginScene(s.scene_);
+    renderer_scene_ = s.serial_;
+  }
+  const Outputs& outputs = config_.outputs;
+  const sim::FutureRollout r = sim::RollOutFuture(*engine_, s.scene_, f, sim::RolloutLimits{},
+                                                  config_.max_future_attempts, 0, outputs.events);
+  s.rejections_[f] = r.rejections;
+  s.future_records_[f] = FutureJson(f, r);
+  SceneArrays& a = s.arrays_;
+  const std::vector<double>& pose_values = r.trajectory.data();
+  const std::size_t per_future = a.poses.size() / a.futures;
+  FT_CHECK_MSG(pose_values.size() == per_future,
+               "future " << f << ": " << pose_values.size() << " pose values, expected "
+                         << per_future);
+  std::copy(pose_values.begin(), pose_values.end(), a.poses.begin() + f * per_future);
+
+  // the frame-0 picture and mask once per scene; every frame's where frames "all" keeps
+  // them or the depth and flow (made from the label buffers, camera z included) are asked for
+  const bool all_frames = config_.frames == FramesKept::kAll;
+  const bool depth_flow = outputs.depth || outputs.flow;
+  const render::FrameSet first = f == 0 ? render::FrameSet::kFirst : render::FrameSet::kNone;
+  render::RolloutPasses passes;
+  passes.rgb = all_frames && outputs.rgb ? render::FrameSet::kAll : first;
+  passes.labels = (all_frames && outputs.mask) || depth_flow ? render::FrameSet::kAll : first;
+  passes.label_depth = depth_flow;
+  render::RenderedRollout& rendered = *rendered_;
+  renderer_->RenderRollout(r.trajectory, passes, &rendered);
+  const std::size_t xy = a.tracks.size() / a.futures, vis = a.visible.size() / a.futures;
+  FT_CHECK(rendered.tracks.xy.size() == xy && rendered.tracks.visible.size() == vis);
+  std::copy(rendered.tracks.xy.begin(), rendered.tracks.xy.end(), a.tracks.begin() + f * xy);
+  std::copy(rendered.tracks.visible.begin(), rendered.tracks.visible.end(),
+            a.visible.begin() + f * vis);
+  if (f == 0) {
+    // frame 0 is shared by every future: the conditioning image and its mask
+    a.image = rendered.frames[0].rgb;
+    a.mask = rendered.frames[0].ids;
+    a.query_objects = rendered.tracks.query_objects;
+  }
+  if (sink) sink(f, r, rendered);
+}
+
+SceneArrays SceneWorker::Compute(int index, const FutureFramesSink& sink) {
+  SceneInProgress scene(config_, preset_, pool_, index);
+  for (int f = 0; f < scene.futures(); ++f) MakeFuture(scene, f, sink);
+  return scene.Finish();
+}
+
+SceneWrite::SceneWrite(const GenerateConfig& config, const scenes::PresetConfig& preset,
+                       const std::vector<scenes::ShapeOption>& pool, int index)
+    : config_(config),
+      staging_(dataset::SceneStagingDir(config.out, config.split, dataset::SceneId(index))),
+      scene_(config, preset, pool, index),
+      remaining_(scene_.futures()) {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  fs::create_directories(staging_, ec);
+  if (ec) {
+    throw IoError("generator::SceneWrite: cannot create '" + staging_.string() +
+                  "': " + ec.message());
+  }
+}
+
+SceneWrite::~SceneWrite() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+bool SceneWrite::FutureDone() { return remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1; }
+
+SceneRecord SceneWrite::Commit() {
+  SceneArrays s = scene_.Finish();
+  const fs::path& dir = staging_;
   PngWriteOptions png;
   png.compression_level = 1;
-
-  // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made
-  const bool all_frames = config_.frames == FramesKept::kAll;
-  const Outputs& outputs = config_.outputs;
-  SceneArrays s = Compute(
-      index, [&](int f, const sim::FutureRollout& r, const render::RenderedRollout& rendered) {
-        if (all_frames && (outputs.rgb || outputs.mask)) {
-          fs::create_directories(dir / dataset::FutureFramesDir(f));
-          for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
-            const render::Frame& frame = rendered.frames[t];
-            if (outputs.rgb) {
-              WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), rendered.width,
-                       rendered.height, 3, png);
-            }
-            if (outputs.mask) {
-              WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), rendered.width,
-                       rendered.height, 1, png);
-            }
-          }
-        }
-        WriteFutureOutputs(dir, f, outputs, *renderer_, r.trajectory, rendered, r.events,
-                           depth_flow_.get());
-      });
-
   // frame 0, the arrays and the scene description, then the directory is renamed into place
   const int w = s.width, h = s.height, g = s.grid;
   WritePng(dir / dataset::kImagePng, s.image.data(), w, h, 3, png);
@@ -201,8 +206,46 @@ SceneRecord SceneWorker::Generate(int index) {
     if (!entry.is_regular_file()) continue;
     record.files[fs::relative(entry.path(), dir).generic_string()] = Sha256File(entry.path());
   }
-  staging.CommitTo(dataset::SceneDir(config_.out, config_.split, record.id));
+  CommitDirectory(dir, dataset::SceneDir(config_.out, config_.split, record.id));
+  committed_ = true;
   return record;
+}
+
+void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
+  const fs::path& dir = scene.dir();
+  PngWriteOptions png;
+  png.compression_level = 1;
+  // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made
+  const bool all_frames = config_.frames == FramesKept::kAll;
+  const Outputs& outputs = config_.outputs;
+  MakeFuture(scene.scene(), f,
+             [&](int, const sim::FutureRollout& r, const render::RenderedRollout& rendered) {
+               if (all_frames && (outputs.rgb || outputs.mask)) {
+                 fs::create_directories(dir / dataset::FutureFramesDir(f));
+                 for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
+                   const render::Frame& frame = rendered.frames[t];
+                   if (outputs.rgb) {
+                     WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(),
+                              rendered.width, rendered.height, 3, png);
+                   }
+                   if (outputs.mask) {
+                     WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(),
+                              rendered.width, rendered.height, 1, png);
+                   }
+                 }
+               }
+               WriteFutureOutputs(dir, f, outputs, *renderer_, r.trajectory, rendered, r.events,
+                                  depth_flow_.get());
+             });
+}
+
+SceneRecord SceneWorker::Generate(int index) {
+  SceneWrite scene(config_, preset_, pool_, index);
+  for (int f = 0; f < scene.scene().futures(); ++f) {
+    WriteFuture(scene, f);
+    scene.FutureDone();
+  }
+  return scene.Commit();
 }
 
 }  // namespace ft::generator

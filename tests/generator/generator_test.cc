@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/npy.h"
+#include "generator/outputs.h"
 #include "sim/engine_registry.h"
 #include "tests/support/temp_tree.h"
 
@@ -102,6 +103,27 @@ TEST_P(GeneratorTest, EveryFrameAndMaskIsByteIdenticalAcrossThreadCounts) {
   // 7 files per scene plus rgb and mask PNGs for 2 futures x 24 frames
   EXPECT_EQ(ta.size(), 1u + 3u * (7u + 2u * 24u * 2u));
   EXPECT_TRUE(ta == tb);
+}
+
+TEST_P(GeneratorTest, ASceneWhoseFuturesTwoWorkersShareIsByteIdenticalToOneWorkers) {
+  // one scene: its futures are all the work there is, so both workers make some of them,
+  // each writing its futures' files (frames, depth, flow, events) into the one staging folder
+  TempDir a("gen_sa"), b("gen_sb");
+  GenerateConfig c = Small(a.path(), GetParam());
+  c.scenes = 1;
+  c.futures = 5;
+  c.frames = FramesKept::kAll;
+  c.outputs = ParseOutputs("all");
+  c.threads = 1;
+  GenerateDataset(c);
+  c.out = b.path();
+  c.threads = 2;
+  const GenerateSummary summary = GenerateDataset(c);
+  EXPECT_EQ(summary.scenes_written, 1);
+  const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
+  // 7 files per scene; per future rgb and mask PNGs of 24 frames, depth, 2 flows, events
+  EXPECT_EQ(ta.size(), 1u + 7u + 5u * (24u * 2u + 4u));
+  EXPECT_EQ(test_support::TreeDifferences(ta, tb), "");
 }
 
 TEST_P(GeneratorTest, SceneKGeneratedAloneIsByteIdenticalToSceneKOfARun) {
