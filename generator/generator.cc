@@ -102,8 +102,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   std::vector<Slot> slots(todo.size());
   const int futures = config.futures;
   std::string renderer_info;
-  Progress progress("generate " + config.split,
-                    static_cast<std::int64_t>(todo.size()) * futures);
+  Progress progress("generate " + config.split, static_cast<std::int64_t>(todo.size()) * futures);
   ParallelForEach(
       static_cast<std::int64_t>(todo.size()) * futures, ParallelOptions{config.threads, true},
       [&](int w) {

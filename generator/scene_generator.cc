@@ -124,9 +124,9 @@ void SceneWorker::MakeFuture(SceneInProgress& s, int f, const FutureFramesSink& 
   SceneArrays& a = s.arrays_;
   const std::vector<double>& pose_values = r.trajectory.data();
   const std::size_t per_future = a.poses.size() / a.futures;
-  FT_CHECK_MSG(pose_values.size() == per_future,
-               "future " << f << ": " << pose_values.size() << " pose values, expected "
-                         << per_future);
+  FT_CHECK_MSG(pose_values.size() == per_future, "future " << f << ": " << pose_values.size()
+                                                           << " pose values, expected "
+                                                           << per_future);
   std::copy(pose_values.begin(), pose_values.end(), a.poses.begin() + f * per_future);
 
   // the frame-0 picture and mask once per scene; every frame's where frames "all" keeps
@@ -225,12 +225,12 @@ void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
                  for (int t = 0; t < static_cast<int>(rendered.frames.size()); ++t) {
                    const render::Frame& frame = rendered.frames[t];
                    if (outputs.rgb) {
-                     WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(),
-                              rendered.width, rendered.height, 3, png);
+                     WritePng(dir / dataset::FrameRgbPath(f, t), frame.rgb.data(), rendered.width,
+                              rendered.height, 3, png);
                    }
                    if (outputs.mask) {
-                     WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(),
-                              rendered.width, rendered.height, 1, png);
+                     WritePng(dir / dataset::FrameMaskPath(f, t), frame.ids.data(), rendered.width,
+                              rendered.height, 1, png);
                    }
                  }
                }
