@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/malloc_policy.h"
 #include "core/shard.h"
 #include "core/shared_library.h"
 #include "core/tool_main.h"
@@ -171,5 +172,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ft::KeepLargeBuffersInHeap();  // rendering's per-frame buffers (core/malloc_policy.h)
   return ft::RunToolBody("generate-dataset", [&] { return Run(argc, argv); });
 }

@@ -27,6 +27,7 @@
 #include "benchmarks/track_score.h"
 #include "benchmarks/tracker_registry.h"
 #include "core/error.h"
+#include "core/malloc_policy.h"
 #include "core/progress.h"
 #include "core/shard.h"
 #include "core/tool_main.h"
@@ -68,6 +69,8 @@ void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options
 }  // namespace
 
 int main(int argc, char** argv) {
+  // the default benchmark and the oracle render (core/malloc_policy.h)
+  ft::KeepLargeBuffersInHeap();
   CLI::App app{
       "futuretracks benchmark: run forecasters on a dataset and write a leaderboard; "
       "with no arguments, the embedded default",

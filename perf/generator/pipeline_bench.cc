@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/malloc_policy.h"
 #include "generator/generator.h"
 
 namespace {
@@ -56,4 +57,11 @@ BENCHMARK(BM_TracksOnly)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  ft::KeepLargeBuffersInHeap();  // as generate-dataset (core/malloc_policy.h)
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

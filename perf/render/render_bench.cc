@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/malloc_policy.h"
 #include "core/png.h"
 #include "render/rollout_renderer.h"
 #include "scenes/preset.h"
@@ -233,6 +234,7 @@ BENCHMARK(BM_TracksOnlyRollout)
 }  // namespace ft::render
 
 int main(int argc, char** argv) {
+  ft::KeepLargeBuffersInHeap();  // as generate-dataset (core/malloc_policy.h)
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   ft::render::Cases();  // physics for the fixed cases, outside every timing
