@@ -369,7 +369,7 @@ std::vector<std::string> CheckSceneFolder(const fs::path& dir, const OrderedJson
       problems.push_back(e.path().string() + ": not a regular file");
       continue;
     }
-    const std::string rel = fs::relative(e.path(), dir).generic_string();
+    const std::string rel = e.path().lexically_relative(dir).generic_string();
     if (!files.contains(rel)) problems.push_back(e.path().string() + ": not in the manifest");
   }
   if (ec) problems.push_back(dir.string() + ": cannot be read: " + ec.message());

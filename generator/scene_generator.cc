@@ -202,9 +202,10 @@ SceneRecord SceneWrite::Commit() {
   WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {s.futures, s.frames, g, g},
            s.visible.data());
   SceneRecord record = std::move(s.record);
+  // names taken lexically (fs::relative would resolve every component of both paths)
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    record.files[fs::relative(entry.path(), dir).generic_string()] = Sha256File(entry.path());
+    record.files[entry.path().lexically_relative(dir).generic_string()] = Sha256File(entry.path());
   }
   CommitDirectory(dir, dataset::SceneDir(config_.out, config_.split, record.id));
   committed_ = true;
