@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/checksum.h"
 #include "core/error.h"
 #include "core/regular_file.h"
 
@@ -46,7 +47,14 @@ void RemoveTemporarySiblings(const fs::path& path) {
 
 namespace {
 std::atomic<WriteFaultHook> g_write_fault_hook{nullptr};
+thread_local FileChecksums* t_checksums = nullptr;  // RecordChecksumsOfWrites
 }  // namespace
+
+RecordChecksumsOfWrites::RecordChecksumsOfWrites(FileChecksums* into) : previous_(t_checksums) {
+  t_checksums = into;
+}
+
+RecordChecksumsOfWrites::~RecordChecksumsOfWrites() { t_checksums = previous_; }
 
 void SetWriteFaultHook(WriteFaultHook hook) { g_write_fault_hook.store(hook); }
 
@@ -153,6 +161,11 @@ void WriteFileAtomic(const fs::path& path, std::initializer_list<std::string_vie
     const int rename_err = errno;
     std::remove(tmp.c_str());
     throw IoError("cannot rename into '" + path.string() + "': " + std::strerror(rename_err));
+  }
+  if (t_checksums != nullptr) {
+    Sha256 sha;
+    for (const std::string_view part : parts) sha.Update(part.data(), part.size());
+    t_checksums->Record(path, sha.HexDigest());
   }
 }
 

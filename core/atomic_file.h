@@ -38,6 +38,22 @@ void RemoveTemporarySiblings(const std::filesystem::path& path);
 using WriteFaultHook = int (*)(const std::filesystem::path& path);
 void SetWriteFaultHook(WriteFaultHook hook);
 
+class FileChecksums;
+
+// While an instance lives, every file WriteFileAtomic writes on this thread (the thread that
+// made the instance) has the SHA-256 of its bytes recorded in `into` under its final path,
+// once it is in place. Instances nest: the innermost records.
+class RecordChecksumsOfWrites {
+ public:
+  explicit RecordChecksumsOfWrites(FileChecksums* into);
+  ~RecordChecksumsOfWrites();
+  RecordChecksumsOfWrites(const RecordChecksumsOfWrites&) = delete;
+  RecordChecksumsOfWrites& operator=(const RecordChecksumsOfWrites&) = delete;
+
+ private:
+  FileChecksums* previous_;
+};
+
 // Moves a fully written directory `staged` to `final_path`, replacing an existing one.
 // Throws ft::IoError on failure.
 void CommitDirectory(const std::filesystem::path& staged, const std::filesystem::path& final_path);

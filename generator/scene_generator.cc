@@ -187,6 +187,7 @@ bool SceneWrite::FutureDone() { return remaining_.fetch_sub(1, std::memory_order
 SceneRecord SceneWrite::Commit() {
   SceneArrays s = scene_.Finish();
   const fs::path& dir = staging_;
+  const RecordChecksumsOfWrites recording(&checksums_);
   PngWriteOptions png;
   png.compression_level = 1;
   // frame 0, the arrays and the scene description, then the directory is renamed into place
@@ -202,10 +203,13 @@ SceneRecord SceneWrite::Commit() {
   WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {s.futures, s.frames, g, g},
            s.visible.data());
   SceneRecord record = std::move(s.record);
-  // names taken lexically (fs::relative would resolve every component of both paths)
+  // every file in the folder, with the checksum of what was written (read back only for a
+  // file not written through WriteFileAtomic); names taken lexically (fs::relative would
+  // resolve every component of both paths)
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    record.files[entry.path().lexically_relative(dir).generic_string()] = Sha256File(entry.path());
+    record.files[entry.path().lexically_relative(dir).generic_string()] =
+        checksums_.Of(entry.path());
   }
   CommitDirectory(dir, dataset::SceneDir(config_.out, config_.split, record.id));
   committed_ = true;
@@ -214,6 +218,7 @@ SceneRecord SceneWrite::Commit() {
 
 void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
   const fs::path& dir = scene.dir();
+  const RecordChecksumsOfWrites recording(&scene.checksums());
   PngWriteOptions png;
   png.compression_level = 1;
   // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/checksum.h"
 #include "core/json_io.h"
 #include "generator/generate_config.h"
 #include "scenes/preset.h"
@@ -98,6 +99,8 @@ class SceneWrite {
 
   SceneInProgress& scene() { return scene_; }
   const std::filesystem::path& dir() const { return staging_; }
+  // The checksums of the scene's files as they are written (its workers record into them).
+  FileChecksums& checksums() { return checksums_; }
   // Counts one more future made; true for the call that counts the last one (thread-safe:
   // the futures' writes happen before it for the caller that gets true).
   bool FutureDone();
@@ -108,6 +111,7 @@ class SceneWrite {
   const GenerateConfig& config_;
   std::filesystem::path staging_;
   SceneInProgress scene_;
+  FileChecksums checksums_;
   std::atomic<int> remaining_;
   bool committed_ = false;
 };
