@@ -5,9 +5,26 @@
 #include <cstdlib>
 #include <cstring>
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define FT_SANITIZER_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define FT_SANITIZER_MALLOC 1
+#endif
+#endif
+
 namespace ft {
 
+bool MallocIsGlibcs() {
+#ifdef FT_SANITIZER_MALLOC
+  return false;
+#else
+  return true;
+#endif
+}
+
 bool KeepLargeBuffersInHeap() {
+  if (!MallocIsGlibcs()) return false;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.") != nullptr) return false;
   constexpr int kMmapThreshold = 32 << 20;  // glibc's DEFAULT_MMAP_THRESHOLD_MAX on 64-bit

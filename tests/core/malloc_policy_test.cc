@@ -14,6 +14,7 @@ void* volatile g_escape = nullptr;  // so that the compiler cannot elide the all
 // Blocks of a few MiB come from the heap once the policy is set (glibc's default maps every
 // block over 128 kB on its own until a freed one raises the threshold).
 TEST(MallocPolicyTest, KeepsBlocksOfAFewMiBInTheHeap) {
+  if (!MallocIsGlibcs()) GTEST_SKIP() << "malloc is the sanitizer's in this build";
   ASSERT_TRUE(KeepLargeBuffersInHeap());
   const std::size_t mapped_before = mallinfo2().hblks;
   void* block = std::malloc(8 << 20);
@@ -25,6 +26,7 @@ TEST(MallocPolicyTest, KeepsBlocksOfAFewMiBInTheHeap) {
 }
 
 TEST(MallocPolicyTest, LeavesMallocTunablesOfTheUserAlone) {
+  if (!MallocIsGlibcs()) GTEST_SKIP() << "malloc is the sanitizer's in this build";
   ASSERT_EQ(setenv("GLIBC_TUNABLES", "glibc.malloc.mmap_threshold=131072", 1), 0);
   EXPECT_FALSE(KeepLargeBuffersInHeap());
   ASSERT_EQ(setenv("GLIBC_TUNABLES", "glibc.cpu.hwcaps=-AVX512F", 1), 0);
