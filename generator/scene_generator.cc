@@ -64,6 +64,13 @@ OrderedJson FutureJson(int f, const sim::FutureRollout& r) {
       {"index", f}, {"seed", r.seed}, {"attempt", r.attempt}, {"initial_velocities", velocities}};
 }
 
+// How every PNG of a scene folder is encoded.
+PngWriteOptions ScenePng() {
+  PngWriteOptions png;
+  png.compression_level = 1;
+  return png;
+}
+
 std::uint64_t NextSceneSerial() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1, std::memory_order_relaxed);
@@ -188,8 +195,7 @@ SceneRecord SceneWrite::Commit() {
   SceneArrays s = scene_.Finish();
   const fs::path& dir = staging_;
   const RecordChecksumsOfWrites recording(&checksums_);
-  PngWriteOptions png;
-  png.compression_level = 1;
+  const PngWriteOptions png = ScenePng();
   // frame 0, the arrays and the scene description, then the directory is renamed into place
   const int w = s.width, h = s.height, g = s.grid;
   WritePng(dir / dataset::kImagePng, s.image.data(), w, h, 3, png);
@@ -219,8 +225,7 @@ SceneRecord SceneWrite::Commit() {
 void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
   const fs::path& dir = scene.dir();
   const RecordChecksumsOfWrites recording(&scene.checksums());
-  PngWriteOptions png;
-  png.compression_level = 1;
+  const PngWriteOptions png = ScenePng();
   // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made
   const bool all_frames = config_.frames == FramesKept::kAll;
   const Outputs& outputs = config_.outputs;
@@ -243,15 +248,6 @@ void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
                WriteFutureOutputs(dir, f, outputs, *renderer_, r.trajectory, rendered, r.events,
                                   depth_flow_.get());
              });
-}
-
-SceneRecord SceneWorker::Generate(int index) {
-  SceneWrite scene(config_, preset_, pool_, index);
-  for (int f = 0; f < scene.scene().futures(); ++f) {
-    WriteFuture(scene, f);
-    scene.FutureDone();
-  }
-  return scene.Commit();
 }
 
 }  // namespace ft::generator

@@ -42,7 +42,7 @@ struct SceneRecord {
   std::map<std::string, std::string> files;  // path relative to the scene dir -> sha256
 };
 
-// One scene as Generate() writes it, in memory: the arrays of the files (docs/format.md) and
+// One scene as SceneWrite writes it, in memory: the arrays of the files (docs/format.md) and
 // scene.json. record.files is left empty.
 struct SceneArrays {
   SceneRecord record;
@@ -134,11 +134,8 @@ class SceneWorker {
   // the scene's staging directory.
   void WriteFuture(SceneWrite& scene, int f);
 
-  // Generates scene `index` into <out>/<split>/<id>/ on this worker alone and returns its
-  // record.
-  SceneRecord Generate(int index);
   // Generates scene `index` in memory, handing each future's frames to `sink` (may be empty);
-  // the bytes Generate() writes. config.out is not used.
+  // the bytes a SceneWrite writes. config.out is not used.
   SceneArrays Compute(int index, const FutureFramesSink& sink);
 
   const sim::Engine& engine() const { return *engine_; }
