@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "core/checksum.h"
 #include "core/error.h"
@@ -74,56 +76,57 @@ TEST_P(GeneratorTest, WritesTheLayoutAndAManifestWithChecksums) {
   }
 }
 
-TEST_P(GeneratorTest, ByteIdenticalAcrossRunsAndThreadCounts) {
-  TempDir a("gen_a"), b("gen_b");
-  GenerateConfig c = Small(a.path(), GetParam());
+// What `c` generates on one worker and then on two: the two trees, and the second run's
+// summary.
+struct OneAndTwoWorkers {
+  std::map<std::string, std::string> one, two;
+  GenerateSummary two_summary;
+};
+OneAndTwoWorkers GenerateOnOneAndTwoWorkers(GenerateConfig c) {
+  TempDir a("gen_one_worker"), b("gen_two_workers");
+  OneAndTwoWorkers out;
+  c.out = a.path();
   c.threads = 1;
   GenerateDataset(c);
   c.out = b.path();
   c.threads = 2;
-  GenerateDataset(c);
-  const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
+  out.two_summary = GenerateDataset(c);
+  out.one = ReadTree(a.path());
+  out.two = ReadTree(b.path());
+  return out;
+}
+
+TEST_P(GeneratorTest, ByteIdenticalAcrossRunsAndThreadCounts) {
+  const OneAndTwoWorkers r = GenerateOnOneAndTwoWorkers(Small({}, GetParam()));
   // manifest + per scene: scene.json, poses, tracks, visible, query_objects, image, mask
-  EXPECT_EQ(ta.size(), 1u + 10u * 7u);
-  EXPECT_TRUE(ta == tb);
+  EXPECT_EQ(r.one.size(), 1u + 10u * 7u);
+  EXPECT_TRUE(r.one == r.two);
 }
 
 TEST_P(GeneratorTest, EveryFrameAndMaskIsByteIdenticalAcrossThreadCounts) {
-  TempDir a("gen_fa"), b("gen_fb");
-  GenerateConfig c = Small(a.path(), GetParam());
+  GenerateConfig c = Small({}, GetParam());
   c.scenes = 3;
   c.futures = 2;
   c.frames = FramesKept::kAll;
-  c.threads = 1;
-  GenerateDataset(c);
-  c.out = b.path();
-  c.threads = 2;
-  GenerateDataset(c);
-  const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
+  const OneAndTwoWorkers r = GenerateOnOneAndTwoWorkers(c);
   // 7 files per scene plus rgb and mask PNGs for 2 futures x 24 frames
-  EXPECT_EQ(ta.size(), 1u + 3u * (7u + 2u * 24u * 2u));
-  EXPECT_TRUE(ta == tb);
+  EXPECT_EQ(r.one.size(), 1u + 3u * (7u + 2u * 24u * 2u));
+  EXPECT_TRUE(r.one == r.two);
 }
 
 TEST_P(GeneratorTest, ASceneWhoseFuturesTwoWorkersShareIsByteIdenticalToOneWorkers) {
   // one scene: its futures are all the work there is, so both workers make some of them,
   // each writing its futures' files (frames, depth, flow, events) into the one staging folder
-  TempDir a("gen_sa"), b("gen_sb");
-  GenerateConfig c = Small(a.path(), GetParam());
+  GenerateConfig c = Small({}, GetParam());
   c.scenes = 1;
   c.futures = 5;
   c.frames = FramesKept::kAll;
   c.outputs = ParseOutputs("all");
-  c.threads = 1;
-  GenerateDataset(c);
-  c.out = b.path();
-  c.threads = 2;
-  const GenerateSummary summary = GenerateDataset(c);
-  EXPECT_EQ(summary.scenes_written, 1);
-  const auto ta = ReadTree(a.path()), tb = ReadTree(b.path());
+  const OneAndTwoWorkers r = GenerateOnOneAndTwoWorkers(c);
+  EXPECT_EQ(r.two_summary.scenes_written, 1);
   // 7 files per scene; per future rgb and mask PNGs of 24 frames, depth, 2 flows, events
-  EXPECT_EQ(ta.size(), 1u + 7u + 5u * (24u * 2u + 4u));
-  EXPECT_EQ(test_support::TreeDifferences(ta, tb), "");
+  EXPECT_EQ(r.one.size(), 1u + 7u + 5u * (24u * 2u + 4u));
+  EXPECT_EQ(test_support::TreeDifferences(r.one, r.two), "");
 }
 
 TEST_P(GeneratorTest, SceneKGeneratedAloneIsByteIdenticalToSceneKOfARun) {
