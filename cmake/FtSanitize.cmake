@@ -34,9 +34,16 @@ if(FT_SANITIZE)
 
   # The runtime options every test runs with. halt_on_error/abort_on_error make a finding fail
   # the test; exitcode 66 (not 1 or 2) so a tool's own exit codes never hide one.
+  # intercept_tls_get_addr=0: clang 14's runtime guesses the extent of each dynamic TLS block
+  # from a header glibc stopped writing in 2.25 (glibc 2.25 and later malloc the blocks). When
+  # a block's address happens to end in 0x010 it reads ASan's own chunk header as that header,
+  # records a block at a nonsense address, and the leak check's thread tracer then crashes on
+  # it ("Tracer caught signal 11") at the exit of a test that passed; the many libraries the
+  # renderer loads make such blocks common. Without the interception the blocks are still
+  # scanned: each is a malloc'd chunk reachable from its thread's DTV.
   set(_ft_supp ${PROJECT_SOURCE_DIR}/tests/sanitizers)
   set(_ft_san_env
-      "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=66:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:suppressions=${_ft_supp}/asan.supp"
+      "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=66:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:intercept_tls_get_addr=0:suppressions=${_ft_supp}/asan.supp"
       "LSAN_OPTIONS=exitcode=66:suppressions=${_ft_supp}/lsan.supp:print_suppressions=0"
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=66:suppressions=${_ft_supp}/ubsan.supp"
       "TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=${_ft_supp}/tsan.supp")
