@@ -8,10 +8,20 @@ if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  if ! clang-format --dry-run --Werror "$f" >/dev/null 2>&1; then bad+=("$f"); fi
-done
+# one clang-format per batch of files, the batches on every core (a process per file spends
+# most of its time starting up); each file that differs is named in a "code should be
+# clang-formatted" diagnostic, and any other failure of clang-format fails the check
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+status=0
+printf '%s\0' "${files[@]}" |
+  xargs -0 -P "$(nproc)" -n 32 clang-format --dry-run --Werror 2>"$log" >/dev/null || status=$?
+mapfile -t bad < <(sed -n 's/^\(.*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' "$log" | sort -u)
+if [ "$status" != 0 ] && [ ${#bad[@]} = 0 ]; then
+  cat "$log" >&2
+  echo "format: clang-format failed (exit $status)" >&2
+  exit 1
+fi
 if [ ${#bad[@]} -gt 0 ]; then
   printf 'not formatted (scripts/check_format.sh --fix formats them):\n'
   printf '  %s\n' "${bad[@]}"
