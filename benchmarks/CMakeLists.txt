@@ -25,6 +25,7 @@ ft_add_library(benchmarks
     point_tracking.cc
     forecaster_registry.cc
     method_scoring.cc
+    split_statistics.cc
     run_versions.cc
     benchmark_runner.cc
     default_benchmark.cc

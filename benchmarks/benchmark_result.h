@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "benchmarks/run_config.h"
+#include "benchmarks/split_statistics.h"
 #include "core/json_io.h"
 #include "metrics/metric_suite.h"
 #include "metrics/tapvid_metrics.h"
@@ -31,6 +32,7 @@ struct MethodScore {
   bool privileged = false;
   bool floor = false;  // oracle-resim on the data's own engine: the ground-truth floor
   metrics::MetricSuiteResult metrics;
+  MethodStatistics statistics;  // intervals and comparisons (split_statistics.h)
   std::vector<SceneScore> scenes;
   double predict_seconds = 0.0;  // summed over scenes
   double score_seconds = 0.0;

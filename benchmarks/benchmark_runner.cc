@@ -218,6 +218,7 @@ SplitScore ScoreSplit(const EvalSplit& split, const std::vector<ResolvedMethod>&
   for (std::size_t m = 0; m < methods.size(); ++m) {
     out.methods.push_back(ScoreMethod(split, methods[m], predictions[m], suite));
   }
+  AddSplitStatistics(metrics::SceneBootstrap(out.scenes), &out);
   return out;
 }
 
@@ -283,6 +284,10 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
   suite.accel = accel;
   suite.threads = ResolveThreads(config.threads);
   for (std::size_t s = 0; s < splits.size(); ++s) {
+    const scenes::CameraSpec& camera = splits[s].scenes.front().spec.camera;
+    if (config.clip_margin) {
+      suite.clip = metrics::ClipWindow::Frame(camera.width, camera.height, *config.clip_margin);
+    }
     result.splits.push_back(ScoreSplit(splits[s], methods, plan[s], suite));
     ScoreTrackers(manifest, splits[s], trackers, suite.threads, &result.splits.back());
   }

@@ -3,6 +3,7 @@
 // --splits s,... --out REPORT_DIR --threads N`, docs/benchmark.md).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct RunConfig {
   std::string train_split = "train";          // nearest-neighbour's retrieval set
   std::filesystem::path checkpoints;          // LibTorch methods' checkpoints (empty: shipped)
   std::string fvmd_accel = "reference";       // reference | second-difference
+  // the out-of-frame convention (metrics/clip_window.h): before scoring, every coordinate is
+  // clamped to the frame extended by this many frame sizes on every side; none: as given
+  std::optional<double> clip_margin = 1.0;
   std::uint64_t seed = 0;  // benchmark seed (every method's sampling derives from it)
   // --shard i/N: make only this share of the (split, method, scene) predictions (the g-th in
   // split, method, scene order belongs to shard g % N) into the shared cache, and score

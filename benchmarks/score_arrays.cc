@@ -2,11 +2,13 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/version.h"
+#include "metrics/metric_columns.h"
 
 namespace ft::benchmarks {
 namespace {
@@ -105,6 +107,43 @@ void ValidateTrackArray(const ArrayView& array, const std::string& where) {
   }
 }
 
+ClipSpec ParseClipFrame(const std::string& text) {
+  ClipSpec spec;
+  const std::size_t sep = text.find_first_of(",x");
+  char* end = nullptr;
+  const long w = sep == std::string::npos ? 0 : std::strtol(text.c_str(), &end, 10);
+  const bool w_ok = sep != std::string::npos && end == text.c_str() + sep;
+  const long h = w_ok ? std::strtol(text.c_str() + sep + 1, &end, 10) : 0;
+  if (!w_ok || *end != '\0' || sep + 1 == text.size() || w < 1 || h < 1 || w > 1 << 20 ||
+      h > 1 << 20) {
+    throw InputError("--clip-frame: expected the frame size W,H in pixels (e.g. 256,256), got '" +
+                     text + "'");
+  }
+  spec.width = static_cast<int>(w);
+  spec.height = static_cast<int>(h);
+  return spec;
+}
+
+std::optional<double> ParseClipMargin(const std::string& text) {
+  if (text == "none") return std::nullopt;
+  char* end = nullptr;
+  const double m = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(m) || m < 0) {
+    throw InputError("--clip-margin: expected a margin >= 0 in frame sizes (1: clamp to "
+                     "[-W, 2W] x [-H, 2H]) or none, got '" + text + "'");
+  }
+  return m;
+}
+
+std::optional<metrics::ClipWindow> ScoreClipWindow(const std::optional<ClipSpec>& clip) {
+  if (!clip) return std::nullopt;
+  if (clip->width < 1 || clip->height < 1 || !std::isfinite(clip->margin) || clip->margin < 0) {
+    throw InputError("--clip-frame, --clip-margin: expected a positive frame size and a margin "
+                     ">= 0");
+  }
+  return metrics::ClipWindow::Frame(clip->width, clip->height, clip->margin);
+}
+
 metrics::FvmdAccel CheckScoreOptions(const std::string& fvmd_accel, int threads) {
   metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
   if (!metrics::ParseFvmdAccel(fvmd_accel, &accel)) {
@@ -155,6 +194,7 @@ std::vector<std::int32_t> CheckedObjectIds(const ArrayView& obj, const std::stri
 ScoreInputs LoadScoreInputs(const ScoreConfig& config) {
   ScoreInputs in;
   in.accel = CheckScoreOptions(config.fvmd_accel, config.threads);
+  in.clip = ScoreClipWindow(config.clip);
 
   // track arrays, each on its own, then against each other
   const std::string gt_name = ScoreInputName(config.gt, "--gt");
@@ -180,6 +220,7 @@ metrics::MetricSuiteResult Score(const ScoreInputs& inputs, int threads) {
   metrics::MetricSuiteOptions options;
   options.accel = inputs.accel;
   options.threads = threads;
+  options.clip = inputs.clip;
   return metrics::ComputeMetricSuite(inputs.Scenes(), options);
 }
 
@@ -189,19 +230,12 @@ metrics::MetricSuiteResult ScoreArrays(const ScoreConfig& config) {
 
 OrderedJson ScoreReport(const metrics::MetricSuiteResult& result, const ScoreInputs& inputs,
                         const ScoreConfig& config) {
+  // the metric columns in their order; one not computed (lrtl without objects) is left out,
+  // and nlohmann writes a NaN as null
   OrderedJson report;
-  report["fvmd"] = result.fvmd;
-  report["fvmd_s"] = result.fvmd_s;
-  report["best_of_k"] = result.best_of_k;
-  report["mse_min"] = result.mse_min;
-  report["mse_mean"] = result.mse_mean;
-  report["mse_meant"] = result.mse_meant;
-  if (result.lrtl.has_value()) {
-    // nlohmann writes a NaN as null: no object had 8 or more grid points
-    report["lrtl"] = *result.lrtl;
+  for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
+    if (c.computed == nullptr || c.computed(result)) report[c.key] = c.get(result);
   }
-  report["kappa"] = result.kappa;
-  report["kappa_gt"] = result.kappa_gt;
 
   // provenance: what was scored and by which build
   OrderedJson cfg;
@@ -210,12 +244,19 @@ OrderedJson ScoreReport(const metrics::MetricSuiteResult& result, const ScoreInp
   cfg["objects"] = config.objects.empty() ? OrderedJson() : OrderedJson(config.objects.string());
   cfg["fvmd_accel"] = metrics::FvmdAccelName(inputs.accel);
   cfg["threads"] = config.threads;
+  cfg["clip"] = config.clip ? OrderedJson({{"frame", {config.clip->width, config.clip->height}},
+                                           {"margin", config.clip->margin}})
+                            : OrderedJson();
   cfg["scenes"] = inputs.gt_view.shape[0];
   cfg["gt_samples"] = inputs.gt_view.shape[1];
   cfg["pred_samples"] = inputs.pred_view.shape[1];
   cfg["frames"] = inputs.gt_view.shape[2];
   cfg["grid"] = {inputs.gt_view.shape[3], inputs.gt_view.shape[4]};
-  if (result.lrtl.has_value()) cfg["lrtl_count"] = result.lrtl_count;
+  for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
+    if (c.count != nullptr && (c.computed == nullptr || c.computed(result))) {
+      cfg[std::string(c.key) + "_count"] = c.count(result);
+    }
+  }
   cfg["version"] = kVersion;
   cfg["git_commit"] = kGitCommit;
   cfg["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +

@@ -8,6 +8,7 @@
 // the JSON report is written atomically, so a failed run leaves no partial file behind.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,19 @@
 
 namespace ft::benchmarks {
 
+// The out-of-frame convention asked of `run-benchmark score` (metrics/clip_window.h): the frame
+// size of the arrays' pixels and the margin in frame sizes.
+struct ClipSpec {
+  int width = 0;        // px
+  int height = 0;       // px
+  double margin = 1.0;  // frame sizes on every side
+};
+
+// "W,H" (or "WxH") of --clip-frame, "M" or "none" of --clip-margin; throw ft::InputError
+// naming the flag. ParseClipMargin gives nullopt for "none".
+ClipSpec ParseClipFrame(const std::string& text);
+std::optional<double> ParseClipMargin(const std::string& text);
+
 // The resolved flags of `run-benchmark score`.
 struct ScoreConfig {
   std::filesystem::path gt;              // --gt
@@ -25,6 +39,7 @@ struct ScoreConfig {
   std::filesystem::path json;            // --json, the report
   std::string fvmd_accel = "reference";  // --fvmd-accel: reference | second-difference
   int threads = 0;                       // --threads, 0: all cores
+  std::optional<ClipSpec> clip;          // --clip-frame, --clip-margin (none: as given)
 };
 
 // A non-owning view of one input array: the bytes of a loaded .npy file, or a caller's buffer
@@ -47,6 +62,7 @@ struct ScoreInputs {
   ArrayView pred_view;
   std::vector<std::int32_t> objects;  // S * Gy * Gx ids, empty without --objects
   metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
+  std::optional<metrics::ClipWindow> clip;  // the out-of-frame clamp, if asked for
 
   std::int64_t NumScenes() const { return gt_view.shape[0]; }
   // One SceneTracks per scene, views into this object's arrays (keep them alive).
@@ -58,6 +74,10 @@ std::string ScoreInputName(const std::filesystem::path& path, const char* flag);
 
 // The --fvmd-accel and --threads checks; returns the parsed variant. Throws ft::InputError.
 metrics::FvmdAccel CheckScoreOptions(const std::string& fvmd_accel, int threads);
+
+// The clamp window of --clip-frame and --clip-margin (nullopt without them). Throws
+// ft::InputError for a non-positive size or a negative margin.
+std::optional<metrics::ClipWindow> ScoreClipWindow(const std::optional<ClipSpec>& clip);
 
 // Checks that `array`, read from `path` for flag `flag` ("--gt"), is float32
 // [S, K, T, Gy, Gx, 2] with S, K >= 1, T >= 16, Gy, Gx >= 4, K * (T - 15) >= 2 clips per
@@ -85,9 +105,10 @@ metrics::MetricSuiteResult Score(const ScoreInputs& inputs, int threads);
 // LoadScoreInputs() then Score().
 metrics::MetricSuiteResult ScoreArrays(const ScoreConfig& config);
 
-// The report: the metric keys of docs/metrics.md in its order (fvmd, fvmd_s, best_of_k, mse_min,
-// mse_mean, mse_meant, lrtl only with objects, kappa, kappa_gt; a NaN lrtl is null), then
-// "config": the resolved inputs and flags, array shapes, version and git commit.
+// The report: the metric columns in their order (metrics/metric_columns.h: fvmd, fvmd_s,
+// best_of_k, mse_min, mse_mean, mse_meant, lrtl only with objects, kappa, kappa_gt,
+// energy_distance; NaN is null), then "config": the resolved inputs and flags, array shapes,
+// version and git commit.
 OrderedJson ScoreReport(const metrics::MetricSuiteResult& result, const ScoreInputs& inputs,
                         const ScoreConfig& config);
 

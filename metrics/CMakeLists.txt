@@ -11,9 +11,13 @@ ft_add_library(metrics
     mse_min.cc
     mse_mean.cc
     mse_meant.cc
+    energy_distance.cc
     kappa.cc
     lrtl.cc
     metric_suite.cc
+    metric_columns.cc
+    clip_window.cc
+    bootstrap.cc
     point_tracks.cc
     occlusion_accuracy.cc
     points_within.cc

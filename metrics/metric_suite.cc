@@ -5,6 +5,7 @@
 
 #include "core/parallel_for.h"
 #include "metrics/best_of_k.h"
+#include "metrics/energy_distance.h"
 #include "metrics/fvmd.h"
 #include "metrics/kappa.h"
 #include "metrics/lrtl.h"
@@ -20,15 +21,37 @@ namespace {
 struct SceneValues {
   double best_of_k = 0.0, mse_min = 0.0, mse_mean = 0.0, mse_meant = 0.0;
   double kappa = 0.0, kappa_gt = 0.0;
+  double energy_distance = 0.0;
   std::vector<LrtlValue> lrtl;
 };
 
+// The scenes' views, over clamped copies (kept in `storage`) when the options clip.
+std::vector<SceneTracks> ClippedScenes(const std::vector<SceneTracks>& scenes,
+                                       const MetricSuiteOptions& options,
+                                       std::vector<std::vector<float>>* storage) {
+  if (!options.clip) return scenes;
+  std::vector<SceneTracks> out = scenes;
+  storage->resize(scenes.size() * 2);
+  ParallelFor(static_cast<std::int64_t>(scenes.size()), ResolveThreads(options.threads),
+              [&](std::int64_t s) {
+                std::vector<float>& pred = (*storage)[2 * s];
+                std::vector<float>& gt = (*storage)[2 * s + 1];
+                pred = ClampedCopy(scenes[s].pred, *options.clip);
+                gt = ClampedCopy(scenes[s].gt, *options.clip);
+                out[s].pred.data = pred.data();
+                out[s].gt.data = gt.data();
+              });
+  return out;
+}
+
 }  // namespace
 
-MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
+MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& given,
                                      const MetricSuiteOptions& options,
                                      std::vector<MetricSuiteResult>* per_scene) {
-  if (scenes.empty()) throw std::invalid_argument("metrics::ComputeMetricSuite(): no scenes");
+  if (given.empty()) throw std::invalid_argument("metrics::ComputeMetricSuite(): no scenes");
+  std::vector<std::vector<float>> clipped;
+  const std::vector<SceneTracks> scenes = ClippedScenes(given, options, &clipped);
   const bool with_objects = scenes[0].objects != nullptr;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     if ((scenes[s].objects != nullptr) != with_objects) {
@@ -61,6 +84,8 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
     v.best_of_k = BestOfK(pairwise);
     v.mse_min = MseMin(pairwise);
     v.mse_mean = MseMean(pairwise);
+    v.energy_distance = EnergyDistance(pairwise, ComputePairwiseMse(pred[s], pred[s], 1),
+                                       ComputePairwiseMse(gt[s], gt[s], 1));
     v.mse_meant = MseMeanT(pred[s], gt[s], 1);
     v.kappa = Kappa(pred[s]);
     v.kappa_gt = Kappa(gt[s]);
@@ -79,6 +104,7 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
       r.mse_meant = v.mse_meant;
       r.kappa = v.kappa;
       r.kappa_gt = v.kappa_gt;
+      r.energy_distance = v.energy_distance;
       if (with_objects) {
         double sum = 0.0;
         for (const LrtlValue& l : v.lrtl) sum += l.value;
@@ -94,8 +120,9 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
   result.fvmd = fvmd.fvmd;
   result.fvmd_s = fvmd.fvmd_s;
   double best = 0.0, cover = 0.0, mean = 0.0, meant = 0.0, kappa = 0.0, kappa_gt = 0.0;
-  double lrtl_sum = 0.0;
+  double lrtl_sum = 0.0, energy = 0.0;
   for (const SceneValues& v : values) {
+    energy += v.energy_distance;
     best += v.best_of_k;
     cover += v.mse_min;
     mean += v.mse_mean;
@@ -112,6 +139,7 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& scenes,
   result.mse_meant = meant / n;
   result.kappa = kappa / n;
   result.kappa_gt = kappa_gt / n;
+  result.energy_distance = energy / n;
   if (with_objects) {
     result.lrtl = result.lrtl_count > 0 ? lrtl_sum / static_cast<double>(result.lrtl_count)
                                         : std::numeric_limits<double>::quiet_NaN();

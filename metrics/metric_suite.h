@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "metrics/clip_window.h"
 #include "metrics/fvmd_features.h"
 #include "metrics/track_set.h"
 
@@ -22,6 +23,9 @@ struct SceneTracks {
 struct MetricSuiteOptions {
   FvmdAccel accel = FvmdAccel::kReference;  // FVMD acceleration variant
   int threads = 0;                          // worker threads, <= 0: all cores
+  // the out-of-frame convention: clamp every coordinate of both sides to this window before
+  // any metric (metrics/clip_window.h); none: the arrays as given
+  std::optional<ClipWindow> clip;
 };
 
 // Averages over scenes (LRTL: over all scored (scene, sample, object) triples).
@@ -39,6 +43,7 @@ struct MetricSuiteResult {
   std::int64_t lrtl_count = 0;  // (scene, sample, object) triples scored
   double kappa = std::numeric_limits<double>::quiet_NaN();     // px^2, compare with kappa_gt
   double kappa_gt = std::numeric_limits<double>::quiet_NaN();  // px^2
+  double energy_distance = std::numeric_limits<double>::quiet_NaN();  // px, lower is better
 };
 
 // Computes the suite (T >= 16, Gy, Gx >= 4, at least 2 clips per set). Results are

@@ -7,5 +7,6 @@ ft_add_library(reports
     report.cc
     leaderboard.cc
     leaderboard_html.cc
+    metric_chart.cc
     point_tracking_table.cc
   PUBLIC_LIBS ft::core ft::metrics ft::benchmarks ft::dataset)

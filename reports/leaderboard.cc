@@ -30,13 +30,68 @@ std::string Exact(double v) {
   return buf;
 }
 
+// Every column's value (null where it is NaN), with its count where it has one.
 OrderedJson MetricsJson(const metrics::MetricSuiteResult& m) {
+  OrderedJson j = OrderedJson::object();
+  for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
+    const double v = c.get(m);
+    j[c.key] = std::isfinite(v) ? OrderedJson(v) : OrderedJson();
+    if (c.count != nullptr) j[std::string(c.key) + "_count"] = c.count(m);
+  }
+  return j;
+}
+
+// The interval of column i of a method (NaN bounds where it has none).
+metrics::Interval IntervalOf(const MethodScore& m, std::size_t i) {
+  const auto& all = m.statistics.intervals;
+  return i < all.size() && all[i] ? *all[i] : metrics::Interval{};
+}
+
+// {"key": [lo, hi], ...} of the per-scene columns, and per column the paired comparison with
+// the best non-privileged method ({"best": true} for that method itself).
+OrderedJson IntervalsJson(const MethodScore& m) {
   const auto num = [](double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(); };
-  return {{"fvmd", num(m.fvmd)},           {"fvmd_s", num(m.fvmd_s)},
-          {"best_of_k", num(m.best_of_k)}, {"mse_min", num(m.mse_min)},
-          {"mse_mean", num(m.mse_mean)},   {"mse_meant", num(m.mse_meant)},
-          {"lrtl", num(Lrtl(m))},          {"lrtl_count", m.lrtl_count},
-          {"kappa", num(m.kappa)},         {"kappa_gt", num(m.kappa_gt)}};
+  OrderedJson j = OrderedJson::object();
+  const std::vector<metrics::MetricColumn>& columns = metrics::MetricColumns();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (!columns[i].per_scene) continue;
+    const metrics::Interval ci = IntervalOf(m, i);
+    j[columns[i].key] = {num(ci.lo), num(ci.hi)};
+  }
+  return j;
+}
+
+OrderedJson ComparisonsJson(const MethodScore& m) {
+  const auto num = [](double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(); };
+  OrderedJson j = OrderedJson::object();
+  const std::vector<metrics::MetricColumn>& columns = metrics::MetricColumns();
+  const benchmarks::MethodStatistics& st = m.statistics;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i < st.best.size() && st.best[i]) {
+      j[columns[i].key] = {{"best", true}};
+    } else if (i < st.comparisons.size() && st.comparisons[i]) {
+      const benchmarks::MetricComparison& c = *st.comparisons[i];
+      j[columns[i].key] = {{"against", c.against},
+                           {"difference", num(c.difference)},
+                           {"interval", {num(c.interval.lo), num(c.interval.hi)}},
+                           {"resolved", c.resolved}};
+    }
+  }
+  return j;
+}
+
+// A markdown cell: the value ± the half width of its interval; bold for the best
+// non-privileged method and every one not resolved from it.
+std::string MarkdownCell(const MethodScore& m, const metrics::MetricColumn& c) {
+  const std::size_t i = static_cast<std::size_t>(&c - metrics::MetricColumns().data());
+  const benchmarks::MethodStatistics& st = m.statistics;
+  std::string cell = FormatMetric(c.get(m.metrics));
+  const metrics::Interval ci = IntervalOf(m, i);
+  if (std::isfinite(ci.lo)) cell += " ± " + FormatMetric((ci.hi - ci.lo) / 2);
+  const bool best = i < st.best.size() && st.best[i];
+  const bool tied = !m.privileged && i < st.comparisons.size() && st.comparisons[i] &&
+                    !st.comparisons[i]->resolved;
+  return best || tied ? "**" + cell + "**" : cell;
 }
 
 std::string MethodLabel(const MethodScore& m) {
@@ -48,8 +103,32 @@ std::string MethodLabel(const MethodScore& m) {
 
 }  // namespace
 
-double Lrtl(const metrics::MetricSuiteResult& m) {
-  return m.lrtl.has_value() ? *m.lrtl : std::numeric_limits<double>::quiet_NaN();
+std::string ClipNote(const RunConfig& c) {
+  if (!c.clip_margin) return "Coordinates scored as given (no out-of-frame clamp).";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "Before scoring, every coordinate of predictions and truth is clamped to the frame "
+                "extended by %g frame size(s) on every side (the out-of-frame convention).",
+                *c.clip_margin);
+  return buf;
+}
+
+std::string ColumnHeading(const SplitScore& split, const metrics::MetricColumn& column) {
+  std::string h = column.title;
+  if (column.reference == nullptr) return h;
+  // a column read against a reference names the reference's value (the truth's kappa)
+  const metrics::MetricColumn* ref = metrics::FindMetricColumn(column.reference);
+  const double v = split.methods.empty() || ref == nullptr ? NAN : ref->get(split.methods.front().metrics);
+  return h + " (GT " + FormatMetric(v) + ")";
+}
+
+std::string LeaderboardCsvHeader() {
+  std::string h = "split,method";
+  for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
+    h += std::string(",") + c.key;
+    if (c.per_scene) h += std::string(",") + c.key + "_lo," + c.key + "_hi";
+  }
+  return h;
 }
 
 std::vector<fs::path> LeaderboardFiles(const fs::path& out) {
@@ -114,18 +193,16 @@ std::string LeaderboardMarkdown(const Report& report) {
        << s.scenes << " scenes x " << s.futures << " true futures, T = " << s.frames << ", "
        << s.grid_y << " x " << s.grid_x << " query grid, preset " << s.preset << ", simulated with "
        << s.engine << ".\n\n";
-    const double kappa_gt = s.methods.empty() ? NAN : s.methods.front().metrics.kappa_gt;
-    md << "| Method | FVMD ↓ | FVMD(S) ↓ | Best-of-K ↓ | LRTL ↓ | MSE min ↓ | MSE mean ↓ | "
-          "MSE meanT ↓ | kappa (GT "
-       << FormatMetric(kappa_gt) << ") |\n";
-    md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    const std::vector<const metrics::MetricColumn*> columns = metrics::TableColumns();
+    md << "| Method |";
+    for (const metrics::MetricColumn* c : columns) md << " " << ColumnHeading(s, *c) << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < columns.size(); ++i) md << "---:|";
+    md << "\n";
     for (const MethodScore& m : s.methods) {
-      const auto& x = m.metrics;
-      md << "| " << MethodLabel(m) << " | " << FormatMetric(x.fvmd) << " | "
-         << FormatMetric(x.fvmd_s) << " | " << FormatMetric(x.best_of_k) << " | "
-         << FormatMetric(Lrtl(x)) << " | " << FormatMetric(x.mse_min) << " | "
-         << FormatMetric(x.mse_mean) << " | " << FormatMetric(x.mse_meant) << " | "
-         << FormatMetric(x.kappa) << " |\n";
+      md << "| " << MethodLabel(m) << " |";
+      for (const metrics::MetricColumn* c : columns) md << " " << MarkdownCell(m, *c) << " |";
+      md << "\n";
     }
     md << PointTrackingMarkdown(s);
   }
@@ -133,9 +210,12 @@ std::string LeaderboardMarkdown(const Report& report) {
         "forecaster. (floor): oracle-resim with the data's own engine samples the true "
         "distribution of futures — the ground-truth-vs-ground-truth floor every method is read "
         "against.\n\n"
-        "MSE metrics in squared pixels at the data's resolution, LRTL in pixels, kappa (sample "
-        "variance, squared pixels) is compared with the ground truth's (GT). Definitions: "
-        "docs/metrics.md.\n";
+        "MSE metrics in squared pixels at the data's resolution, LRTL and the energy distance in "
+        "pixels, kappa (sample variance, squared pixels) is compared with the ground truth's "
+        "(GT). Each value ± the half width of its 95 % interval (bootstrap over scenes). Bold: "
+        "the best non-privileged method of the column and every method whose difference from it "
+        "is not resolved at 95 % (paired bootstrap). "
+     << ClipNote(c) << " Definitions: docs/metrics.md.\n";
   const bool tracked = std::any_of(r.splits.begin(), r.splits.end(), [](const SplitScore& s) {
     return std::any_of(s.methods.begin(), s.methods.end(),
                        [](const MethodScore& m) { return m.name.rfind("tracked-gt:", 0) == 0; });
@@ -155,14 +235,18 @@ std::string LeaderboardMarkdown(const Report& report) {
 std::string LeaderboardCsv(const Report& report) {
   const BenchmarkResult& r = report.result;
   std::ostringstream csv;
-  csv << kLeaderboardCsvHeader << "\n";
+  csv << LeaderboardCsvHeader() << "\n";
   for (const SplitScore& s : r.splits) {
     for (const MethodScore& m : s.methods) {
-      const auto& x = m.metrics;
-      csv << s.name << "," << m.name << "," << Exact(x.fvmd) << "," << Exact(x.fvmd_s) << ","
-          << Exact(x.best_of_k) << "," << Exact(x.mse_min) << "," << Exact(x.mse_mean) << ","
-          << Exact(x.mse_meant) << "," << Exact(Lrtl(x)) << "," << Exact(x.kappa) << ","
-          << Exact(x.kappa_gt) << "\n";
+      csv << s.name << "," << m.name;
+      const std::vector<metrics::MetricColumn>& columns = metrics::MetricColumns();
+      for (std::size_t i = 0; i < columns.size(); ++i) {
+        csv << "," << Exact(columns[i].get(m.metrics));
+        if (!columns[i].per_scene) continue;
+        const metrics::Interval ci = IntervalOf(m, i);
+        csv << "," << Exact(ci.lo) << "," << Exact(ci.hi);
+      }
+      csv << "\n";
     }
   }
   return csv.str();
@@ -180,6 +264,12 @@ OrderedJson LeaderboardJson(const Report& report) {
                   {"predictions_computed", r.computed},
                   {"predictions_reused", r.reused}};
   j["skipped"] = r.skipped;
+  j["statistics"] = {{"intervals", "percentile bootstrap over the scenes of a split"},
+                     {"resamples", metrics::kBootstrapResamples},
+                     {"seed", metrics::kBootstrapSeed},
+                     {"level", metrics::kBootstrapLevel},
+                     {"clip_margin", r.config.clip_margin ? OrderedJson(*r.config.clip_margin)
+                                                          : OrderedJson()}};
   OrderedJson splits = OrderedJson::array();
   for (const SplitScore& s : r.splits) {
     OrderedJson sj = {{"name", s.name},
@@ -204,6 +294,8 @@ OrderedJson LeaderboardJson(const Report& report) {
                          {"privileged", m.privileged},
                          {"floor", m.floor},
                          {"metrics", MetricsJson(m.metrics)},
+                         {"intervals", IntervalsJson(m)},
+                         {"comparisons", ComparisonsJson(m)},
                          {"timings",
                           {{"predict_seconds", m.predict_seconds},
                            {"score_seconds", m.score_seconds},

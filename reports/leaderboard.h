@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/json_io.h"
-#include "metrics/metric_suite.h"
+#include "metrics/metric_columns.h"
 #include "reports/report.h"
 
 namespace ft::reports {
@@ -25,20 +25,23 @@ namespace ft::reports {
 // The four files' paths in `out`, in the order above.
 std::vector<std::filesystem::path> LeaderboardFiles(const std::filesystem::path& out);
 
-// The CSV header, exactly.
-inline constexpr const char* kLeaderboardCsvHeader =
-    "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt";
+// The CSV header: split, method, then the metric columns (metrics/metric_columns.h).
+std::string LeaderboardCsvHeader();
+
+// A metric column's heading in a split's table: its title, and for a column read against a
+// reference the reference's value ("kappa (GT 448.4)").
+std::string ColumnHeading(const benchmarks::SplitScore& split, const metrics::MetricColumn& column);
 
 std::string LeaderboardMarkdown(const Report& report);
 std::string LeaderboardCsv(const Report& report);
 OrderedJson LeaderboardJson(const Report& report);
 std::string LeaderboardHtml(const Report& report);
 
+// The sentence that states the run's out-of-frame convention (RunConfig::clip_margin).
+std::string ClipNote(const benchmarks::RunConfig& config);
+
 // A metric value as the tables print it: 3-4 significant digits, "n/a" for NaN.
 std::string FormatMetric(double value);
-
-// LRTL, NaN when no object had enough grid points.
-double Lrtl(const metrics::MetricSuiteResult& m);
 
 // `s` with &, <, > and " escaped for HTML text and attributes.
 std::string HtmlEscape(const std::string& s);

@@ -1,13 +1,18 @@
-// leaderboard.html: one self-contained page (no external resources, no scripts): the tables,
-// a bar chart per metric (inline SVG) and sampled trajectories over frame 0 (inline PNG as a
-// CSS background, tracks as inline SVG paths coloured blue -> purple -> pink with time).
+// leaderboard.html: one self-contained page (no external resources): the tables with their
+// 95 % intervals, sortable by a click on a column (a small inline script; the rows are
+// written sorted by the headline metric, privileged rows in a body of their own), a bar chart
+// per metric (inline SVG, metric_chart.h) and sampled trajectories over frame 0 (inline PNG as
+// a CSS background, tracks as inline SVG paths coloured blue -> purple -> pink with time), one
+// wrapping row of pictures per scene.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <tuple>
 
 #include "core/progress.h"
 #include "reports/leaderboard.h"
+#include "reports/metric_chart.h"
 #include "reports/point_tracking_table.h"
 
 namespace ft::reports {
@@ -39,6 +44,7 @@ namespace {
 
 using benchmarks::BenchmarkResult;
 using benchmarks::MethodScore;
+using benchmarks::MethodStatistics;
 using benchmarks::RunConfig;
 using benchmarks::SplitScore;
 
@@ -57,22 +63,49 @@ std::string TimeColour(double s) {
   return buf;
 }
 
-struct MetricColumn {
-  const char* key;
-  const char* title;
-  double (*get)(const metrics::MetricSuiteResult&);
-};
+using metrics::MetricColumn;
 
-const MetricColumn kColumns[] = {
-    {"fvmd", "FVMD ↓", [](const metrics::MetricSuiteResult& m) { return m.fvmd; }},
-    {"fvmd_s", "FVMD(S) ↓", [](const metrics::MetricSuiteResult& m) { return m.fvmd_s; }},
-    {"best_of_k", "Best-of-K ↓", [](const metrics::MetricSuiteResult& m) { return m.best_of_k; }},
-    {"lrtl", "LRTL ↓", [](const metrics::MetricSuiteResult& m) { return Lrtl(m); }},
-    {"mse_min", "MSE min ↓", [](const metrics::MetricSuiteResult& m) { return m.mse_min; }},
-    {"mse_mean", "MSE mean ↓", [](const metrics::MetricSuiteResult& m) { return m.mse_mean; }},
-    {"mse_meant", "MSE meanT ↓", [](const metrics::MetricSuiteResult& m) { return m.mse_meant; }},
-    {"kappa", "kappa", [](const metrics::MetricSuiteResult& m) { return m.kappa; }},
-};
+// Sorting the tables by a click on a column heading (again: the other direction), each body
+// on its own so that the privileged rows stay apart; "#sort=<key>" in the address sorts every
+// table by that column on load. It also records on <html> whether the page is wider than the
+// window (data-overflow), which the browser test reads.
+constexpr const char* kSortScript = R"js((function () {
+  function sortBy(table, key, dir) {
+    var heads = Array.prototype.slice.call(table.tHead.rows[0].cells);
+    var col = heads.findIndex(function (th) { return th.dataset.sort === key; });
+    if (col < 0) return;
+    Array.prototype.forEach.call(table.tBodies, function (body) {
+      var rows = Array.prototype.slice.call(body.rows);
+      rows.sort(function (a, b) {
+        var x = a.cells[col].dataset.value, y = b.cells[col].dataset.value;
+        if (x === '' || y === '') return (x === '') - (y === '');
+        return dir * (parseFloat(x) - parseFloat(y));
+      });
+      rows.forEach(function (r) { body.appendChild(r); });
+    });
+    heads.forEach(function (th) { th.classList.toggle('sorted', th.dataset.sort === key); });
+    table.dataset.sortedBy = key;
+    table.dataset.sortDir = dir > 0 ? 'asc' : 'desc';
+  }
+  var tables = document.querySelectorAll('table.leaderboard');
+  Array.prototype.forEach.call(tables, function (t) {
+    t.tHead.addEventListener('click', function (e) {
+      var th = e.target.closest('th[data-sort]');
+      if (!th) return;
+      var again = t.dataset.sortedBy === th.dataset.sort && t.dataset.sortDir === 'asc';
+      sortBy(t, th.dataset.sort, again ? -1 : 1);
+    });
+  });
+  var asked = /sort=([a-z_]+)/.exec(location.hash);
+  if (asked) Array.prototype.forEach.call(tables, function (t) { sortBy(t, asked[1], 1); });
+  function fit() {
+    var d = document.documentElement;
+    d.dataset.overflow = d.scrollWidth > d.clientWidth ? 'yes' : 'no';
+  }
+  fit();
+  window.addEventListener('resize', fit);
+})();
+)js";
 
 std::string RowClass(const MethodScore& m) {
   std::string c = m.privileged ? "privileged" : "method";
@@ -89,61 +122,79 @@ std::string Badges(const MethodScore& m) {
   return b;
 }
 
-void Table(const SplitScore& s, std::ostringstream& h) {
-  h << "<table class=\"leaderboard\" data-split=\"" << Escape(s.name)
-    << "\">\n<thead><tr><th>Method</th>";
-  for (const auto& c : kColumns) h << "<th>" << c.title << "</th>";
-  h << "</tr></thead>\n<tbody>\n";
-  for (const MethodScore& m : s.methods) {
-    h << "<tr class=\"" << RowClass(m) << "\"><td class=\"name\">" << Escape(m.name) << Badges(m)
-      << "</td>";
-    for (const auto& c : kColumns) {
-      h << "<td data-metric=\"" << c.key << "\">" << FormatMetric(c.get(m.metrics)) << "</td>";
-    }
-    h << "</tr>\n";
-  }
-  const double kappa_gt = s.methods.empty() ? NAN : s.methods.front().metrics.kappa_gt;
-  h << "</tbody></table>\n<p class=\"note\">kappa of the ground truth: " << FormatMetric(kappa_gt)
-    << " px². MSE in px², LRTL in px.</p>\n";
+// The rows in display order: the non-privileged methods, then the privileged ones, each by
+// the headline metric (lower first, unknown values last, ties in registry order).
+std::vector<std::size_t> DisplayOrder(const SplitScore& s) {
+  std::vector<std::size_t> order(s.methods.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const MetricColumn& headline = metrics::HeadlineColumn();
+  const auto key = [&](std::size_t i) {
+    const double v = metrics::RankingFigure(headline, s.methods[i].metrics);
+    return std::make_tuple(s.methods[i].privileged, !std::isfinite(v),
+                           std::isfinite(v) ? v : 0.0);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  return order;
 }
 
-// A horizontal bar chart of one metric over the methods.
-void Chart(const SplitScore& s, const MetricColumn& c, std::ostringstream& h) {
-  const int bar = 18, gap = 6, label_w = 170, plot_w = 220, value_w = 70;
-  const int height = 28 + static_cast<int>(s.methods.size()) * (bar + gap);
-  const int width = label_w + plot_w + value_w;
-  // kappa is read against the ground truth's: drawn as a dashed reference line
-  const bool kappa = std::string(c.key) == "kappa";
-  const double reference = kappa && !s.methods.empty() ? s.methods.front().metrics.kappa_gt : NAN;
-  double max = std::isfinite(reference) ? reference : 0.0;
-  for (const MethodScore& m : s.methods) {
-    const double v = c.get(m.metrics);
-    if (std::isfinite(v)) max = std::max(max, std::fabs(v));
+// A number for the sort script: %.17g, or empty (sorted last) for NaN.
+std::string SortValue(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// One metric cell: the value, its interval's half width below, a mark where it is the best
+// non-privileged value or not resolved from it.
+void Cell(const MethodScore& m, const MetricColumn& c, std::ostringstream& h) {
+  const std::size_t i = static_cast<std::size_t>(&c - metrics::MetricColumns().data());
+  const MethodStatistics& st = m.statistics;
+  const bool best = i < st.best.size() && st.best[i];
+  const bool tied = !m.privileged && i < st.comparisons.size() && st.comparisons[i] &&
+                    !st.comparisons[i]->resolved;
+  h << "<td data-metric=\"" << c.key << "\" data-value=\""
+    << SortValue(metrics::RankingFigure(c, m.metrics)) << "\""
+    << (best ? " class=\"best\"" : tied ? " class=\"tied\"" : "") << ">"
+    << FormatMetric(c.get(m.metrics));
+  if (i < st.intervals.size() && st.intervals[i] && std::isfinite(st.intervals[i]->lo)) {
+    h << "<br><span class=\"ci\" title=\"95 % interval [" << FormatMetric(st.intervals[i]->lo)
+      << ", " << FormatMetric(st.intervals[i]->hi) << "]\">± "
+      << FormatMetric((st.intervals[i]->hi - st.intervals[i]->lo) / 2) << "</span>";
   }
-  h << "<svg class=\"chart\" data-metric=\"" << c.key
-    << "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << width << " " << height << "\" role=\"img\" aria-label=\"" << c.key
-    << "\">\n<text x=\"0\" y=\"16\" class=\"ctitle\">" << c.title << "</text>\n";
-  int y = 28;
-  for (const MethodScore& m : s.methods) {
-    const double v = c.get(m.metrics);
-    const double len = (std::isfinite(v) && max > 0) ? std::max(0.0, v) / max * plot_w : 0.0;
-    const char* fill = m.floor ? "#2a9d8f" : m.privileged ? "#8d99ae" : "#5b5bd6";
-    char len_s[32];
-    std::snprintf(len_s, sizeof len_s, "%.1f", std::max(len, 1.0));
-    h << "<text x=\"" << label_w - 6 << "\" y=\"" << y + 13 << "\" text-anchor=\"end\">"
-      << Escape(m.name) << "</text><rect x=\"" << label_w << "\" y=\"" << y << "\" width=\""
-      << len_s << "\" height=\"" << bar << "\" fill=\"" << fill << "\"/><text x=\""
-      << label_w + len + 4 << "\" y=\"" << y + 13 << "\">" << FormatMetric(v) << "</text>\n";
-    y += bar + gap;
+  h << "</td>";
+}
+
+void Table(const SplitScore& s, const std::vector<std::size_t>& order, std::ostringstream& h) {
+  const std::vector<const MetricColumn*> columns = metrics::TableColumns();
+  h << "<table class=\"leaderboard\" data-split=\"" << Escape(s.name) << "\" data-sorted-by=\""
+    << metrics::HeadlineColumn().key << "\" data-sort-dir=\"asc\">\n<thead><tr><th>Method</th>";
+  for (const MetricColumn* c : columns) {
+    h << "<th data-sort=\"" << c->key << "\" title=\"click to sort\""
+      << (c == &metrics::HeadlineColumn() ? " class=\"sorted\"" : "") << ">" << c->title << "</th>";
   }
-  if (std::isfinite(reference) && max > 0) {
-    const double x = label_w + reference / max * plot_w;
-    h << "<line class=\"reference\" x1=\"" << x << "\" y1=\"24\" x2=\"" << x << "\" y2=\"" << y
-      << "\" stroke=\"#e76f51\" stroke-dasharray=\"4 3\"/><text x=\"" << x + 3 << "\" y=\"" << 24
-      << "\" fill=\"#e76f51\">ground truth " << FormatMetric(reference) << "</text>\n";
+  h << "</tr></thead>\n";
+  bool privileged_body = false;
+  h << "<tbody class=\"methods\">\n";
+  for (std::size_t i : order) {
+    const MethodScore& m = s.methods[i];
+    if (m.privileged && !privileged_body) {
+      h << "</tbody>\n<tbody class=\"references\">\n";
+      privileged_body = true;
+    }
+    h << "<tr class=\"" << RowClass(m) << "\"><td class=\"name\">" << Escape(m.name) << Badges(m)
+      << "</td>";
+    for (const MetricColumn* c : columns) Cell(m, *c, h);
+    h << "</tr>\n";
   }
-  h << "</svg>\n";
+  const MetricColumn* ref = metrics::FindMetricColumn("kappa_gt");
+  const double kappa_gt = s.methods.empty() ? NAN : ref->get(s.methods.front().metrics);
+  h << "</tbody></table>\n<p class=\"note\">kappa of the ground truth: " << FormatMetric(kappa_gt)
+    << " px². MSE in px², LRTL and energy distance in px. Below each value: the half width of its "
+       "95 % interval (bootstrap over scenes). <b>Bold</b>: the best non-privileged method; "
+       "<u>underlined</u>: not resolved from it at 95 % (paired bootstrap). Rows are sorted by "
+    << metrics::HeadlineColumn().title << "; click a column to sort by it.</p>\n";
 }
 
 // Tracks over frame 0: one path per time step, holding that step's segment of every track.
@@ -194,7 +245,13 @@ std::string LeaderboardHtml(const Report& report) {
        ".charts{display:flex;flex-wrap:wrap;gap:12px 28px;margin:12px 0}\n"
        "svg.chart text{font-size:12px;fill:#333}svg.chart "
        "text.ctitle{font-weight:600;font-size:13px}\n"
-       ".pictures{display:grid;gap:6px 8px;margin:12px 0}\n"
+       ".pictures{display:flex;flex-wrap:wrap;gap:6px 8px;margin:6px 0 14px}\n"
+       "table.leaderboard th[data-sort]{cursor:pointer}"
+       "table.leaderboard th.sorted{background:#e2e2ee}\n"
+       "table.leaderboard tbody.references{border-top:2px solid #999}\n"
+       "td.best{font-weight:700}td.tied{text-decoration:underline}\n"
+       "span.ci{font-size:11px;color:#666;font-weight:400}\n"
+       "svg.chart text.axis{font-size:10px;fill:#777}\n"
        "figure.traj{margin:0}figure.traj figcaption{font-size:11px;color:#444;text-align:center}\n"
        ".frame{background-size:100% 100%;image-rendering:auto}\n"
        "svg.traj path{fill:none;stroke-width:1.6;stroke-linecap:round}\n"
@@ -220,7 +277,8 @@ std::string LeaderboardHtml(const Report& report) {
     << "</code>; run took " << FormatDuration(r.seconds)
     << ". <span class=\"badge priv\">privileged</span> rows read the "
     << "true scene; the <span class=\"badge floor\">floor</span> row re-simulates it with the "
-       "data's own engine (ground truth vs ground truth) — every method is read against it.</p>\n";
+       "data's own engine (ground truth vs ground truth) — every method is read against it. "
+    << Escape(ClipNote(c)) << "</p>\n";
 
   for (std::size_t s = 0; s < r.splits.size(); ++s) {
     const SplitScore& split = r.splits[s];
@@ -229,26 +287,28 @@ std::string LeaderboardHtml(const Report& report) {
       << split.futures << " true futures, T = " << split.frames << ", " << split.grid_y << " x "
       << split.grid_x << " grid, preset " << Escape(split.preset) << ", simulated with "
       << Escape(split.engine) << ".</p>\n";
-    Table(split, h);
+    const std::vector<std::size_t> order = DisplayOrder(split);
+    Table(split, order, h);
     h << "<div class=\"charts\">\n";
-    for (const auto& col : kColumns) Chart(split, col, h);
+    for (const MetricColumn* col : metrics::TableColumns()) h << MetricChart(split, *col, order);
     h << "</div>\n" << PointTrackingHtml(split);
 
     const std::vector<ScenePicture>& pictures = report.pictures[s];
     if (!pictures.empty()) {
       h << "<h3>Sampled trajectories (sample 0) over frame 0</h3>\n<p class=\"note\">Time: "
         << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ".</p>\n";
-      h << "<div class=\"pictures\" style=\"grid-template-columns:repeat("
-        << split.methods.size() + 1 << ",max-content)\">\n";
+      // one wrapping row per scene: the truth, then the methods in table order
       for (std::size_t i = 0; i < pictures.size(); ++i) {
         const ScenePicture& p = pictures[i];
+        h << "<div class=\"pictures\" data-scene=\"" << Escape(p.id) << "\">\n";
         Trajectories(p, p.truth, css[s][i], "scene " + p.id + ": ground truth", h);
-        for (std::size_t m = 0; m < p.methods.size() && m < split.methods.size(); ++m) {
+        for (std::size_t m : order) {
+          if (m >= p.methods.size()) continue;
           Trajectories(p, p.methods[m], css[s][i], "scene " + p.id + ": " + split.methods[m].name,
                        h);
         }
+        h << "</div>\n";
       }
-      h << "</div>\n";
     }
     h << "</section>\n";
   }
@@ -257,7 +317,7 @@ std::string LeaderboardHtml(const Report& report) {
     for (const std::string& s : r.skipped) h << "<li>" << Escape(s) << "</li>\n";
     h << "</ul>\n";
   }
-  h << "</body></html>\n";
+  h << "<script>\n" << kSortScript << "</script>\n</body></html>\n";
   return h.str();
 }
 

@@ -33,6 +33,7 @@ OrderedJson ConfigJson(const Report& report) {
           {"train_split", c.train_split},
           {"checkpoints", c.checkpoints.string()},
           {"fvmd_accel", c.fvmd_accel},
+          {"clip_margin", c.clip_margin ? OrderedJson(*c.clip_margin) : OrderedJson()},
           {"seed", c.seed},
           {"pictures", report.options.pictures},
           {"skip_unavailable", c.skip_unavailable},

@@ -4,10 +4,12 @@
 //                                      built-in method, writes ./leaderboard
 //   run-benchmark --data DIR --methods a,b,c [--samples K] [--splits eval-id,...]
 //                 [--out REPORT_DIR] [--threads N] [--train-split train] [--seed S]
+//                 [--clip-margin M|none]
 //                                      scores the methods on a dataset (docs/benchmark.md)
 //   run-benchmark --list               the methods compiled into this build
 //   run-benchmark score --gt GT.npy --pred PRED.npy [--objects OBJ.npy]
-//                       [--fvmd-accel reference|second-difference] --json OUT.json [--threads N]
+//                       [--fvmd-accel reference|second-difference] [--clip-frame W,H
+//                       [--clip-margin M]] --json OUT.json [--threads N]
 //                                      scores arrays of forecasts (docs/metrics.md)
 //   run-benchmark track-score --gt-tracks G --gt-visible GV --pred-tracks P --pred-visible PV
 //                             --json OUT [--size W,H] [--subset all|moving]
@@ -106,6 +108,11 @@ int main(int argc, char** argv) {
   app.add_option("--fvmd-accel", run.fvmd_accel, "FVMD acceleration: reference | second-difference")
       ->capture_default_str();
   app.add_option("--seed", run.seed, "benchmark seed")->capture_default_str();
+  std::string clip_margin;
+  app.add_option("--clip-margin", clip_margin,
+                 "out-of-frame convention: clamp every coordinate to the frame extended by M "
+                 "frame sizes on every side before scoring (default 1: [-W, 2W] x [-H, 2H]), "
+                 "or none");
   app.add_option("--pictures", report.pictures, "scenes per split drawn in the HTML report")
       ->capture_default_str();
   app.add_option("--cache", cache,
@@ -118,7 +125,7 @@ int main(int argc, char** argv) {
 
   // score: arrays of forecasts
   ft::benchmarks::ScoreConfig config;
-  std::string gt, pred, objects, json;
+  std::string gt, pred, objects, json, clip_frame, score_clip_margin;
   CLI::App* score = app.add_subcommand(
       "score",
       "Score predicted track grids against ground-truth futures (.npy arrays) and "
@@ -132,6 +139,11 @@ int main(int argc, char** argv) {
                    "FVMD acceleration: reference (the public code) or second-difference "
                    "(the paper's text)")
       ->capture_default_str();
+  score->add_option("--clip-frame", clip_frame,
+                    "W,H: clamp every coordinate to this frame (pixels) extended by --clip-margin "
+                    "frame sizes on every side before scoring (default: the arrays as given)");
+  score->add_option("--clip-margin", score_clip_margin,
+                    "with --clip-frame: the margin in frame sizes (default 1: [-W, 2W] x [-H, 2H])");
   score->add_option("--json", json, "output report (written atomically)")->required();
   score->add_option("--threads", config.threads, "worker threads, 0 = all cores")
       ->capture_default_str();
@@ -171,6 +183,16 @@ int main(int argc, char** argv) {
       config.pred = pred;
       config.objects = objects;
       config.json = json;
+      if (!clip_frame.empty()) {
+        config.clip = ft::benchmarks::ParseClipFrame(clip_frame);
+        if (!score_clip_margin.empty()) {
+          const std::optional<double> m = ft::benchmarks::ParseClipMargin(score_clip_margin);
+          if (!m) throw ft::InputError("--clip-margin none: leave out --clip-frame instead");
+          config.clip->margin = *m;
+        }
+      } else if (!score_clip_margin.empty()) {
+        throw ft::InputError("--clip-margin needs --clip-frame W,H (the arrays' frame size)");
+      }
       ft::benchmarks::RunScore(config);
       return ft::kExitSuccess;
     }
@@ -186,7 +208,7 @@ int main(int argc, char** argv) {
       // the embedded default: only the output, cache and thread flags apply
       for (const char* flag :
            {"--methods", "--samples", "--splits", "--train-split", "--shard", "--checkpoints",
-            "--fvmd-accel", "--seed", "--pictures", "--trackers"}) {
+            "--fvmd-accel", "--seed", "--pictures", "--trackers", "--clip-margin"}) {
         if (app.count(flag) > 0) {
           throw ft::InputError(std::string(flag) +
                                " needs --data (without --data run-benchmark runs "
@@ -209,6 +231,7 @@ int main(int argc, char** argv) {
     }
     run.data = data;
     if (!out.empty()) run.out = out;
+    if (!clip_margin.empty()) run.clip_margin = ft::benchmarks::ParseClipMargin(clip_margin);
     if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
     if (!shard.empty()) {
       run.shard = ft::ParseShard(shard);

@@ -12,3 +12,5 @@ ft_add_test(benchmarks_video_mapping_test SOURCES video_mapping_test.cc LIBS ft:
 # the checked reads of a user's folder of .npy files against FIFOs, devices, symlink loops and
 # files that change between the check and the read
 ft_add_test(benchmarks_external_files_test SOURCES external_files_test.cc LIBS ft::benchmarks)
+# per-scene bootstrap intervals and the paired comparisons with the best method
+ft_add_test(benchmarks_split_statistics_test SOURCES split_statistics_test.cc LIBS ft::benchmarks)

@@ -148,7 +148,8 @@ TEST_F(ScoreArraysTest, ReportHoldsTheMetricKeysThenTheConfig) {
   std::vector<std::string> keys;
   for (const auto& item : report.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean",
-                                            "mse_meant", "kappa", "kappa_gt", "config"}));
+                                            "mse_meant", "kappa", "kappa_gt", "energy_distance",
+                                            "config"}));
   EXPECT_EQ(report["fvmd"].get<double>(), r.fvmd);  // full precision round trip
   EXPECT_EQ(report["mse_min"].get<double>(), r.mse_min);
   EXPECT_EQ(report["config"]["fvmd_accel"], "second-difference");

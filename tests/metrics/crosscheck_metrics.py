@@ -10,7 +10,9 @@ sees it. The C++ library instead works per frame, in a compact 640-dimensional b
 `reference` variant, in the sample span for small sets, and with a Cholesky-symmetrised
 eigenproblem, so agreement checks those shortcuts too.
 
-Tolerances: 1e-6 relative for the MSE-type metrics (and kappa, lrtl), 1e-4 for FVMD.
+Tolerances: 1e-6 relative for the MSE-type metrics (and kappa, lrtl, the energy distance), 1e-4
+for FVMD. One case throws a few points far outside the frame and scores with --clip-frame: the
+NumPy side clamps the arrays itself first.
 Exit status: 0 pass, 1 mismatch, 77 skipped (NumPy missing; CTest SKIP_RETURN_CODE).
 """
 import argparse
@@ -105,6 +107,20 @@ def mse_metrics(gt, pred):
             "mse_mean": np.mean(mean), "mse_meant": np.mean(meant)}
 
 
+def energy_distance(gt, pred):
+    """Unbiased energy distance per scene with d = sqrt(mse), averaged over scenes."""
+    vals = []
+    for s in range(gt.shape[0]):
+        x, y = pred[s], gt[s]
+        d = lambda a, b: np.sqrt(mse(a, b))
+        k, f = x.shape[0], y.shape[0]
+        cross = np.mean([d(x[i], y[j]) for i in range(k) for j in range(f)])
+        xx = sum(d(x[i], x[j]) for i in range(k) for j in range(k) if i != j) / (k * (k - 1))
+        yy = sum(d(y[i], y[j]) for i in range(f) for j in range(f) if i != j) / (f * (f - 1))
+        vals.append(2 * cross - xx - yy)
+    return float(np.mean(vals))
+
+
 def kappa(tracks):
     vals = []
     for s in range(tracks.shape[0]):
@@ -182,21 +198,32 @@ def fvmd_metrics(gt, pred, accel):
 
 
 # ---------------------------------------------------------------- comparison
-MSE_KEYS = ["best_of_k", "mse_min", "mse_mean", "mse_meant", "kappa", "kappa_gt", "lrtl"]
+MSE_KEYS = ["best_of_k", "mse_min", "mse_mean", "mse_meant", "kappa", "kappa_gt", "lrtl",
+            "energy_distance"]
 FVMD_KEYS = ["fvmd", "fvmd_s"]
 
 
 def run_case(name, tool, workdir, rng, scenes, k_gt, k_pred, frames, gh, gw, accel, obj_dtype,
-             threads):
+             threads, clip=None):
     objects = make_objects(rng, scenes, gh, gw, obj_dtype if obj_dtype else np.int64)
     gt = make_tracks(rng, scenes, k_gt, frames, gh, gw, objects)
     pred = make_tracks(rng, scenes, k_pred, frames, gh, gw, objects)
+    if clip is not None:
+        # a few points thrown far outside the frame, then the out-of-frame convention
+        gt[0, 0, -1, 0, 0] = (1e5, -3e4)
+        pred[-1, -1, frames // 2, 1, 1] = (-2e5, 7e4)
     paths = {n: os.path.join(workdir, f"{name}_{n}.npy") for n in ("gt", "pred", "obj")}
     np.save(paths["gt"], gt)
     np.save(paths["pred"], pred)
     out = os.path.join(workdir, f"{name}.json")
     cmd = [tool, "score", "--gt", paths["gt"], "--pred", paths["pred"], "--json", out,
            "--fvmd-accel", accel, "--threads", str(threads)]
+    if clip is not None:
+        w, h, margin = clip
+        cmd += ["--clip-frame", f"{w},{h}", "--clip-margin", str(margin)]
+        lo, hi = np.array([-margin * w, -margin * h]), np.array([(1 + margin) * w, (1 + margin) * h])
+        gt = np.clip(gt, lo.astype(np.float32), hi.astype(np.float32))
+        pred = np.clip(pred, lo.astype(np.float32), hi.astype(np.float32))
     if obj_dtype is not None:
         np.save(paths["obj"], objects)
         cmd += ["--objects", paths["obj"]]
@@ -209,6 +236,7 @@ def run_case(name, tool, workdir, rng, scenes, k_gt, k_pred, frames, gh, gw, acc
 
     want = mse_metrics(gt, pred)
     want["kappa"], want["kappa_gt"] = kappa(pred), kappa(gt)
+    want["energy_distance"] = energy_distance(gt, pred)
     if obj_dtype is not None:
         want["lrtl"] = lrtl(pred, objects)
     want.update(fvmd_metrics(gt, pred, accel))
@@ -246,6 +274,7 @@ def main():
             ("cropped_second_difference", 2, 4, 3, 17, 10, 9, "second-difference", np.int64, 1),
             ("large_set_reference", 1, 36, 40, 24, 8, 8, "reference", None, 2),
             ("large_set_second_difference", 1, 36, 40, 24, 8, 8, "second-difference", np.int32, 2),
+            ("clipped_reference", 2, 5, 6, 18, 8, 8, "reference", np.uint8, 2, (256, 192, 1.0)),
         ]
         ok = True
         for case in cases:

@@ -62,8 +62,30 @@ TEST(Leaderboard, FormatsMetricsAndBase64) {
   EXPECT_EQ(Base64("fo"), "Zm8=");
   EXPECT_EQ(Base64("foo"), "Zm9v");
   EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
-  EXPECT_STREQ(kLeaderboardCsvHeader,
-               "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt");
+}
+
+TEST(Leaderboard, CsvHasEveryColumnWithTheIntervalBesideEachPerSceneMetric) {
+  EXPECT_EQ(LeaderboardCsvHeader(),
+            "split,method,fvmd,fvmd_s,fvmd_s_lo,fvmd_s_hi,best_of_k,best_of_k_lo,best_of_k_hi,"
+            "mse_min,mse_min_lo,mse_min_hi,mse_mean,mse_mean_lo,mse_mean_hi,mse_meant,"
+            "mse_meant_lo,mse_meant_hi,lrtl,lrtl_lo,lrtl_hi,kappa,kappa_lo,kappa_hi,kappa_gt,"
+            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi");
+  Report r = SmallReport();
+  benchmarks::MethodScore& m = r.result.splits[0].methods[0];
+  m.metrics.best_of_k = 7.5;
+  m.statistics.intervals.assign(metrics::MetricColumns().size(), std::nullopt);
+  const std::size_t b = static_cast<std::size_t>(metrics::FindMetricColumn("best_of_k") -
+                                                 metrics::MetricColumns().data());
+  m.statistics.intervals[b] = metrics::Interval{6.25, 8.75};
+  const std::string csv = LeaderboardCsv(r);
+  EXPECT_THAT(csv, HasSubstr("\neval-id,static,12.5,,,,7.5,6.25,8.75,"));
+  EXPECT_THAT(LeaderboardMarkdown(r), HasSubstr("| 7.50 ± 1.25 |"));
+  const OrderedJson j = LeaderboardJson(r);
+  const OrderedJson& intervals = j.at("splits")[0].at("methods")[0].at("intervals");
+  EXPECT_EQ(intervals.at("best_of_k"), OrderedJson({6.25, 8.75}));
+  EXPECT_TRUE(intervals.at("fvmd_s")[0].is_null());
+  EXPECT_FALSE(intervals.contains("fvmd"));  // one distance over all scenes: no interval
+  EXPECT_EQ(j.at("statistics").at("resamples"), metrics::kBootstrapResamples);
 }
 
 TEST(Leaderboard, MarkdownHasTheTitleTheMarkedRowsAndPointsAtTheDefinitions) {
@@ -82,25 +104,51 @@ TEST(Leaderboard, JsonRecordsTheConfigWithTheReportsOptionsInPlace) {
   for (const auto& [key, value] : j.at("config").items()) keys.push_back(key);
   EXPECT_EQ(keys,
             (std::vector<std::string>{"data", "methods", "trackers", "samples", "splits", "out",
-                                      "threads", "train_split", "checkpoints", "fvmd_accel", "seed",
-                                      "pictures", "skip_unavailable", "title"}));
+                                      "threads", "train_split", "checkpoints", "fvmd_accel",
+                                      "clip_margin", "seed", "pictures", "skip_unavailable",
+                                      "title"}));
   EXPECT_EQ(j.at("config").at("pictures"), 0);
 }
 
 TEST(Leaderboard, HtmlIsSelfContained) {
   const std::string html = LeaderboardHtml(SmallReport());
   EXPECT_THAT(html, HasSubstr("<title>a title</title>"));
-  EXPECT_THAT(html, HasSubstr("<table class=\"leaderboard\" data-split=\"eval-id\">"));
-  EXPECT_THAT(html, Not(HasSubstr("<script")));
+  EXPECT_THAT(html, HasSubstr("<table class=\"leaderboard\" data-split=\"eval-id\""));
+  // nothing is fetched: the one script is inline, no stylesheet, image or script is linked
+  EXPECT_THAT(html, HasSubstr("<script>\n"));
+  for (const char* external : {"<script src", "<link", " src=\"http", "url(http", "@import"}) {
+    EXPECT_THAT(html, Not(HasSubstr(external))) << external;
+  }
   EXPECT_THAT(html, Not(HasSubstr("METRICS.md")));
+}
+
+TEST(Leaderboard, HtmlRowsAreSortedByTheHeadlineMetricWithPrivilegedRowsApart) {
+  Report r = SmallReport();
+  auto& methods = r.result.splits[0].methods;
+  methods[0].metrics.fvmd_s = 30.0;  // static
+  methods[1].metrics.fvmd_s = 1.0;   // the floor: best, but privileged
+  benchmarks::MethodScore nn = methods[0];
+  nn.name = nn.spec = "nearest-neighbour";
+  nn.metrics.fvmd_s = 20.0;
+  methods.push_back(nn);
+  const std::string html = LeaderboardHtml(r);
+  const std::size_t a = html.find("<td class=\"name\">nearest-neighbour");
+  const std::size_t b = html.find("<td class=\"name\">static");
+  const std::size_t refs = html.find("<tbody class=\"references\">");
+  const std::size_t c = html.find("<td class=\"name\">oracle-resim:bullet");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(refs, std::string::npos);
+  EXPECT_LT(a, b);
+  EXPECT_LT(b, refs);
+  EXPECT_LT(refs, c);
 }
 
 TEST(Leaderboard, WritesAllFourFilesAndRemovesThem) {
   const fs::path out = benchmarks::testing::FreshTempDir("ft_reports_write");
   WriteLeaderboard(SmallReport(), out);
   for (const fs::path& f : LeaderboardFiles(out)) EXPECT_TRUE(fs::is_regular_file(f)) << f;
-  EXPECT_EQ(ReadFile(out / "leaderboard.csv").substr(0, std::string(kLeaderboardCsvHeader).size()),
-            kLeaderboardCsvHeader);
+  EXPECT_EQ(ReadFile(out / "leaderboard.csv").substr(0, LeaderboardCsvHeader().size() + 1),
+            LeaderboardCsvHeader() + "\n");
   RemoveLeaderboard(out);
   for (const fs::path& f : LeaderboardFiles(out)) EXPECT_FALSE(fs::exists(f)) << f;
   RemoveLeaderboard(out / "not-there");  // nothing to remove is fine

@@ -83,7 +83,8 @@ TEST_F(ScoreCliTest, WritesTheMetricKeysInOrder) {
   std::vector<std::string> keys;
   for (const auto& item : ordered.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean",
-                                            "mse_meant", "kappa", "kappa_gt", "config"}));
+                                            "mse_meant", "kappa", "kappa_gt", "energy_distance",
+                                            "config"}));
   for (const char* key :
        {"fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean", "mse_meant", "kappa", "kappa_gt"}) {
     EXPECT_TRUE(report[key].is_number()) << key;
@@ -122,6 +123,26 @@ TEST_F(ScoreCliTest, SameNumbersForAnyThreadCountAndAccelVariant) {
   EXPECT_NE(second["fvmd"], one["fvmd"]);
   EXPECT_EQ(second["best_of_k"], one["best_of_k"]);
   EXPECT_EQ(second["config"]["fvmd_accel"], "second-difference");
+}
+
+TEST_F(ScoreCliTest, ClipFrameClampsBothSidesAndIsRecorded) {
+  ASSERT_EQ(RunTool(Args()).code, 0);
+  const ft::Json plain = ft::ReadJsonFile(dir_ / "out.json");
+  EXPECT_TRUE(plain["config"]["clip"].is_null());
+  // a frame far larger than the tracks' range clamps nothing: the same numbers
+  ASSERT_EQ(RunTool(Args("--clip-frame 100000,100000")).code, 0);
+  ft::Json wide = ft::ReadJsonFile(dir_ / "out.json");
+  EXPECT_EQ(wide["config"]["clip"]["frame"], ft::Json::array({100000, 100000}));
+  EXPECT_EQ(wide["config"]["clip"]["margin"], 1.0);
+  // a frame of 4 x 4 px with no margin clamps every point into it: far less spread
+  ASSERT_EQ(RunTool(Args("--clip-frame 4,4 --clip-margin 0")).code, 0);
+  const ft::Json tight = ft::ReadJsonFile(dir_ / "out.json");
+  EXPECT_LT(tight["kappa"].get<double>(), plain["kappa"].get<double>());
+  EXPECT_LE(tight["kappa"].get<double>(), 4.0 * 4.0 * 2);
+  ft::Json p = plain;
+  p.erase("config");
+  wide.erase("config");
+  EXPECT_EQ(p, wide);
 }
 
 TEST_F(ScoreCliTest, FailedRunLeavesAnExistingReportUntouched) {
@@ -269,6 +290,13 @@ INSTANTIATE_TEST_SUITE_P(
                  "--fvmd-accel: unknown variant 'paper', expected one of: reference, "
                  "second-difference"},
         BadInput{"threads", Nothing, "--threads -1", "", "--threads: expected 0"},
+        BadInput{"clip_frame", Nothing, "--clip-frame 256", "",
+                 "--clip-frame: expected the frame size W,H in pixels (e.g. 256,256), got '256'"},
+        BadInput{"clip_frame_zero", Nothing, "--clip-frame 0,256", "", "--clip-frame: expected"},
+        BadInput{"clip_margin", Nothing, "--clip-frame 256,256 --clip-margin -1", "",
+                 "--clip-margin: expected a margin >= 0"},
+        BadInput{"clip_margin_alone", Nothing, "--clip-margin 1", "",
+                 "--clip-margin needs --clip-frame W,H"},
         BadInput{"unknown_flag", Nothing, "--gpu", "", "--gpu"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.id); });
 
