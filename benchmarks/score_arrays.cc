@@ -129,8 +129,10 @@ std::optional<double> ParseClipMargin(const std::string& text) {
   char* end = nullptr;
   const double m = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(m) || m < 0) {
-    throw InputError("--clip-margin: expected a margin >= 0 in frame sizes (1: clamp to "
-                     "[-W, 2W] x [-H, 2H]) or none, got '" + text + "'");
+    throw InputError(
+        "--clip-margin: expected a margin >= 0 in frame sizes (1: clamp to "
+        "[-W, 2W] x [-H, 2H]) or none, got '" +
+        text + "'");
   }
   return m;
 }
@@ -138,8 +140,9 @@ std::optional<double> ParseClipMargin(const std::string& text) {
 std::optional<metrics::ClipWindow> ScoreClipWindow(const std::optional<ClipSpec>& clip) {
   if (!clip) return std::nullopt;
   if (clip->width < 1 || clip->height < 1 || !std::isfinite(clip->margin) || clip->margin < 0) {
-    throw InputError("--clip-frame, --clip-margin: expected a positive frame size and a margin "
-                     ">= 0");
+    throw InputError(
+        "--clip-frame, --clip-margin: expected a positive frame size and a margin "
+        ">= 0");
   }
   return metrics::ClipWindow::Frame(clip->width, clip->height, clip->margin);
 }

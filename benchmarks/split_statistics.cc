@@ -44,7 +44,8 @@ Figure MakeFigure(const SceneBootstrap& bootstrap, const MethodScore& m, const M
   if (reference != nullptr) {
     // the distance from the reference, both means taken on the same resample
     const std::vector<double> ref = bootstrap.Means(SceneValues(m, *reference, nullptr));
-    for (std::size_t b = 0; b < ref.size(); ++b) f.resampled[b] = std::fabs(f.resampled[b] - ref[b]);
+    for (std::size_t b = 0; b < ref.size(); ++b)
+      f.resampled[b] = std::fabs(f.resampled[b] - ref[b]);
   }
   return f;
 }

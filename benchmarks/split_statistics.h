@@ -19,15 +19,15 @@ struct SplitScore;
 // a column read against a reference (|kappa - kappa_gt|); difference = this method's figure -
 // the best's, so it is >= 0 but for a privileged method.
 struct MetricComparison {
-  std::string against;                            // the best non-privileged method
-  double difference = 0.0;                        // on all scenes
-  metrics::Interval interval;                     // of the difference, over the resamples
-  bool resolved = false;                          // the interval excludes 0
+  std::string against;         // the best non-privileged method
+  double difference = 0.0;     // on all scenes
+  metrics::Interval interval;  // of the difference, over the resamples
+  bool resolved = false;       // the interval excludes 0
 };
 
 // What a method gets per metric column (indexed as metrics::MetricColumns()).
 struct MethodStatistics {
-  std::vector<std::optional<metrics::Interval>> intervals;     // per-scene columns only
+  std::vector<std::optional<metrics::Interval>> intervals;   // per-scene columns only
   std::vector<std::optional<MetricComparison>> comparisons;  // not for the best itself
   std::vector<bool> best;  // the best non-privileged method of the column
 };

@@ -24,8 +24,7 @@ double MeanDistance(const PairwiseMse& m, bool off_diagonal) {
 double EnergyDistance(const PairwiseMse& cross, const PairwiseMse& pred_self,
                       const PairwiseMse& gt_self) {
   if (pred_self.num_pred != cross.num_pred || pred_self.num_gt != cross.num_pred ||
-      gt_self.num_pred != cross.num_gt || gt_self.num_gt != cross.num_gt ||
-      cross.values.empty()) {
+      gt_self.num_pred != cross.num_gt || gt_self.num_gt != cross.num_gt || cross.values.empty()) {
     throw std::invalid_argument(
         "metrics::EnergyDistance(): expected K x F, K x K and F x F matrices");
   }

@@ -86,7 +86,8 @@ double RankingFigure(const MetricColumn& column, const MetricSuiteResult& m) {
       return column.get(m);
     case Better::kMatchReference: {
       const MetricColumn* ref = FindMetricColumn(column.reference);
-      return ref ? std::fabs(column.get(m) - ref->get(m)) : std::numeric_limits<double>::quiet_NaN();
+      return ref ? std::fabs(column.get(m) - ref->get(m))
+                 : std::numeric_limits<double>::quiet_NaN();
     }
     case Better::kNone:
       break;

@@ -41,8 +41,8 @@ struct MetricSuiteResult {
   // has 8 or more grid points)
   std::optional<double> lrtl;
   std::int64_t lrtl_count = 0;  // (scene, sample, object) triples scored
-  double kappa = std::numeric_limits<double>::quiet_NaN();     // px^2, compare with kappa_gt
-  double kappa_gt = std::numeric_limits<double>::quiet_NaN();  // px^2
+  double kappa = std::numeric_limits<double>::quiet_NaN();            // px^2, compare with kappa_gt
+  double kappa_gt = std::numeric_limits<double>::quiet_NaN();         // px^2
   double energy_distance = std::numeric_limits<double>::quiet_NaN();  // px, lower is better
 };
 

@@ -118,7 +118,8 @@ std::string ColumnHeading(const SplitScore& split, const metrics::MetricColumn& 
   if (column.reference == nullptr) return h;
   // a column read against a reference names the reference's value (the truth's kappa)
   const metrics::MetricColumn* ref = metrics::FindMetricColumn(column.reference);
-  const double v = split.methods.empty() || ref == nullptr ? NAN : ref->get(split.methods.front().metrics);
+  const double v =
+      split.methods.empty() || ref == nullptr ? NAN : ref->get(split.methods.front().metrics);
   return h + " (GT " + FormatMetric(v) + ")";
 }
 
@@ -264,12 +265,12 @@ OrderedJson LeaderboardJson(const Report& report) {
                   {"predictions_computed", r.computed},
                   {"predictions_reused", r.reused}};
   j["skipped"] = r.skipped;
-  j["statistics"] = {{"intervals", "percentile bootstrap over the scenes of a split"},
-                     {"resamples", metrics::kBootstrapResamples},
-                     {"seed", metrics::kBootstrapSeed},
-                     {"level", metrics::kBootstrapLevel},
-                     {"clip_margin", r.config.clip_margin ? OrderedJson(*r.config.clip_margin)
-                                                          : OrderedJson()}};
+  j["statistics"] = {
+      {"intervals", "percentile bootstrap over the scenes of a split"},
+      {"resamples", metrics::kBootstrapResamples},
+      {"seed", metrics::kBootstrapSeed},
+      {"level", metrics::kBootstrapLevel},
+      {"clip_margin", r.config.clip_margin ? OrderedJson(*r.config.clip_margin) : OrderedJson()}};
   OrderedJson splits = OrderedJson::array();
   for (const SplitScore& s : r.splits) {
     OrderedJson sj = {{"name", s.name},

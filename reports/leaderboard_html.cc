@@ -130,8 +130,7 @@ std::vector<std::size_t> DisplayOrder(const SplitScore& s) {
   const MetricColumn& headline = metrics::HeadlineColumn();
   const auto key = [&](std::size_t i) {
     const double v = metrics::RankingFigure(headline, s.methods[i].metrics);
-    return std::make_tuple(s.methods[i].privileged, !std::isfinite(v),
-                           std::isfinite(v) ? v : 0.0);
+    return std::make_tuple(s.methods[i].privileged, !std::isfinite(v), std::isfinite(v) ? v : 0.0);
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
@@ -156,8 +155,10 @@ void Cell(const MethodScore& m, const MetricColumn& c, std::ostringstream& h) {
                     !st.comparisons[i]->resolved;
   h << "<td data-metric=\"" << c.key << "\" data-value=\""
     << SortValue(metrics::RankingFigure(c, m.metrics)) << "\""
-    << (best ? " class=\"best\"" : tied ? " class=\"tied\"" : "") << ">"
-    << FormatMetric(c.get(m.metrics));
+    << (best   ? " class=\"best\""
+        : tied ? " class=\"tied\""
+               : "")
+    << ">" << FormatMetric(c.get(m.metrics));
   if (i < st.intervals.size() && st.intervals[i] && std::isfinite(st.intervals[i]->lo)) {
     h << "<br><span class=\"ci\" title=\"95 % interval [" << FormatMetric(st.intervals[i]->lo)
       << ", " << FormatMetric(st.intervals[i]->hi) << "]\">± "

@@ -115,10 +115,9 @@ std::string MetricChart(const benchmarks::SplitScore& s, const MetricColumn& c,
   }
   if (std::isfinite(reference)) {
     const double x = kLabelW + axis.X(reference);
-    h << "<line class=\"reference\" x1=\"" << Num(x) << "\" y1=\"24\" x2=\"" << Num(x)
-      << "\" y2=\"" << y << "\" stroke=\"#e76f51\" stroke-dasharray=\"4 3\"/><text x=\""
-      << Num(x + 3) << "\" y=\"24\" fill=\"#e76f51\">ground truth " << FormatMetric(reference)
-      << "</text>\n";
+    h << "<line class=\"reference\" x1=\"" << Num(x) << "\" y1=\"24\" x2=\"" << Num(x) << "\" y2=\""
+      << y << "\" stroke=\"#e76f51\" stroke-dasharray=\"4 3\"/><text x=\"" << Num(x + 3)
+      << "\" y=\"24\" fill=\"#e76f51\">ground truth " << FormatMetric(reference) << "</text>\n";
   }
   // the axis' ends
   const auto end_label = [&](double e) {
@@ -126,8 +125,8 @@ std::string MetricChart(const benchmarks::SplitScore& s, const MetricColumn& c,
   };
   h << "<text class=\"axis\" x=\"" << kLabelW << "\" y=\"" << y + 10 << "\">"
     << (axis.log ? end_label(axis.lo) : "0") << "</text><text class=\"axis\" x=\""
-    << kLabelW + kPlotW << "\" y=\"" << y + 10 << "\" text-anchor=\"end\">"
-    << end_label(axis.hi) << "</text>\n</svg>\n";
+    << kLabelW + kPlotW << "\" y=\"" << y + 10 << "\" text-anchor=\"end\">" << end_label(axis.hi)
+    << "</text>\n</svg>\n";
   return h.str();
 }
 

@@ -142,8 +142,9 @@ int main(int argc, char** argv) {
   score->add_option("--clip-frame", clip_frame,
                     "W,H: clamp every coordinate to this frame (pixels) extended by --clip-margin "
                     "frame sizes on every side before scoring (default: the arrays as given)");
-  score->add_option("--clip-margin", score_clip_margin,
-                    "with --clip-frame: the margin in frame sizes (default 1: [-W, 2W] x [-H, 2H])");
+  score->add_option(
+      "--clip-margin", score_clip_margin,
+      "with --clip-frame: the margin in frame sizes (default 1: [-W, 2W] x [-H, 2H])");
   score->add_option("--json", json, "output report (written atomically)")->required();
   score->add_option("--threads", config.threads, "worker threads, 0 = all cores")
       ->capture_default_str();

@@ -15,8 +15,7 @@ namespace {
 constexpr int kScenes = 12;
 
 std::size_t Index(const char* key) {
-  return static_cast<std::size_t>(metrics::FindMetricColumn(key) -
-                                  metrics::MetricColumns().data());
+  return static_cast<std::size_t>(metrics::FindMetricColumn(key) - metrics::MetricColumns().data());
 }
 
 // A method whose scene s has best_of_k = offset + s % 5 and kappa = kappa_offset + s % 3; the

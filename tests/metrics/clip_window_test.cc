@@ -36,7 +36,8 @@ TEST(ClipWindow, ClampsEachCoordinateOnItsOwnAxis) {
   Tracks t(1, 2, 1, 2);
   t.Data() = {-1e5f, 10.0f, 20.0f, 3e5f, 600.0f, -400.0f, 100.0f, 200.0f};
   const std::vector<float> c = ClampedCopy(t.View(), ClipWindow::Frame(256, 256));
-  EXPECT_EQ(c, (std::vector<float>{-256.0f, 10.0f, 20.0f, 512.0f, 512.0f, -256.0f, 100.0f, 200.0f}));
+  EXPECT_EQ(c,
+            (std::vector<float>{-256.0f, 10.0f, 20.0f, 512.0f, 512.0f, -256.0f, 100.0f, 200.0f}));
 }
 
 TEST(ClipWindow, BoundsWhatOneFarPointDoesToEveryMetric) {

@@ -84,7 +84,8 @@ TEST(EnergyDistance, DoesNotDependOnTheOrderOfTheSamples) {
   Tracks reversed(5, 17, 4, 5);
   const std::int64_t per = x.View().SampleStride();
   for (std::int64_t s = 0; s < 5; ++s) {
-    for (std::int64_t e = 0; e < per; ++e) reversed.Data()[s * per + e] = x.View().data[(4 - s) * per + e];
+    for (std::int64_t e = 0; e < per; ++e)
+      reversed.Data()[s * per + e] = x.View().data[(4 - s) * per + e];
   }
   const double ed = EnergyDistance(x.View(), y.View());
   EXPECT_NEAR(EnergyDistance(reversed.View(), y.View()), ed, 1e-12 * std::fabs(ed));

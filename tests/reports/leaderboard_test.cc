@@ -102,11 +102,10 @@ TEST(Leaderboard, JsonRecordsTheConfigWithTheReportsOptionsInPlace) {
   EXPECT_EQ(j.at("title"), "a title");
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.at("config").items()) keys.push_back(key);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"data", "methods", "trackers", "samples", "splits", "out",
-                                      "threads", "train_split", "checkpoints", "fvmd_accel",
-                                      "clip_margin", "seed", "pictures", "skip_unavailable",
-                                      "title"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"data", "methods", "trackers", "samples", "splits",
+                                            "out", "threads", "train_split", "checkpoints",
+                                            "fvmd_accel", "clip_margin", "seed", "pictures",
+                                            "skip_unavailable", "title"}));
   EXPECT_EQ(j.at("config").at("pictures"), 0);
 }
 
