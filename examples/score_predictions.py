@@ -20,7 +20,8 @@ import futuretracks as ft
 HERE = Path(__file__).resolve().parent
 # the programs of the build the package comes from (<build>/python/futuretracks -> <build>/bin)
 BIN = Path(os.environ.get("FT_BIN_DIR", Path(ft.__file__).resolve().parents[2] / "bin"))
-METRICS = ["fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean", "mse_meant", "lrtl", "kappa"]
+# the leaderboard's table columns, from the one metric table
+METRICS = [c["key"] for c in ft.metric_columns() if c["table"]]
 
 p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
 p.add_argument("--data", help="a dataset root (default: generate a small one into --out)")

@@ -7,6 +7,7 @@
 #include "benchmarks/score_arrays.h"
 #include "core/error.h"
 #include "core/npy.h"
+#include "metrics/metric_columns.h"
 #include "python/bindings.h"
 #include "python/py_arrays.h"
 
@@ -61,7 +62,8 @@ benchmarks::ArrayView Load(const ScoreInput& in, NpyArray* storage, const char* 
 }
 
 py::object Score(const py::object& gt, const py::object& pred, const py::object& objects,
-                 const std::string& fvmd_accel, int threads) {
+                 const std::string& fvmd_accel, int threads, const py::object& clip_frame,
+                 double clip_margin) {
   const ScoreInput g = MakeInput(gt, "gt", "--gt");
   const ScoreInput p = MakeInput(pred, "pred", "--pred");
   std::optional<ScoreInput> o;
@@ -73,6 +75,11 @@ py::object Score(const py::object& gt, const py::object& pred, const py::object&
   if (o) config.objects = o->path.empty() ? "<array>" : o->path;
   config.fvmd_accel = fvmd_accel;
   config.threads = threads;
+  if (!clip_frame.is_none()) {
+    const py::sequence size = clip_frame.cast<py::sequence>();
+    if (size.size() != 2) throw py::type_error("clip_frame: expected (W, H) in pixels");
+    config.clip = benchmarks::ClipSpec{size[0].cast<int>(), size[1].cast<int>(), clip_margin};
+  }
   std::string report;
   {
     py::gil_scoped_release release;
@@ -80,6 +87,7 @@ py::object Score(const py::object& gt, const py::object& pred, const py::object&
     constexpr const char* kTracks = "a float32 array [S, K, T, Gy, Gx, 2]";
     benchmarks::ScoreInputs in;
     in.accel = benchmarks::CheckScoreOptions(fvmd_accel, threads);
+    in.clip = benchmarks::ScoreClipWindow(config.clip);
     in.gt_view = Load(g, &in.gt, kTracks);
     benchmarks::ValidateTrackArray(in.gt_view, g.name);
     in.pred_view = Load(p, &in.pred, kTracks);
@@ -102,11 +110,36 @@ py::object Score(const py::object& gt, const py::object& pred, const py::object&
   return JsonToPython(report);
 }
 
+// The metric column table, as a list of dicts.
+py::list Columns() {
+  py::list out;
+  for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
+    py::dict d;
+    d["key"] = c.key;
+    d["title"] = c.title;
+    d["unit"] = c.unit;
+    d["better"] = c.better == metrics::Better::kLower ? "lower"
+                  : c.better == metrics::Better::kMatchReference
+                      ? "match " + std::string(c.reference)
+                      : "reference";
+    d["interval"] = c.per_scene;
+    d["table"] = c.table_position >= 0;
+    out.append(d);
+  }
+  return out;
+}
+
 }  // namespace
 
 void BindScore(py::module_& m) {
+  m.def("metric_columns", &Columns,
+        R"doc(The metrics score() and the leaderboard report, in their key order: a list of dicts
+with key, title, unit, better ("lower", "match kappa_gt" or "reference"), interval (a per-scene
+mean, so the leaderboard gives it a 95 % interval) and table (a column of the leaderboard's
+tables).)doc");
   m.def("score", &Score, py::arg("gt"), py::arg("pred"), py::arg("objects") = py::none(),
         py::arg("fvmd_accel") = "reference", py::arg("threads") = 0,
+        py::arg("clip_frame") = py::none(), py::arg("clip_margin") = 1.0,
         R"doc(Scores predicted track grids against the true futures: run-benchmark score in memory.
 
 gt:      float32 [S, K_gt, T, Gy, Gx, 2], the true futures (pixels), or a .npy path
@@ -115,10 +148,14 @@ objects: optional integer [S, Gy, Gx] (uint8, int32 or int64) frame-0 object ids
          or a path; enables lrtl
 fvmd_accel: "reference" (the public code) or "second-difference" (the paper's text)
 threads: worker threads, 0 = all cores (the result is the same for any count)
+clip_frame: optional (W, H), the arrays' frame size in pixels: clamps every coordinate of both
+         sides to the frame extended by clip_margin frame sizes on every side before scoring
+         (the leaderboard's out-of-frame convention; --clip-frame W,H --clip-margin M)
 
-Returns the dict `run-benchmark score --json` writes, bit for bit: fvmd, fvmd_s, best_of_k,
-mse_min, mse_mean, mse_meant, lrtl (with objects; None when no object has 8 grid points),
-kappa, kappa_gt, and "config" (inputs, shapes, version; an array input's path is None).
+Returns the dict `run-benchmark score --json` writes, bit for bit: the keys of metric_columns()
+in order (fvmd, fvmd_s, best_of_k, mse_min, mse_mean, mse_meant, lrtl with objects (None when
+no object has 8 grid points), kappa, kappa_gt, energy_distance), and "config" (inputs, shapes,
+version; an array input's path is None).
 C-contiguous float32 arrays (NumPy, or anything NumPy views without a copy, such as a CPU
 torch tensor) are read in place; the GIL is released while the inputs are checked and the
 metrics computed. Bad input raises ValueError with the command's message (an array named by

@@ -4,8 +4,8 @@ The functions run futuretracks' C++ core (the extension module ``futuretracks._c
 same checks, numbers and bytes as the command-line tools ``generate-dataset`` and
 ``run-benchmark`` (docs/python.md).
 
-- ``score(gt, pred, objects=None, fvmd_accel="reference", threads=0)``: ``run-benchmark
-  score`` on arrays;
+- ``score(gt, pred, objects=None, fvmd_accel="reference", threads=0, clip_frame=None,
+  clip_margin=1.0)``: ``run-benchmark score`` on arrays; ``metric_columns()``: its keys;
 - ``open_dataset(root)``: a dataset written by ``generate-dataset``, scene by scene;
 - ``generate_scene(seed, scene_index, ...)``: one scene as ``generate-dataset`` writes it;
 - ``write_predictions(root, split, scene_id, tracks)``: predictions for ``run-benchmark
@@ -15,7 +15,7 @@ same checks, numbers and bytes as the command-line tools ``generate-dataset`` an
 import os as _os
 
 from . import _core
-from ._core import generate_scene, score, write_predictions
+from ._core import generate_scene, metric_columns, score, write_predictions
 from ._dataset import Dataset, Scene, Split, open_dataset
 
 __version__ = _core.__version__
@@ -24,6 +24,7 @@ __all__ = [
     "Scene",
     "Split",
     "generate_scene",
+    "metric_columns",
     "open_dataset",
     "score",
     "write_predictions",

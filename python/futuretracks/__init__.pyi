@@ -14,8 +14,14 @@ def score(
     objects: Optional[_ArrayOrPath] = None,
     fvmd_accel: str = "reference",
     threads: int = 0,
+    clip_frame: Optional[Tuple[int, int]] = None,
+    clip_margin: float = 1.0,
 ) -> Dict[str, Any]:
     """run-benchmark score on arrays: the dict its --json report holds, bit for bit."""
+
+def metric_columns() -> List[Dict[str, Any]]:
+    """The metrics of score() and the leaderboard in key order: key, title, unit, better,
+    interval, table."""
 
 def generate_scene(
     seed: int,

@@ -13,7 +13,15 @@ import futuretracks as ft
 from conftest import tool
 
 METRICS = ["fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_mean", "mse_meant", "lrtl", "kappa",
-           "kappa_gt"]
+           "kappa_gt", "energy_distance"]
+
+
+def test_metric_columns_are_the_report_keys_in_order():
+    assert [c["key"] for c in ft.metric_columns()] == METRICS
+    by_key = {c["key"]: c for c in ft.metric_columns()}
+    assert by_key["kappa"]["better"] == "match kappa_gt"
+    assert not by_key["fvmd"]["interval"] and by_key["fvmd_s"]["interval"]
+    assert not by_key["kappa_gt"]["table"]
 
 
 def tracks(rng, s, k, t, g, spread):
@@ -68,6 +76,22 @@ def test_score_equals_cli_json(tmp_path, accel):
                            fvmd_accel=accel, threads=0)
         cli["config"]["threads"] = 0
         assert by_path == cli, name
+
+
+def test_clip_frame_equals_the_cli(tmp_path):
+    rng = np.random.default_rng(5)
+    gt, pred = tracks(rng, 2, 4, 17, 4, 2.0), tracks(rng, 2, 5, 17, 4, 2.0)
+    pred[1, 2, 9, 0, 0] = (3e5, -1e5)  # one point far outside the frame
+    np.save(tmp_path / "gt.npy", gt)
+    np.save(tmp_path / "pred.npy", pred)
+    tool("run-benchmark", "score", "--gt", tmp_path / "gt.npy", "--pred", tmp_path / "pred.npy",
+         "--clip-frame", "256,256", "--clip-margin", "0.5", "--json", tmp_path / "out.json")
+    cli = json.loads((tmp_path / "out.json").read_text())
+    got = ft.score(gt, pred, clip_frame=(256, 256), clip_margin=0.5)
+    for key in METRICS:
+        assert got.get(key) == cli.get(key), key
+    assert got["config"]["clip"] == {"frame": [256, 256], "margin": 0.5}
+    assert ft.score(gt, pred)["kappa"] > 100 * got["kappa"]
 
 
 def test_threads_and_layout_do_not_change_the_result():

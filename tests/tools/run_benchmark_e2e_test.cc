@@ -130,21 +130,25 @@ const std::vector<std::string> kMethods = {"static", "nearest-neighbour", "oracl
 TEST_F(FullRunTest, WritesAllFourFilesAndTheyParse) {
   // markdown: one table row per method, privileged rows marked, the floor named
   const std::string md = ft::ReadFile(Report("leaderboard.md"));
-  EXPECT_THAT(md, HasSubstr("| Method | FVMD ↓ | FVMD(S) ↓ | Best-of-K ↓ | LRTL ↓ |"));
+  EXPECT_THAT(md,
+              HasSubstr("| Method | FVMD ↓ | FVMD(S) ↓ | Best-of-K ↓ | Energy dist. ↓ | LRTL ↓ |"));
   for (const auto& m : kMethods) EXPECT_THAT(md, HasSubstr("| " + m)) << m;
   EXPECT_THAT(md, HasSubstr("| oracle-resim:bullet † (floor) |"));
   EXPECT_THAT(md, HasSubstr("| oracle-resim:ode † |"));
 
-  // csv: the exact header, one numeric row per method
+  // csv: the exact header, one numeric row per method, each per-scene metric with its interval
   const std::vector<std::string> csv = Lines(ft::ReadFile(Report("leaderboard.csv")));
   ASSERT_EQ(csv.size(), 1 + kMethods.size());
   EXPECT_EQ(csv[0],
-            "split,method,fvmd,fvmd_s,best_of_k,mse_min,mse_mean,mse_meant,lrtl,kappa,kappa_gt");
+            "split,method,fvmd,fvmd_s,fvmd_s_lo,fvmd_s_hi,best_of_k,best_of_k_lo,best_of_k_hi,"
+            "mse_min,mse_min_lo,mse_min_hi,mse_mean,mse_mean_lo,mse_mean_hi,mse_meant,"
+            "mse_meant_lo,mse_meant_hi,lrtl,lrtl_lo,lrtl_hi,kappa,kappa_lo,kappa_hi,kappa_gt,"
+            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi");
   for (std::size_t i = 1; i < csv.size(); ++i) {
     std::vector<std::string> cells;
     std::istringstream row(csv[i]);
     for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 11u) << csv[i];
+    ASSERT_EQ(cells.size(), 30u) << csv[i];
     EXPECT_EQ(cells[0], "eval-id");
     EXPECT_EQ(cells[1], kMethods[i - 1]);
     for (std::size_t c = 2; c < cells.size(); ++c) {
@@ -164,7 +168,16 @@ TEST_F(FullRunTest, WritesAllFourFilesAndTheyParse) {
     EXPECT_EQ(e.at("scenes").size(), static_cast<std::size_t>(kScenes)) << m;
     EXPECT_EQ(e.at("privileged").get<bool>(), m.rfind("oracle", 0) == 0) << m;
     EXPECT_TRUE(e.at("timings").contains("predict_seconds"));
+    // every per-scene metric has its interval; every method but a column's best is compared
+    for (const char* key : {"fvmd_s", "best_of_k", "energy_distance", "kappa"}) {
+      const ft::Json& ci = e.at("intervals").at(key);
+      EXPECT_LE(ci[0].get<double>(), ci[1].get<double>()) << m << " " << key;
+      const ft::Json& cmp = e.at("comparisons").at(key);
+      EXPECT_TRUE(cmp.contains("best") || cmp.contains("resolved")) << m << " " << key;
+    }
   }
+  EXPECT_EQ(board.at("statistics").at("resamples"), 1000);
+  EXPECT_EQ(board.at("config").at("clip_margin"), 1.0);
   EXPECT_TRUE(MethodEntry(board, "oracle-resim:bullet").at("floor").get<bool>());
   EXPECT_FALSE(MethodEntry(board, "oracle-resim:ode").at("floor").get<bool>());
 
@@ -179,7 +192,7 @@ TEST_F(FullRunTest, WritesAllFourFilesAndTheyParse) {
   }
   EXPECT_EQ(pictures, kScenes * (kMethods.size() + 1));
   EXPECT_THAT(html, HasSubstr("<svg class=\"chart\" data-metric=\"fvmd\""));
-  EXPECT_THAT(html, Not(HasSubstr("<script")));
+  EXPECT_THAT(html, Not(HasSubstr("<script src")));
 }
 
 TEST_F(FullRunTest, ExternalGroundTruthScoresTheFloorOfEveryDistance) {
@@ -191,6 +204,8 @@ TEST_F(FullRunTest, ExternalGroundTruthScoresTheFloorOfEveryDistance) {
   EXPECT_NEAR(Metric(board, "external:truth", "fvmd_s"), 0.0, 0.05);
   EXPECT_DOUBLE_EQ(Metric(board, "external:truth", "kappa"),
                    Metric(board, "external:truth", "kappa_gt"));
+  // the unbiased energy distance of a set against itself is at or just below 0
+  EXPECT_LE(Metric(board, "external:truth", "energy_distance"), 0.0);
 }
 
 // Every metric but LRTL (rigidity: static is perfectly rigid) and mse_mean: the mean over all
@@ -203,7 +218,8 @@ TEST_F(FullRunTest, ExternalGroundTruthScoresTheFloorOfEveryDistance) {
 TEST_F(FullRunTest, OracleOnTheDataEngineBeatsStaticOnEveryMetricButLrtl) {
   const ft::Json board = Board();
   const std::string oracle = "oracle-resim:bullet";
-  for (const char* key : {"fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_meant"}) {
+  for (const char* key :
+       {"fvmd", "fvmd_s", "best_of_k", "mse_min", "mse_meant", "energy_distance"}) {
     EXPECT_LT(Metric(board, oracle, key), Metric(board, "static", key)) << key;
   }
   EXPECT_GT(Metric(board, oracle, "mse_mean"), Metric(board, oracle, "mse_meant"));
