@@ -10,6 +10,7 @@
 #include "benchmarks/run_config.h"
 #include "benchmarks/split_statistics.h"
 #include "core/json_io.h"
+#include "dataset/data_identity.h"
 #include "metrics/metric_suite.h"
 #include "metrics/tapvid_metrics.h"
 
@@ -33,6 +34,10 @@ struct MethodScore {
   bool floor = false;  // oracle-resim on the data's own engine: the ground-truth floor
   metrics::MetricSuiteResult metrics;
   MethodStatistics statistics;  // intervals and comparisons (split_statistics.h)
+  // a learned method: what it was trained on, and how that differs from this split
+  // (dataset::TrainingDataDifferences; empty: the same data)
+  std::optional<dataset::DataIdentity> trained_on;
+  std::vector<std::string> data_differences;
   std::vector<SceneScore> scenes;
   double predict_seconds = 0.0;  // summed over scenes
   double score_seconds = 0.0;
@@ -74,11 +79,14 @@ struct BenchmarkResult {
   RunConfig config;                  // as run: splits and methods resolved
   std::vector<SplitScore> splits;    // empty for a shard run (config.shard.count > 1)
   std::vector<std::string> skipped;  // "forecaster: <reason>" (skip_unavailable only)
-  OrderedJson versions;              // futuretracks, git commit, engines, Eigen, renderer
-  double seconds = 0.0;              // wall time of the run
-  int computed = 0;                  // (method, scene) predictions computed
-  int reused = 0;                    // ... and reused from the cache
-  int other_shards = 0;              // ... and left to the other shards (shard runs only)
+  // for stderr: "forecaster on eval-id: trained on other data (generator 0.1.0, evaluated on
+  // 0.3.0)", one per (split, method) whose rows are marked
+  std::vector<std::string> warnings;
+  OrderedJson versions;  // futuretracks, git commit, engines, Eigen, renderer
+  double seconds = 0.0;  // wall time of the run
+  int computed = 0;      // (method, scene) predictions computed
+  int reused = 0;        // ... and reused from the cache
+  int other_shards = 0;  // ... and left to the other shards (shard runs only)
 };
 
 }  // namespace ft::benchmarks

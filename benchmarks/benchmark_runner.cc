@@ -202,7 +202,8 @@ void Predict(const RunConfig& config, const std::vector<EvalSplit>& splits,
   progress.Finish();
 }
 
-SplitScore ScoreSplit(const EvalSplit& split, const std::vector<ResolvedMethod>& methods,
+SplitScore ScoreSplit(const EvalSplit& split, const dataset::DataIdentity& identity,
+                      const std::vector<ResolvedMethod>& methods,
                       const std::vector<std::vector<ScenePrediction>>& predictions,
                       const metrics::MetricSuiteOptions& suite) {
   const EvalScene& first = split.scenes.front();
@@ -217,6 +218,11 @@ SplitScore ScoreSplit(const EvalSplit& split, const std::vector<ResolvedMethod>&
   out.grid_x = first.grid_x();
   for (std::size_t m = 0; m < methods.size(); ++m) {
     out.methods.push_back(ScoreMethod(split, methods[m], predictions[m], suite));
+    if (methods[m].trained_on) {
+      out.methods.back().trained_on = methods[m].trained_on;
+      out.methods.back().data_differences =
+          dataset::TrainingDataDifferences(*methods[m].trained_on, identity);
+    }
   }
   AddSplitStatistics(metrics::SceneBootstrap(out.scenes), &out);
   return out;
@@ -288,7 +294,17 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
     if (config.clip_margin) {
       suite.clip = metrics::ClipWindow::Frame(camera.width, camera.height, *config.clip_margin);
     }
-    result.splits.push_back(ScoreSplit(splits[s], methods, plan[s], suite));
+    result.splits.push_back(ScoreSplit(splits[s],
+                                       dataset::DataIdentity::OfSplit(manifest, splits[s].name),
+                                       methods, plan[s], suite));
+    for (const MethodScore& m : result.splits.back().methods) {
+      if (m.data_differences.empty()) continue;
+      std::string w = m.name + " on " + splits[s].name + ": trained on other data (";
+      for (std::size_t i = 0; i < m.data_differences.size(); ++i) {
+        w += (i ? "; " : "") + m.data_differences[i];
+      }
+      result.warnings.push_back(w + "); its rows are marked");
+    }
     ScoreTrackers(manifest, splits[s], trackers, suite.threads, &result.splits.back());
   }
   result.seconds = SecondsSince(t0);

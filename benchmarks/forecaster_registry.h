@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "benchmarks/forecaster.h"
 #include "core/json_io.h"
 #include "core/registry.h"
+#include "dataset/data_identity.h"
 
 namespace ft::benchmarks {
 
@@ -58,6 +60,9 @@ struct ResolvedMethod {
   std::function<bool(const std::string& engine)> is_floor = [](const std::string&) {
     return false;
   };
+
+  // What a learned method was trained on (its checkpoint's record); none for the others.
+  std::optional<dataset::DataIdentity> trained_on;
 
   // Whether the method reads the true scene (an oracle, not a real forecaster).
   bool privileged() const { return inputs.scene; }

@@ -2,5 +2,5 @@
 # manifest, typed and checked loads of every scene file. Depends on core only, so every
 # reader (benchmarks, model, tools) uses it without pulling in sim or render.
 ft_add_library(dataset
-  SOURCES layout.cc manifest.cc scene_files.cc
+  SOURCES layout.cc manifest.cc scene_files.cc data_identity.cc
   PUBLIC_LIBS ft::core)

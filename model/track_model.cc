@@ -56,6 +56,11 @@ std::int64_t TrackModel::NumParameters() const { return CountParameters(*impl_->
 
 std::string TrackModel::TrainingRecord() const { return impl_->training.dump(2); }
 
+dataset::DataIdentity TrackModel::TrainedOn() const {
+  return dataset::DataIdentity::FromTrainingRecord(Json::parse(impl_->training.dump()),
+                                                   "the checkpoint's training record");
+}
+
 void TrackModel::Save(const fs::path& checkpoint_dir) const {
   impl_->net->to(torch::kCPU);
   SaveCheckpoint(checkpoint_dir, impl_->net, impl_->training);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/png.h"
+#include "dataset/data_identity.h"
 #include "model/model_config.h"
 
 namespace ft::model {
@@ -48,6 +49,9 @@ class TrackModel {
   std::int64_t NumParameters() const;
   // The checkpoint's training record (command, data, steps, losses) as JSON text.
   std::string TrainingRecord() const;
+  // What its training split was (generator version, preset, engine, resolution, grid, T), from
+  // the record (dataset/data_identity.h; recorded = false for a record older than that).
+  dataset::DataIdentity TrainedOn() const;
 
   // Writes this model as a checkpoint folder (atomically), keeping its training record.
   void Save(const std::filesystem::path& checkpoint_dir) const;

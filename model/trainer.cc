@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/version.h"
+#include "dataset/data_identity.h"
 #include "model/stage_loop.h"
 #include "model/track_model.h"
 #include "model/train_data.h"
@@ -66,10 +67,13 @@ std::vector<StageResult> Train(const TrainConfig& cfg_in,
   record["git_commit"] = kGitCommit;
   record["version"] = kVersion;
   record["torch"] = TORCH_VERSION;
-  record["data"] = {{"root", cfg.data.string()},
-                    {"split", cfg.split},
-                    {"scenes", data.Scenes()},
-                    {"futures", data.Rows()}};
+  record["data"] = {
+      {"root", cfg.data.string()},
+      {"split", cfg.split},
+      {"scenes", data.Scenes()},
+      {"futures", data.Rows()},
+      {"generator",
+       dataset::DataIdentity::OfSplit(dataset::Manifest::Read(cfg.data), cfg.split).ToJson()}};
   record["config"] = ToJson(cfg);
 
   std::vector<StageResult> results;

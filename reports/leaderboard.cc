@@ -80,6 +80,14 @@ OrderedJson ComparisonsJson(const MethodScore& m) {
   return j;
 }
 
+// What a learned method was trained on (null for the others).
+OrderedJson TrainedOnJson(const MethodScore& m) {
+  if (!m.trained_on) return OrderedJson();
+  OrderedJson j = m.trained_on->ToJson();
+  j["recorded"] = m.trained_on->recorded;
+  return j;
+}
+
 // A markdown cell: the value ± the half width of its interval; bold for the best
 // non-privileged method and every one not resolved from it.
 std::string MarkdownCell(const MethodScore& m, const metrics::MetricColumn& c) {
@@ -97,6 +105,7 @@ std::string MarkdownCell(const MethodScore& m, const metrics::MetricColumn& c) {
 std::string MethodLabel(const MethodScore& m) {
   std::string s = m.name;
   if (m.privileged) s += " †";
+  if (!m.data_differences.empty()) s += " ‡";
   if (m.floor) s += " (floor)";
   return s;
 }
@@ -129,7 +138,15 @@ std::string LeaderboardCsvHeader() {
     h += std::string(",") + c.key;
     if (c.per_scene) h += std::string(",") + c.key + "_lo," + c.key + "_hi";
   }
-  return h;
+  return h + ",data_differences";
+}
+
+std::string DataNote(const MethodScore& m) {
+  std::string s = "trained on other data than it is evaluated on (";
+  for (std::size_t i = 0; i < m.data_differences.size(); ++i) {
+    s += (i ? "; " : "") + m.data_differences[i];
+  }
+  return s + ")";
 }
 
 std::vector<fs::path> LeaderboardFiles(const fs::path& out) {
@@ -205,6 +222,9 @@ std::string LeaderboardMarkdown(const Report& report) {
       for (const metrics::MetricColumn* c : columns) md << " " << MarkdownCell(m, *c) << " |";
       md << "\n";
     }
+    for (const MethodScore& m : s.methods) {
+      if (!m.data_differences.empty()) md << "\n‡ " << m.name << ": " << DataNote(m) << "\n";
+    }
     md << PointTrackingMarkdown(s);
   }
   md << "\n† privileged: reads the true scene (scene.json), so it is a reference, not a "
@@ -215,7 +235,9 @@ std::string LeaderboardMarkdown(const Report& report) {
         "pixels, kappa (sample variance, squared pixels) is compared with the ground truth's "
         "(GT). Each value ± the half width of its 95 % interval (bootstrap over scenes). Bold: "
         "the best non-privileged method of the column and every method whose difference from it "
-        "is not resolved at 95 % (paired bootstrap). "
+        "is not resolved at 95 % (paired bootstrap). ‡: a learned method whose checkpoint was "
+        "trained on data of another generator version or setting than the split's (the note "
+        "under its table says which). "
      << ClipNote(c) << " Definitions: docs/metrics.md.\n";
   const bool tracked = std::any_of(r.splits.begin(), r.splits.end(), [](const SplitScore& s) {
     return std::any_of(s.methods.begin(), s.methods.end(),
@@ -247,6 +269,11 @@ std::string LeaderboardCsv(const Report& report) {
         const metrics::Interval ci = IntervalOf(m, i);
         csv << "," << Exact(ci.lo) << "," << Exact(ci.hi);
       }
+      std::string differences;  // "; "-separated, no commas
+      for (const std::string& d : m.data_differences) {
+        differences += (differences.empty() ? "" : "; ") + d;
+      }
+      csv << "," << differences;
       csv << "\n";
     }
   }
@@ -297,6 +324,8 @@ OrderedJson LeaderboardJson(const Report& report) {
                          {"metrics", MetricsJson(m.metrics)},
                          {"intervals", IntervalsJson(m)},
                          {"comparisons", ComparisonsJson(m)},
+                         {"trained_on", TrainedOnJson(m)},
+                         {"data_differences", m.data_differences},
                          {"timings",
                           {{"predict_seconds", m.predict_seconds},
                            {"score_seconds", m.score_seconds},

@@ -40,6 +40,10 @@ std::string LeaderboardHtml(const Report& report);
 // The sentence that states the run's out-of-frame convention (RunConfig::clip_margin).
 std::string ClipNote(const benchmarks::RunConfig& config);
 
+// The note of a row whose method was trained on other data than it is evaluated on
+// ("trained on other data than it is evaluated on (generator 0.1.0, evaluated on 0.3.0)").
+std::string DataNote(const benchmarks::MethodScore& m);
+
 // A metric value as the tables print it: 3-4 significant digits, "n/a" for NaN.
 std::string FormatMetric(double value);
 

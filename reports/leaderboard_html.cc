@@ -115,6 +115,10 @@ std::string RowClass(const MethodScore& m) {
 
 std::string Badges(const MethodScore& m) {
   std::string b;
+  if (!m.data_differences.empty()) {
+    b += " <span class=\"badge stale\" title=\"" + HtmlEscape(DataNote(m)) +
+         "\">other training data</span>";
+  }
   if (m.privileged)
     b += " <span class=\"badge priv\" title=\"reads the true scene\">privileged</span>";
   if (m.floor)
@@ -191,7 +195,13 @@ void Table(const SplitScore& s, const std::vector<std::size_t>& order, std::ostr
   }
   const MetricColumn* ref = metrics::FindMetricColumn("kappa_gt");
   const double kappa_gt = s.methods.empty() ? NAN : ref->get(s.methods.front().metrics);
-  h << "</tbody></table>\n<p class=\"note\">kappa of the ground truth: " << FormatMetric(kappa_gt)
+  h << "</tbody></table>\n";
+  for (const MethodScore& m : s.methods) {
+    if (!m.data_differences.empty()) {
+      h << "<p class=\"note stale\">" << Escape(m.name) << ": " << Escape(DataNote(m)) << "</p>\n";
+    }
+  }
+  h << "<p class=\"note\">kappa of the ground truth: " << FormatMetric(kappa_gt)
     << " px². MSE in px², LRTL and energy distance in px. Below each value: the half width of its "
        "95 % interval (bootstrap over scenes). <b>Bold</b>: the best non-privileged method; "
        "<u>underlined</u>: not resolved from it at 95 % (paired bootstrap). Rows are sorted by "
@@ -242,7 +252,8 @@ std::string LeaderboardHtml(const Report& report) {
        "tr.floor td{background:#e8f6f3}\n"
        ".badge{font-size:11px;border-radius:3px;padding:1px "
        "4px;margin-left:4px;font-style:normal}\n"
-       ".badge.priv{background:#e0e0e8}.badge.floor{background:#bfe8df}\n"
+       ".badge.priv{background:#e0e0e8}.badge.floor{background:#bfe8df}"
+       ".badge.stale{background:#f6d8b8}\n"
        ".charts{display:flex;flex-wrap:wrap;gap:12px 28px;margin:12px 0}\n"
        "svg.chart text{font-size:12px;fill:#333}svg.chart "
        "text.ctitle{font-weight:600;font-size:13px}\n"
@@ -251,6 +262,7 @@ std::string LeaderboardHtml(const Report& report) {
        "table.leaderboard th.sorted{background:#e2e2ee}\n"
        "table.leaderboard tbody.references{border-top:2px solid #999}\n"
        "td.best{font-weight:700}td.tied{text-decoration:underline}\n"
+       "table.leaderboard td{white-space:nowrap}\n"
        "span.ci{font-size:11px;color:#666;font-weight:400}\n"
        "svg.chart text.axis{font-size:10px;fill:#777}\n"
        "figure.traj{margin:0}figure.traj figcaption{font-size:11px;color:#444;text-align:center}\n"

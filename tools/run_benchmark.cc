@@ -62,6 +62,7 @@ void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options
   ft::reports::WriteLeaderboard(report, out);
 
   const ft::benchmarks::BenchmarkResult& r = report.result;
+  for (const std::string& w : r.warnings) std::cerr << kName << ": warning: " << w << "\n";
   std::cout << ft::reports::LeaderboardMarkdown(report) << "\n";
   std::cout << "leaderboard written to " << fs::absolute(out).lexically_normal().string()
             << "/leaderboard.{md,csv,json,html} in " << ft::FormatDuration(r.seconds) << " ("

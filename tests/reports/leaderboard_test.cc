@@ -69,7 +69,8 @@ TEST(Leaderboard, CsvHasEveryColumnWithTheIntervalBesideEachPerSceneMetric) {
             "split,method,fvmd,fvmd_s,fvmd_s_lo,fvmd_s_hi,best_of_k,best_of_k_lo,best_of_k_hi,"
             "mse_min,mse_min_lo,mse_min_hi,mse_mean,mse_mean_lo,mse_mean_hi,mse_meant,"
             "mse_meant_lo,mse_meant_hi,lrtl,lrtl_lo,lrtl_hi,kappa,kappa_lo,kappa_hi,kappa_gt,"
-            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi");
+            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi,"
+            "data_differences");
   Report r = SmallReport();
   benchmarks::MethodScore& m = r.result.splits[0].methods[0];
   m.metrics.best_of_k = 7.5;

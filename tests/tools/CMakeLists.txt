@@ -21,6 +21,12 @@ if(TARGET run-benchmark)
   add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
 endif()
 
+# a learned method trained on other data than the split's: its rows marked in every file
+if(TARGET run-benchmark AND FT_WITH_TORCH)
+  ft_add_test(run_benchmark_provenance_test LIBS ft::core)
+  add_dependencies(run_benchmark_provenance_test run-benchmark generate-dataset)
+endif()
+
 # generate-dataset killed at 20 moments and rerun: byte-identical results (resume)
 ft_add_test(generate_dataset_resume_test LIBS ft::core LABELS slow)
 add_dependencies(generate_dataset_resume_test generate-dataset)

@@ -143,12 +143,16 @@ TEST_F(FullRunTest, WritesAllFourFilesAndTheyParse) {
             "split,method,fvmd,fvmd_s,fvmd_s_lo,fvmd_s_hi,best_of_k,best_of_k_lo,best_of_k_hi,"
             "mse_min,mse_min_lo,mse_min_hi,mse_mean,mse_mean_lo,mse_mean_hi,mse_meant,"
             "mse_meant_lo,mse_meant_hi,lrtl,lrtl_lo,lrtl_hi,kappa,kappa_lo,kappa_hi,kappa_gt,"
-            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi");
+            "kappa_gt_lo,kappa_gt_hi,energy_distance,energy_distance_lo,energy_distance_hi,"
+            "data_differences");
   for (std::size_t i = 1; i < csv.size(); ++i) {
     std::vector<std::string> cells;
     std::istringstream row(csv[i]);
     for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 30u) << csv[i];
+    if (csv[i].back() == ',') cells.push_back("");  // no data differences: an empty last cell
+    ASSERT_EQ(cells.size(), 31u) << csv[i];
+    EXPECT_EQ(cells.back(), "") << csv[i];
+    cells.pop_back();
     EXPECT_EQ(cells[0], "eval-id");
     EXPECT_EQ(cells[1], kMethods[i - 1]);
     for (std::size_t c = 2; c < cells.size(); ++c) {
