@@ -14,6 +14,8 @@
 #include <random>
 #include <vector>
 
+#include "metrics/bootstrap.h"
+#include "metrics/energy_distance.h"
 #include "metrics/fvmd.h"
 #include "metrics/lrtl.h"
 #include "metrics/metric_suite.h"
@@ -205,6 +207,25 @@ void BM_PaperPairwiseMse(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_PaperPairwiseMse)->Apply(OnePaperRunOnTwoThreads);
+
+// The energy distance: the cross matrix and both within-set matrices of every scene.
+void BM_PaperEnergyDistance(benchmark::State& state) {
+  TimePaperScenes(state, [](const auto& s, int threads) {
+    benchmark::DoNotOptimize(ft::metrics::EnergyDistance(s.pred, s.gt, threads));
+  });
+}
+BENCHMARK(BM_PaperEnergyDistance)->Apply(OnePaperRunOnTwoThreads);
+
+// The bootstrap intervals of one per-scene metric over the paper split's 16 scenes.
+void BM_BootstrapInterval(benchmark::State& state) {
+  std::vector<double> values(16);
+  for (std::size_t s = 0; s < values.size(); ++s) values[s] = 100.0 + static_cast<double>(s * s);
+  for (auto _ : state) {
+    const ft::metrics::SceneBootstrap bootstrap(16);
+    benchmark::DoNotOptimize(ft::metrics::PercentileInterval(bootstrap.Means(values)).lo);
+  }
+}
+BENCHMARK(BM_BootstrapInterval)->Unit(benchmark::kMillisecond);
 
 void BM_PaperLrtl(benchmark::State& state) {
   TimePaperScenes(state, [](const auto& s, int threads) {
