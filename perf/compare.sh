@@ -3,24 +3,35 @@
 #
 #   perf/compare.sh BASE_COMMIT [REPS]
 #
-# Builds BASE_COMMIT (a detached git worktree in a cache folder, its own Release build dir,
-# ccache when installed, only the speed programs) and the working tree (its Release build dir,
-# FT_COMPARE_TREE_BUILD, default build/), then runs their pipeline benchmarks interleaved
-# (base, tree, base, tree, ... REPS times each, default 5) and prints per benchmark the median
-# of each side and the ratio tree / base, and each side's two-worker / one-worker scaling.
-# A benchmark one side does not have (or that fails there) is shown as n/a.
+# Builds BASE_COMMIT (a detached git worktree in a cache folder, a Release build dir build/
+# inside it, ccache when installed, only the speed programs and generate-dataset) and the working tree
+# (its Release build dir, FT_COMPARE_TREE_BUILD, default build/), then runs every row
+# interleaved (base, tree, base, tree, ... REPS times each, default 5) and prints per row the
+# median of each side and the ratio tree / base, each side's two-worker / one-worker scaling,
+# and each side's per-rollout cost with the 100k-triangle user mesh over that with the
+# 1k-triangle one. A row one side does not have (a benchmark or a flag it lacks, or a run that
+# fails there) is shown as n/a.
 #
-# Rows (pipeline_bench: the whole generate-dataset pipeline, rollouts/s of wall time):
+# Rows from pipeline_bench (the whole generate-dataset pipeline, rollouts/s of wall time):
 #   full            256 x 256, T = 24, frames all (RGB + mask PNG of every frame) + tracks,
 #                   2 workers
 #   tracks-only     frames first + tracks, 2 workers
 #   full 1 worker   as full, 1 worker
+# Rows from generate-dataset itself (rollouts/s of wall time, 2 threads, --seed 424242,
+# FT_COMPARE_SCENES scenes x FT_COMPARE_FUTURES futures, default 4 x 16):
+#   id all, id first       --split eval-id (preset movi-a), --frames all / first
+#   ood all, ood first     --split eval-ood (preset movi-a-ood), --frames all / first
+#   id outputs all         --split eval-id --frames all --outputs all (depth, flow, events)
+#   mesh 1k, mesh 100k     --split train (movi-a) --frames first with --mesh-dir holding one
+#                          closed UV sphere of 988 / 99,898 triangles (perf/tools/sphere_mesh.py)
 # and, with FT_COMPARE_RENDER=1, from render_bench (rendering, tracks and PNG encoding without
 # file output; its threads share llvmpipe's rasteriser as LP_NUM_THREADS leaves it):
 #   render full t1 / t2   BM_FullRollout on 1 and 2 threads (rollouts/s)
 #
 # Environment: FT_COMPARE_DIR (cache folder, default ~/.cache/futuretracks-compare),
 # FT_COMPARE_TREE_BUILD (the tree's build dir), FT_COMPARE_JOBS (build jobs, default 2),
+# FT_COMPARE_SCENES and FT_COMPARE_FUTURES (the generate-dataset rows' size),
+# FT_COMPARE_ROWS (a regular expression: only the rows whose label matches),
 # FT_COMPARE_RENDER=1 to add the render_bench rows, FT_COMPARE_NICE=N (e.g. -15, as root) to
 # run the benchmarks at that niceness and scheduling-group niceness, which on a machine that
 # other jobs share comes close to an idle machine's figures (scaling included; without it a
@@ -43,7 +54,9 @@ jobs=${FT_COMPARE_JOBS:-2}
 tree_build=${FT_COMPARE_TREE_BUILD:-$root/build}
 [[ "$tree_build" = /* ]] || tree_build=$root/$tree_build
 base_src=$cache/${base:0:12}/src
-base_build=$cache/${base:0:12}/build
+# the base's build dir sits inside its worktree as build/ does in the working tree, so with
+# ccache the objects of files that did not change come from the tree's build
+base_build=$base_src/build
 command -v python3 >/dev/null || { echo "compare.sh: python3 is needed to read the results" >&2; exit 2; }
 
 launcher=()
@@ -51,12 +64,13 @@ if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
-# Builds whichever of pipeline_bench and render_bench the build dir $2 (source $1) defines.
+# Builds whichever of pipeline_bench, render_bench and generate-dataset the build dir $2
+# (source $1) defines.
 build_benches() {
   local src=$1 dir=$2 targets=() t
   local available
   available=$(cmake --build "$dir" --target help 2>/dev/null || true)
-  for t in pipeline_bench render_bench; do
+  for t in pipeline_bench render_bench generate-dataset; do
     if grep -qE "(^|[ .:])$t($|[ :])" <<<"$available"; then targets+=("$t"); fi
   done
   if [[ ${#targets[@]} -eq 0 ]]; then
@@ -100,11 +114,22 @@ bin[base,pipeline]=$(find_bench "$base_build" pipeline_bench)
 bin[tree,pipeline]=$(find_bench "$tree_build" pipeline_bench)
 bin[base,render]=$(find_bench "$base_build" render_bench)
 bin[tree,render]=$(find_bench "$tree_build" render_bench)
+bin[base,gen]=$(find_bench "$base_build" generate-dataset)
+bin[tree,gen]=$(find_bench "$tree_build" generate-dataset)
+scenes=${FT_COMPARE_SCENES:-4}
+futures=${FT_COMPARE_FUTURES:-16}
 
 # rows: label | program | benchmark filter | FT_BENCH_THREADS | counter
 rows=("full|pipeline|^BM_FullPipeline/|2|rollouts/s"
   "tracks-only|pipeline|^BM_TracksOnly/|2|rollouts/s"
-  "full 1 worker|pipeline|^BM_FullPipeline/|1|rollouts/s")
+  "full 1 worker|pipeline|^BM_FullPipeline/|1|rollouts/s"
+  "id all|gen|--split eval-id --frames all|2|rollouts/s"
+  "id first|gen|--split eval-id --frames first|2|rollouts/s"
+  "ood all|gen|--split eval-ood --frames all|2|rollouts/s"
+  "ood first|gen|--split eval-ood --frames first|2|rollouts/s"
+  "id outputs all|gen|--split eval-id --frames all --outputs all|2|rollouts/s"
+  "mesh 1k|gen|--split train --frames first --mesh-dir @mesh1k|2|rollouts/s"
+  "mesh 100k|gen|--split train --frames first --mesh-dir @mesh100k|2|rollouts/s")
 if [[ "${FT_COMPARE_RENDER:-0}" != 0 ]]; then
   rows+=("render full t1|render|^BM_FullRollout/real_time/threads:1$|0|rollouts/s"
     "render full t2|render|^BM_FullRollout/real_time/threads:2$|0|rollouts/s")
@@ -118,15 +143,43 @@ if [[ -n "${FT_COMPARE_NICE:-}" ]]; then
 fi
 results=$(mktemp -d)
 trap 'rm -rf "$results"' EXIT
+for n in 1k:1000 100k:100000; do
+  mkdir -p "$results/mesh${n%%:*}"
+  python3 "$root/perf/tools/sphere_mesh.py" "${n#*:}" "$results/mesh${n%%:*}/sphere.obj"
+done
+
+# One generate-dataset run of row arguments $2 with program $1, on $3 threads: writes its
+# rollouts/s of wall time to $4 in Google Benchmark's JSON shape, nothing when it fails.
+run_generate() {
+  local exe=$1 args=$2 threads=$3 out=$4 data=$results/data start end
+  args=${args//@mesh/$results/mesh}
+  rm -rf "$data"
+  start=$(date +%s%N)
+  # shellcheck disable=SC2086  # the row's arguments are words
+  if "${runner[@]}" "$exe" --out "$data" $args --scenes "$scenes" --futures "$futures" \
+    --seed 424242 --threads "$threads" >/dev/null 2>&1; then
+    end=$(date +%s%N)
+    python3 -c 'import sys; n, ns = int(sys.argv[1]), int(sys.argv[2]); print(
+      "{\"benchmarks\": [{\"rollouts/s\": %.6f}]}" % (n / (ns * 1e-9)))' \
+      "$((scenes * futures))" "$((end - start))" >"$out"
+  fi
+  rm -rf "$data"
+}
+
 echo "niceness: ${FT_COMPARE_NICE:-0}; load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 for ((r = 1; r <= reps; ++r)); do
   for row in "${rows[@]}"; do
     IFS='|' read -r label prog filter threads counter <<<"$row"
+    [[ -z "${FT_COMPARE_ROWS:-}" || "$label" =~ $FT_COMPARE_ROWS ]] || continue
     for side in base tree; do
       exe=${bin[$side,$prog]}
       out="$results/${side}.${label// /_}.$r.json"
       [[ -n "$exe" ]] || continue
       echo "rep $r/$reps: $side $label" >&2
+      if [[ $prog == gen ]]; then
+        run_generate "$exe" "$filter" "$threads" "$out"
+        continue
+      fi
       FT_BENCH_THREADS=$threads "${runner[@]}" "$exe" --benchmark_filter="$filter" \
         --benchmark_out="$out" --benchmark_out_format=json >/dev/null 2>&1 || rm -f "$out"
     done
@@ -179,4 +232,11 @@ def scaling(two, one):
 
 scaling("full", "full 1 worker")
 scaling("render full t2", "render full t1")
+# per-rollout cost is 1 / rate: the 100k mesh's cost over the 1k mesh's
+if "mesh 1k" in med and "mesh 100k" in med:
+    parts = []
+    for side, k in (("base", 0), ("tree", 1)):
+        small, large = med["mesh 1k"][k], med["mesh 100k"][k]
+        parts.append(f"{side} {small / large:.2f}" if small and large else f"{side} n/a")
+    print("per-rollout cost mesh 100k / mesh 1k: " + ", ".join(parts))
 EOF

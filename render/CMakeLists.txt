@@ -4,7 +4,7 @@
 # to build.
 find_path(FT_GL_COREARB_DIR GL/glcorearb.h REQUIRED)
 ft_add_library(render
-  SOURCES camera.cc mesh.cc pose.cc ray_cast.cc osmesa_context.cc shaders.cc gl_objects.cc
+  SOURCES camera.cc mesh.cc mesh_bvh.cc pose.cc ray_cast.cc osmesa_context.cc shaders.cc gl_objects.cc
           renderer.cc renderer_geometry.cc renderer_shadow.cc renderer_rgb.cc renderer_labels.cc
           tracks.cc rollout_renderer.cc depth_flow.cc
   PUBLIC_LIBS ft::scenes ft::core Eigen3::Eigen

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "render/mesh_bvh.h"
 
 namespace ft::render {
 namespace {
@@ -186,6 +187,14 @@ Mesh MakeProxyMesh(scenes::Shape shape, const MeshDetail& detail) {
 
 namespace ft::render {
 
+// A scene mesh shape as drawn and cast, kept from scene to scene.
+struct MeshLibrary::Cached {
+  std::shared_ptr<const scenes::MeshShape> shape;  // held, so the address stays its own
+  Mesh mesh;
+  std::unique_ptr<const MeshBvh> bvh;
+  std::uint64_t last_scene = 0;  // the last SetSceneMeshes() call that used it
+};
+
 MeshLibrary::MeshLibrary(const MeshDetail& detail) : detail_(detail) {
   for (scenes::Shape shape : scenes::AllShapes()) {
     FT_CHECK(static_cast<int>(shape) == static_cast<int>(meshes_.size()));
@@ -193,7 +202,10 @@ MeshLibrary::MeshLibrary(const MeshDetail& detail) : detail_(detail) {
     const bool curved = shape == scenes::Shape::kSphere || shape == scenes::Shape::kCylinder;
     proxies_.push_back(curved ? MakeProxyMesh(shape, detail) : Mesh());
   }
+  for (const Mesh& m : meshes_) bvhs_.push_back(std::make_unique<const MeshBvh>(m));
 }
+
+MeshLibrary::~MeshLibrary() = default;
 
 const Mesh& MeshLibrary::Proxy(scenes::Shape shape) const {
   const auto i = static_cast<std::size_t>(shape);
@@ -259,25 +271,59 @@ const Mesh& MeshLibrary::Get(const scenes::ObjectSpec& object) const {
                      (object.mesh ? object.mesh->name : std::string("?")) +
                      "' is not registered (call SetSceneMeshes() first)");
   }
-  return scene_meshes_[static_cast<std::size_t>(i)];
+  return scene_[static_cast<std::size_t>(i)]->mesh;
+}
+
+const MeshBvh& MeshLibrary::Bvh(const scenes::ObjectSpec& object) const {
+  if (object.shape != scenes::Shape::kMesh) {
+    Get(object.shape);  // throws for a shape without a mesh
+    return *bvhs_[static_cast<std::size_t>(object.shape)];
+  }
+  Get(object);  // throws for an unregistered mesh shape
+  return *scene_[static_cast<std::size_t>(SceneMeshIndex(object))]->bvh;
 }
 
 void MeshLibrary::SetSceneMeshes(const scenes::SceneSpec& scene) {
-  scene_shapes_.clear();
+  ++scenes_seen_;
+  scene_.clear();
   scene_meshes_.clear();
   for (const auto& o : scene.objects) {
     if (o.shape != scenes::Shape::kMesh || SceneMeshIndex(o) >= 0) continue;
     if (o.mesh == nullptr)
       throw InputError("render::MeshLibrary::SetSceneMeshes(): a mesh object has no mesh");
-    scene_shapes_.push_back(o.mesh.get());
-    scene_meshes_.push_back(MakeTriangleMesh(o.mesh->mesh));
+    auto it = std::find_if(cache_.begin(), cache_.end(),
+                           [&](const auto& c) { return c->shape.get() == o.mesh.get(); });
+    if (it == cache_.end()) {
+      auto c = std::make_unique<Cached>();
+      c->shape = o.mesh;
+      c->mesh = MakeTriangleMesh(o.mesh->mesh);
+      c->bvh = std::make_unique<const MeshBvh>(c->mesh);
+      cache_.push_back(std::move(c));
+      it = cache_.end() - 1;
+    }
+    (*it)->last_scene = scenes_seen_;
+    scene_.push_back(it->get());
+    scene_meshes_.push_back(&(*it)->mesh);
+  }
+  // past the budget, drop the least recently used of those this scene does not use
+  std::size_t triangles = 0;
+  for (const auto& c : cache_) triangles += static_cast<std::size_t>(c->mesh.triangle_count());
+  while (triangles > kCachedTriangles) {
+    auto oldest = cache_.end();
+    for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+      if ((*it)->last_scene == scenes_seen_) continue;
+      if (oldest == cache_.end() || (*it)->last_scene < (*oldest)->last_scene) oldest = it;
+    }
+    if (oldest == cache_.end()) break;
+    triangles -= static_cast<std::size_t>((*oldest)->mesh.triangle_count());
+    cache_.erase(oldest);
   }
 }
 
 int MeshLibrary::SceneMeshIndex(const scenes::ObjectSpec& object) const {
   if (object.shape != scenes::Shape::kMesh) return -1;
-  for (std::size_t i = 0; i < scene_shapes_.size(); ++i) {
-    if (scene_shapes_[i] == object.mesh.get()) return static_cast<int>(i);
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    if (scene_[i]->shape.get() == object.mesh.get()) return static_cast<int>(i);
   }
   return -1;
 }

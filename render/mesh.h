@@ -9,6 +9,7 @@
 // ray-cast impostors.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "scenes/scene_spec.h"
@@ -63,12 +64,22 @@ Mesh MakeTriangleMesh(const scenes::TriangleMesh& mesh, double crease_degrees = 
 
 namespace ft::render {
 
+class MeshBvh;
+
 // The meshes of every primitive shape at one detail, built once and shared read-only (by the
-// renderer, which uploads them, and by the ray caster). Immutable after construction, so one
-// library may be used from any number of threads.
+// renderer, which uploads them, and by the ray caster, which casts through their bounding
+// volume hierarchies, render/mesh_bvh.h), and the mesh shapes of the current scene. Immutable
+// between SetSceneMeshes() calls, so one library may be used from any number of threads then.
 class MeshLibrary {
  public:
+  // Scene meshes (and their hierarchies) kept for later scenes, in triangles: past it the
+  // least recently used that the current scene does not use are dropped.
+  static constexpr std::size_t kCachedTriangles = std::size_t{1} << 20;
+
   explicit MeshLibrary(const MeshDetail& detail = {});
+  ~MeshLibrary();
+  MeshLibrary(const MeshLibrary&) = delete;
+  MeshLibrary& operator=(const MeshLibrary&) = delete;
 
   // The mesh of a primitive shape; throws ft::InputError for Shape::kMesh.
   const Mesh& Get(scenes::Shape shape) const;
@@ -77,22 +88,31 @@ class MeshLibrary {
   // The mesh of an object: its primitive's, or for Shape::kMesh the scene mesh registered by
   // SetSceneMeshes() (ft::InputError if it was not).
   const Mesh& Get(const scenes::ObjectSpec& object) const;
+  // The bounding volume hierarchy of Get(object).
+  const MeshBvh& Bvh(const scenes::ObjectSpec& object) const;
   const MeshDetail& detail() const { return detail_; }
 
   // Registers the mesh shapes of `scene`'s objects (replacing the previous scene's), in
-  // order of first use. Not thread-safe: a library with scene meshes belongs to one worker.
+  // order of first use. A mesh shape seen in an earlier scene (the same scenes::MeshShape)
+  // is not built again while it stays cached (kCachedTriangles). Not thread-safe: a library
+  // with scene meshes belongs to one worker.
   void SetSceneMeshes(const scenes::SceneSpec& scene);
   // The registered scene meshes, and the index of an object's mesh among them (-1 for
   // primitives).
-  const std::vector<Mesh>& scene_meshes() const { return scene_meshes_; }
+  const std::vector<const Mesh*>& scene_meshes() const { return scene_meshes_; }
   int SceneMeshIndex(const scenes::ObjectSpec& object) const;
 
  private:
+  struct Cached;
+
   MeshDetail detail_;
-  std::vector<Mesh> meshes_;   // indexed by scenes::Shape
-  std::vector<Mesh> proxies_;  // indexed by scenes::Shape (empty for cubes)
-  std::vector<const scenes::MeshShape*> scene_shapes_;
-  std::vector<Mesh> scene_meshes_;
+  std::vector<Mesh> meshes_;                          // indexed by scenes::Shape
+  std::vector<Mesh> proxies_;                         // indexed by scenes::Shape (empty for cubes)
+  std::vector<std::unique_ptr<const MeshBvh>> bvhs_;  // of meshes_
+  std::vector<std::unique_ptr<Cached>> cache_;        // scene meshes, built once each
+  std::uint64_t scenes_seen_ = 0;
+  std::vector<const Cached*> scene_;  // the current scene's, in order of first use
+  std::vector<const Mesh*> scene_meshes_;
 };
 
 }  // namespace ft::render

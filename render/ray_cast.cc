@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/mesh_bvh.h"
 
 namespace ft::render {
 
@@ -98,8 +99,8 @@ SceneRayCaster::SceneRayCaster(const scenes::SceneSpec& scene, const MeshLibrary
     if (o.shape == scenes::Shape::kCylinder) {
       radius = std::sqrt(0.5);
     } else if (o.shape != scenes::Shape::kSphere) {
-      o.mesh = &meshes.Get(scene.objects[i]);
-      radius = o.mesh->BoundingRadius();
+      o.bvh = &meshes.Bvh(scene.objects[i]);
+      radius = o.bvh->bounding_radius();
     }
     o.bounding_radius = radius * o.scale * (1.0 + 1e-9);
     objects_.push_back(o);
@@ -127,27 +128,13 @@ bool SceneRayCaster::Intersect(std::size_t i, const Ray& ray, double limit, RayH
   } else if (o.shape == scenes::Shape::kCylinder) {
     t = IntersectCylinder(lo, ld, half, half, &normal);
   } else {
-    // every triangle of the unit mesh (lo / scale + t ld / scale: the same t)
-    const Eigen::Vector3d ulo = lo / o.scale, uld = ld / o.scale;
-    const Mesh& mesh = *o.mesh;
-    int hit_triangle = -1;
-    double nearest = limit;
-    for (int tri = 0; tri < mesh.triangle_count(); ++tri) {
-      const Eigen::Vector3d a = mesh.positions[mesh.indices[3 * tri]].cast<double>();
-      const Eigen::Vector3d b = mesh.positions[mesh.indices[3 * tri + 1]].cast<double>();
-      const Eigen::Vector3d c = mesh.positions[mesh.indices[3 * tri + 2]].cast<double>();
-      const double s = IntersectTriangle(ulo, uld, a, b, c);
-      if (s > 0.0 && s < nearest) {
-        nearest = s;
-        hit_triangle = tri;
-      }
-    }
-    if (hit_triangle < 0) return false;
-    t = nearest;
-    const Eigen::Vector3d a = mesh.positions[mesh.indices[3 * hit_triangle]].cast<double>();
-    const Eigen::Vector3d b = mesh.positions[mesh.indices[3 * hit_triangle + 1]].cast<double>();
-    const Eigen::Vector3d c = mesh.positions[mesh.indices[3 * hit_triangle + 2]].cast<double>();
-    normal = (b - a).cross(c - a).normalized();
+    // the nearest triangle of the unit mesh (lo / scale + t ld / scale: the same t)
+    const TriangleHit tri = o.bvh->Nearest(lo / o.scale, ld / o.scale, limit);
+    if (tri.triangle < 0) return false;
+    t = tri.t;
+    const Eigen::Vector3d& a = o.bvh->Corner(tri.triangle, 0);
+    normal =
+        (o.bvh->Corner(tri.triangle, 1) - a).cross(o.bvh->Corner(tri.triangle, 2) - a).normalized();
   }
   if (!(t > 0.0) || !(t < limit)) return false;
   hit->object = static_cast<int>(i) + 1;

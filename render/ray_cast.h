@@ -2,10 +2,12 @@
 // Exact ray casts, in double precision, against the surfaces of a scene at one frame: the
 // simulated shapes themselves for spheres (radius scale / 2) and cylinders (radius and half
 // height scale / 2 along local +z, caps included, scenes/shape.h), the triangle meshes the
-// renderer draws for cubes and mesh shapes (render/mesh.h), each posed and scaled as the
-// renderer poses it, and the floor plane z = 0. The renderer draws spheres and cylinders as
-// the same analytic shapes (ray-cast impostors), so a cast and the label pass agree on every
-// pixel centre up to float rounding of the GPU's own intersection.
+// renderer draws for cubes and mesh shapes (render/mesh.h; cast through each mesh's bounding
+// volume hierarchy, render/mesh_bvh.h, which finds the same nearest triangle as testing every
+// one), each posed and scaled as the renderer poses it, and the floor plane z = 0. The
+// renderer draws spheres and cylinders as the same analytic shapes (ray-cast impostors), so a
+// cast and the label pass agree on every pixel centre up to float rounding of the GPU's own
+// intersection.
 #include <Eigen/Core>
 #include <limits>
 #include <vector>
@@ -68,7 +70,7 @@ class SceneRayCaster {
  private:
   struct Object {
     scenes::Shape shape = scenes::Shape::kCube;
-    const Mesh* mesh = nullptr;  // cubes and meshes
+    const MeshBvh* bvh = nullptr;  // cubes and meshes: their triangles
     Eigen::Vector3d position;
     Eigen::Matrix3d local_from_world;  // R^T
     double scale = 1.0;

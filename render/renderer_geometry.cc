@@ -38,7 +38,7 @@ void Renderer::UploadGeometry() {
   // the impostor proxies, in the order of ProxyRange()
   append(meshes_.Proxy(scenes::Shape::kCylinder));
   append(meshes_.Proxy(scenes::Shape::kSphere));
-  for (const Mesh& m : meshes_.scene_meshes()) append(m);
+  for (const Mesh* m : meshes_.scene_meshes()) append(*m);
   uploaded_scene_meshes_ = meshes_.scene_meshes().size();
 
   gl.BindVertexArray(g.vao);

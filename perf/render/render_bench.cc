@@ -12,7 +12,9 @@
 //   build/perf/render_bench --benchmark_counters_tabular=true
 //
 // Scenes: the first 16 movi-a scenes of seed 1000 + i; futures from the first compiled-in
-// engine (Bullet, else ODE), or synthetic motion when none is.
+// engine (Bullet, else ODE), or synthetic motion when none is. FT_BENCH_PRESET (e.g.
+// movi-a-ood) draws them from another preset, FT_BENCH_MESH_DIR adds a folder of mesh files to
+// its shapes (as --mesh-dir), so the stages can be priced per preset and mesh size.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -25,6 +27,7 @@
 #include "render/rollout_renderer.h"
 #include "scenes/preset.h"
 #include "scenes/scene_sampler.h"
+#include "scenes/shape_pool.h"
 #include "sim/engine_registry.h"
 #include "sim/future_rollout.h"
 
@@ -65,13 +68,16 @@ scenes::Trajectory SyntheticTrajectory(const scenes::SceneSpec& scene) {
 const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = [] {
     std::vector<Case> out;
-    const auto preset = scenes::PresetByName("movi-a");
+    const char* preset_name = std::getenv("FT_BENCH_PRESET");
+    auto preset = scenes::PresetByName(preset_name ? preset_name : "movi-a");
+    if (const char* dir = std::getenv("FT_BENCH_MESH_DIR")) preset.mesh_dir = dir;
+    const std::vector<scenes::ShapeOption> pool = scenes::BuildShapePool(preset);
     const std::string engine_name = EngineName();
     std::unique_ptr<sim::Engine> engine;
     if (!engine_name.empty()) engine = sim::MakeEngine(engine_name);
     for (int i = 0; i < kScenes; ++i) {
       Case c;
-      c.scene = scenes::SampleScene(preset, 1000 + i);
+      c.scene = scenes::SampleScene(preset, pool, 1000 + i);
       c.trajectory = engine ? sim::RollOutFuture(*engine, c.scene, 0).trajectory
                             : SyntheticTrajectory(c.scene);
       out.push_back(std::move(c));
@@ -150,11 +156,14 @@ void BM_WorkerStart(benchmark::State& state) {
 BENCHMARK(BM_WorkerStart)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_FrameZeroRayCasts(benchmark::State& state) {
-  const MeshLibrary meshes;
+  MeshLibrary meshes;
   const TrackOptions options;
   int i = 0;
   for (auto _ : state) {
     const Case& c = Cases()[i++ % kScenes];
+    state.PauseTiming();
+    meshes.SetSceneMeshes(c.scene);
+    state.ResumeTiming();
     const Camera camera(c.scene.camera);
     benchmark::DoNotOptimize(
         CastQueryPoints(camera, c.scene, meshes, PosesAt(c.trajectory, 0), options));
@@ -162,13 +171,19 @@ void BM_FrameZeroRayCasts(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameZeroRayCasts)->Unit(benchmark::kMillisecond);
 
-// Projection and visibility (ray casts) of the 32x32 grid over 24 frames.
+// Projection and visibility (ray casts) of the 32x32 grid over 24 frames, per rollout, the
+// scenes in turn (their frame-0 casts, measured above, outside the timing).
 void BM_Tracks(benchmark::State& state) {
   RolloutRenderer& r = ThreadRenderer();
-  const Case& c = Cases()[0];
-  r.BeginScene(c.scene);
-  r.FrameZeroQueryPoints(c.trajectory);  // cached: the frame-0 casts are measured above
-  for (auto _ : state) benchmark::DoNotOptimize(r.ComputeTracks(c.trajectory));
+  int i = 0;
+  for (auto _ : state) {
+    const Case& c = Cases()[i++ % kScenes];
+    state.PauseTiming();
+    r.BeginScene(c.scene);
+    r.FrameZeroQueryPoints(c.trajectory);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(r.ComputeTracks(c.trajectory));
+  }
 }
 BENCHMARK(BM_Tracks)->Unit(benchmark::kMillisecond);
 

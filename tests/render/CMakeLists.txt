@@ -2,6 +2,7 @@
 # target names are global to the build.
 ft_add_test(render_camera_test SOURCES camera_test.cc LIBS ft::render)
 ft_add_test(render_mesh_test SOURCES mesh_test.cc LIBS ft::render)
+ft_add_test(render_mesh_bvh_test SOURCES mesh_bvh_test.cc LIBS ft::render)
 ft_add_test(render_ray_cast_test SOURCES ray_cast_test.cc LIBS ft::render)
 ft_add_test(render_osmesa_context_test SOURCES osmesa_context_test.cc
             LIBS ft::render Threads::Threads)

@@ -8,6 +8,9 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "render/mesh_bvh.h"
+#include "scenes/object_geometry.h"
+#include "scenes/procedural_meshes.h"
 #include "scenes/shape.h"
 
 namespace ft::render {
@@ -123,6 +126,49 @@ TEST(Mesh, RejectsBadDetail) {
   MeshDetail detail;
   detail.cylinder_segments = 0;
   EXPECT_THROW(MeshLibrary{detail}, InputError);
+}
+
+scenes::SceneSpec SceneOf(const std::vector<std::shared_ptr<const scenes::MeshShape>>& shapes) {
+  scenes::SceneSpec scene;
+  for (const auto& shape : shapes) {
+    scenes::ObjectSpec o;
+    o.shape = Shape::kMesh;
+    o.mesh = shape;
+    scene.objects.push_back(o);
+  }
+  return scene;
+}
+
+TEST(MeshLibrary, SceneMeshesAreBuiltOnceAndKeptForLaterScenes) {
+  const auto torus =
+      scenes::MakeMeshShape("torus", "procedural", scenes::MakeProceduralMesh("torus"), "test");
+  const auto gear =
+      scenes::MakeMeshShape("gear", "procedural", scenes::MakeProceduralMesh("gear"), "test");
+  MeshLibrary library;
+  const scenes::SceneSpec first = SceneOf({torus, gear, torus});
+  library.SetSceneMeshes(first);
+  ASSERT_EQ(library.scene_meshes().size(), 2u);  // in order of first use
+  EXPECT_EQ(library.SceneMeshIndex(first.objects[2]), 0);
+  EXPECT_EQ(library.SceneMeshIndex(first.objects[1]), 1);
+  const Mesh* torus_mesh = &library.Get(first.objects[0]);
+  const MeshBvh* torus_bvh = &library.Bvh(first.objects[0]);
+  EXPECT_EQ(torus_bvh->triangle_count(), torus_mesh->triangle_count());
+  EXPECT_EQ(library.Bvh(first.objects[1]).triangle_count(),
+            library.Get(first.objects[1]).triangle_count());
+
+  // a scene without the torus, then one with it again: the same mesh and hierarchy
+  const scenes::SceneSpec second = SceneOf({gear});
+  library.SetSceneMeshes(second);
+  ASSERT_EQ(library.scene_meshes().size(), 1u);
+  EXPECT_THROW(library.Get(first.objects[0]), InputError);  // not this scene's
+  const scenes::SceneSpec third = SceneOf({gear, torus});
+  library.SetSceneMeshes(third);
+  EXPECT_EQ(library.SceneMeshIndex(third.objects[1]), 1);
+  EXPECT_EQ(&library.Get(third.objects[1]), torus_mesh);
+  EXPECT_EQ(&library.Bvh(third.objects[1]), torus_bvh);
+  // primitives have their hierarchies too
+  scenes::ObjectSpec cube;
+  EXPECT_EQ(library.Bvh(cube).triangle_count(), 12);
 }
 
 }  // namespace
