@@ -23,7 +23,8 @@
 #   ood all, ood first     --split eval-ood (preset movi-a-ood), --frames all / first
 #   id outputs all         --split eval-id --frames all --outputs all (depth, flow, events)
 #   mesh 1k, mesh 100k     --split train (movi-a) --frames first with --mesh-dir holding one
-#                          closed UV sphere of 988 / 99,898 triangles (perf/tools/sphere_mesh.py)
+#                          closed UV sphere of 988 / 99,898 triangles (perf/tools/sphere_mesh.py),
+#                          2 scenes x 8 futures
 # and, with FT_COMPARE_RENDER=1, from render_bench (rendering, tracks and PNG encoding without
 # file output; its threads share llvmpipe's rasteriser as LP_NUM_THREADS leaves it):
 #   render full t1 / t2   BM_FullRollout on 1 and 2 threads (rollouts/s)
@@ -128,8 +129,8 @@ rows=("full|pipeline|^BM_FullPipeline/|2|rollouts/s"
   "ood all|gen|--split eval-ood --frames all|2|rollouts/s"
   "ood first|gen|--split eval-ood --frames first|2|rollouts/s"
   "id outputs all|gen|--split eval-id --frames all --outputs all|2|rollouts/s"
-  "mesh 1k|gen|--split train --frames first --mesh-dir @mesh1k|2|rollouts/s"
-  "mesh 100k|gen|--split train --frames first --mesh-dir @mesh100k|2|rollouts/s")
+  "mesh 1k|gen|--split train --frames first --mesh-dir @mesh1k --scenes 2 --futures 8|2|rollouts/s"
+  "mesh 100k|gen|--split train --frames first --mesh-dir @mesh100k --scenes 2 --futures 8|2|rollouts/s")
 if [[ "${FT_COMPARE_RENDER:-0}" != 0 ]]; then
   rows+=("render full t1|render|^BM_FullRollout/real_time/threads:1$|0|rollouts/s"
     "render full t2|render|^BM_FullRollout/real_time/threads:2$|0|rollouts/s")
@@ -150,18 +151,20 @@ done
 
 # One generate-dataset run of row arguments $2 with program $1, on $3 threads: writes its
 # rollouts/s of wall time to $4 in Google Benchmark's JSON shape, nothing when it fails.
+# A row that names its own --scenes and --futures keeps them.
 run_generate() {
-  local exe=$1 args=$2 threads=$3 out=$4 data=$results/data start end
+  local exe=$1 args=$2 threads=$3 out=$4 data=$results/data start end n
   args=${args//@mesh/$results/mesh}
+  [[ "$args" == *--scenes* ]] || args+=" --scenes $scenes --futures $futures"
+  n=$(($(sed -E 's/.*--scenes ([0-9]+).*/\1/' <<<"$args") * $(sed -E 's/.*--futures ([0-9]+).*/\1/' <<<"$args")))
   rm -rf "$data"
   start=$(date +%s%N)
   # shellcheck disable=SC2086  # the row's arguments are words
-  if "${runner[@]}" "$exe" --out "$data" $args --scenes "$scenes" --futures "$futures" \
-    --seed 424242 --threads "$threads" >/dev/null 2>&1; then
+  if "${runner[@]}" "$exe" --out "$data" $args --seed 424242 --threads "$threads" >/dev/null 2>&1; then
     end=$(date +%s%N)
     python3 -c 'import sys; n, ns = int(sys.argv[1]), int(sys.argv[2]); print(
       "{\"benchmarks\": [{\"rollouts/s\": %.6f}]}" % (n / (ns * 1e-9)))' \
-      "$((scenes * futures))" "$((end - start))" >"$out"
+      "$n" "$((end - start))" >"$out"
   fi
   rm -rf "$data"
 }

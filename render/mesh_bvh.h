@@ -5,8 +5,11 @@
 // same double corners (the mesh's float positions widened), the nearest t in (0, limit) wins
 // and a tie in t goes to the lowest triangle index, as in a loop over the triangles in order.
 // Boxes only skip triangles the ray cannot reach: each triangle's box is padded by
-// kBvhPad x the mesh's bounding radius, far more than the rounding of a computed hit point on
-// any ray not within about 1e-9 rad of a triangle's plane.
+// kBvhPad x the mesh's bounding radius, far more than the rounding of a computed hit point
+// (its error along the ray is about 1e-16 x the distance / the angle between the ray and the
+// triangle's plane). Only a ray within about 1e-10 rad of a triangle's plane can differ, and
+// there the reference's own "hit" is rounding noise that may lie anywhere along the ray
+// (tests/render/mesh_bvh_test.cc shows both).
 #include <Eigen/Core>
 #include <limits>
 #include <vector>
