@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
 #include "scenes/object_geometry.h"
 #include "sim/bullet/bullet_contacts.h"
+#include "sim/bullet/hull_shape.h"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "compile with BT_USE_DOUBLE_PRECISION to match Debian's float64 Bullet");
@@ -19,7 +21,42 @@ namespace {
 
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 
-std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o) {
+}  // namespace
+
+// Support trees by mesh shape and scale; past kMaxPoints vertices in all, emptied before the
+// next is added.
+struct BulletEngine::HullCache {
+  static constexpr std::size_t kMaxPoints = std::size_t{1} << 21;
+  struct Entry {
+    std::shared_ptr<const scenes::MeshShape> mesh;  // held, so the address stays its own
+    double scale = 1.0;
+    std::shared_ptr<const HullTree> tree;
+  };
+  std::vector<Entry> entries;
+  std::size_t points = 0;
+
+  std::shared_ptr<const HullTree> Get(const scenes::ObjectSpec& o) {
+    for (const Entry& e : entries) {
+      if (e.mesh.get() == o.mesh.get() && e.scale == o.scale) return e.tree;
+    }
+    std::vector<btVector3> vertices;
+    vertices.reserve(o.mesh->hull.vertices.size());
+    for (const auto& v : o.mesh->hull.vertices) vertices.push_back(ToBt(o.scale * v));
+    if (points + vertices.size() > kMaxPoints) {
+      entries.clear();
+      points = 0;
+    }
+    points += vertices.size();
+    entries.push_back({o.mesh, o.scale, std::make_shared<const HullTree>(std::move(vertices))});
+    return entries.back().tree;
+  }
+};
+
+namespace {
+
+// The collision shape of `o`; `hull_tree` is the support tree of a mesh shape's hull.
+std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o,
+                                            std::shared_ptr<const HullTree> hull_tree) {
   const double h = 0.5 * o.scale;
   switch (o.shape) {
     case scenes::Shape::kCube:
@@ -32,10 +69,8 @@ std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o) {
     case scenes::Shape::kMesh: {
       // the convex hull of the normalised mesh; Bullet inflates hulls by their margin, so
       // the margin is kept at 1 mm (the surface error it adds) instead of the default 4 cm
-      FT_CHECK(o.mesh != nullptr);
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : o.mesh->hull.vertices) hull->addPoint(ToBt(o.scale * v), false);
-      hull->recalcLocalAabb();
+      FT_CHECK(o.mesh != nullptr && hull_tree != nullptr);
+      auto hull = std::make_unique<HullShape>(std::move(hull_tree));
       hull->setMargin(0.001);
       return hull;
     }
@@ -110,6 +145,10 @@ struct World {
 
 }  // namespace
 
+BulletEngine::BulletEngine() : hulls_(std::make_unique<HullCache>()) {}
+
+BulletEngine::~BulletEngine() = default;
+
 std::string BulletEngine::version() const {
   return std::string("Bullet ") + FT_BULLET_VERSION + " (float64)";
 }
@@ -147,8 +186,9 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
     const Eigen::Quaterniond q = o.rotation.normalized();
     pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
     const Eigen::Vector3d inertia = scenes::ObjectPrincipalInertia(o);
-    btRigidBody* body = w.AddBody(MakeShape(o), o.mass, ToBt(inertia), pose, o.material.friction,
-                                  o.material.restitution);
+    auto shape = MakeShape(o, o.shape == scenes::Shape::kMesh ? hulls_->Get(o) : nullptr);
+    btRigidBody* body = w.AddBody(std::move(shape), o.mass, ToBt(inertia), pose,
+                                  o.material.friction, o.material.restitution);
     body->setLinearVelocity(ToBt(velocities[i]));
     body->setAngularVelocity(btVector3(0, 0, 0));
     body->setUserIndex(static_cast<int>(i) + 1);
