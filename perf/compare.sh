@@ -192,7 +192,7 @@ echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 
 python3 - "$results" "$reps" "${base:0:12}" "$(git -C "$root" describe --always --dirty)" \
   "${rows[@]}" <<'EOF'
-import glob, json, os, statistics, sys
+import glob, json, os, re, statistics, sys
 
 results, reps, base, tree = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 rows = [r.split("|") for r in sys.argv[5:]]
@@ -215,7 +215,10 @@ def values(side, label, counter):
 med = {}
 print(f"base {base} vs tree {tree}: medians of {reps} interleaved runs")
 print(f"{'benchmark':<16} {'base':>10} {'tree':>10} {'tree/base':>10}  unit")
+selected = os.environ.get("FT_COMPARE_ROWS", "")
 for label, _, _, _, counter in rows:
+    if selected and not re.search(selected, label):
+        continue
     b, t = values("base", label, counter), values("tree", label, counter)
     mb = statistics.median(b) if b else None
     mt = statistics.median(t) if t else None
