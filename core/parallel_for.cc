@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/stop_signal.h"
+
 namespace ft {
 
 int ResolveThreads(int requested) {
@@ -50,6 +52,16 @@ bool WorkQueue::ArriveReady(bool ok) {
 std::int64_t WorkQueue::Claim() {
   std::lock_guard<std::mutex> lock(state_->mu);
   if (state_->failed || state_->next >= n_) return -1;
+  // a stop asked for by a signal (core/stop_signal.h): no further index, the loop ends with
+  // ft::Interrupted (unless an index before this one failed)
+  if (const int signal = StopSignal()) {
+    state_->failed = true;
+    if (state_->next < state_->error_index) {
+      state_->error_index = state_->next;
+      state_->error = std::make_exception_ptr(Interrupted(signal));
+    }
+    return -1;
+  }
   return state_->next++;
 }
 
@@ -80,7 +92,10 @@ void RunWorkers(int workers, bool use_caller_thread, const std::function<void(in
 void ParallelFor(std::int64_t n, int threads, const std::function<void(std::int64_t)>& body) {
   // one worker: the indices in order on the caller's thread, no thread start-up cost
   if (WorkerCount(n, {threads, true}) == 1) {
-    for (std::int64_t i = 0; i < n; ++i) body(i);
+    for (std::int64_t i = 0; i < n; ++i) {
+      ThrowIfStopRequested();
+      body(i);
+    }
     return;
   }
   ParallelForEach(

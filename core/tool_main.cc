@@ -5,12 +5,14 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/stop_signal.h"
 
 namespace ft {
 
 const char* ExitCodeHelp() {
   return "Exit codes: 0 success; 2 bad input (a flag, or a file or folder that is malformed or "
-         "cannot be read or written); 1 internal error.";
+         "cannot be read or written); 1 internal error; 128 + n stopped by signal n (SIGINT 130, "
+         "SIGTERM 143: the files in flight discarded, the same command resumes).";
 }
 
 int ReportFailure(const std::string& tool, int code, const std::string& message) {
@@ -21,6 +23,8 @@ int ReportFailure(const std::string& tool, int code, const std::string& message)
 int RunToolBody(const std::string& tool, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const Interrupted& e) {
+    return ReportFailure(tool, 128 + e.signal(), e.what());  // the shells' convention
   } catch (const InputError& e) {
     return ReportFailure(tool, kExitBadInput, e.what());
   } catch (const IoError& e) {

@@ -4,6 +4,7 @@
 //   2  bad input: a flag, a file or folder of the user's that is malformed, cannot be read or
 //      cannot be written (ft::InputError, ft::IoError, std::filesystem::filesystem_error)
 //   1  internal error: a bug (ft::InternalError or any other exception)
+//   128 + n  stopped by signal n (ft::Interrupted: SIGINT 130, SIGTERM 143; core/stop_signal.h)
 // A tool's main parses its flags, then returns RunToolBody(tool, body): body runs, and an
 // error is printed once as "<tool>: <message>" on stderr.
 #include <functional>

@@ -4,6 +4,9 @@
 //
 //   ROOT/dataset.json                        the manifest (dataset/manifest.h)
 //   ROOT/dataset.shard-I-of-N.json           a shard's manifest, until `merge`
+//   ROOT/.lock, ROOT/.lock.shard-I-of-N      the writers' locks, while a run writes: named by
+//                                            core/writer_lock.h, the same in every folder a
+//                                            tool writes (datasets, --out of the other tools)
 //   ROOT/<split>/<scene>/                    one scene, <scene> = SceneId(index) ("00042")
 //   ROOT/<split>/.<scene>.staging/           a scene being written (renamed into place)
 //   ROOT/<split>/.<scene>.record.json        a written scene's manifest entry, kept until the

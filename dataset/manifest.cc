@@ -7,6 +7,7 @@
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "core/writer_lock.h"
 #include "dataset/layout.h"
 
 namespace ft::dataset {
@@ -298,6 +299,7 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
 }
 
 int MergeShardManifests(const fs::path& dir) {
+  const WriterLock lock(dir, {}, "");  // the whole root: no shard writer at work, no merge
   // shard manifests in name order; each split's scenes go into dataset.json
   std::vector<fs::path> shards;
   std::error_code ec;

@@ -113,7 +113,8 @@ void MergeIntoManifest(const std::filesystem::path& path, const std::string& spl
 // DIR/dataset.json (the result is byte-identical to an unsharded run) and removes the shard
 // manifests. Returns the number of shard manifests merged: 0 when there are none left and
 // DIR/dataset.json exists (merged before, so a rerun of a killed merge is safe);
-// ft::InputError when there is neither, or when their splits disagree.
+// ft::InputError when there is neither, or when their splits disagree; ft::IoError when another
+// process writes DIR (it holds the whole root's lock, core/writer_lock.h).
 int MergeShardManifests(const std::filesystem::path& dir);
 
 // Checks one scene folder against its manifest entry's "files" (relative path -> {"sha256"}):

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
+#include "core/writer_lock.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/resume.h"
@@ -61,6 +62,10 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   for (int i = config.start; i < config.start + config.scenes; ++i) {
     if (i % config.shard_count == config.shard_index) indices.push_back(i);
   }
+
+  // one writer per part of the root (core/writer_lock.h), from before the first read of what
+  // is there to the manifest
+  const WriterLock lock(config.out, Shard{config.shard_index, config.shard_count});
 
   // a split is extended only with the identity it was made with: checked before any scene is
   // written, so a refused run leaves the dataset as it was

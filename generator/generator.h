@@ -19,7 +19,10 @@ struct GenerateSummary {
 // anything) and ft::IoError if the output cannot be written; scene directories appear only
 // when complete, and the manifest is rewritten atomically at the end. A rerun after a kill (or
 // of a finished command) keeps every complete scene and generates only the rest
-// (generator/resume.h); the result is byte-identical to an uninterrupted run.
+// (generator/resume.h); the result is byte-identical to an uninterrupted run. The run holds the
+// lock of its part of the root (the whole root, or its shard; core/writer_lock.h): while
+// another process writes that part it throws ft::IoError naming the holder, having written
+// nothing.
 GenerateSummary GenerateDataset(const GenerateConfig& config);
 
 }  // namespace ft::generator

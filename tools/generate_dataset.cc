@@ -9,6 +9,7 @@
 #include "core/malloc_policy.h"
 #include "core/shard.h"
 #include "core/shared_library.h"
+#include "core/stop_signal.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "dataset/layout.h"
@@ -172,6 +173,7 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ft::InstallStopHandlers();     // SIGINT, SIGTERM: a clean stop (core/stop_signal.h)
   ft::KeepLargeBuffersInHeap();  // rendering's per-frame buffers (core/malloc_policy.h)
   return ft::RunToolBody("generate-dataset", [&] { return Run(argc, argv); });
 }

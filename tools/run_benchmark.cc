@@ -30,8 +30,10 @@
 #include "core/malloc_policy.h"
 #include "core/progress.h"
 #include "core/shard.h"
+#include "core/stop_signal.h"
 #include "core/tool_main.h"
 #include "core/version.h"
+#include "core/writer_lock.h"
 #include "reports/leaderboard.h"
 
 namespace {
@@ -51,10 +53,12 @@ void PrintMethods() {
 }
 
 // Runs `run` (the benchmark, or the embedded default) and writes its leaderboard into `out`,
-// only once it succeeded; a stale leaderboard there is removed first.
+// only once it succeeded; a stale leaderboard there is removed first. `out` is held whole
+// meanwhile (core/writer_lock.h).
 template <typename Run>
 void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options, Run run) {
   ft::reports::CheckReportOptions(options);
+  const ft::WriterLock lock(out);
   ft::reports::RemoveLeaderboard(out);
   const ft::reports::Report report = ft::reports::MakeReport(run(), options);
   ft::reports::WriteLeaderboard(report, out);
@@ -70,6 +74,7 @@ void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options
 
 int main(int argc, char** argv) {
   // the default benchmark and the oracle render (core/malloc_policy.h)
+  ft::InstallStopHandlers();  // SIGINT, SIGTERM: a clean stop (core/stop_signal.h)
   ft::KeepLargeBuffersInHeap();
   CLI::App app{
       "futuretracks benchmark: run forecasters on a dataset and write a leaderboard; "
@@ -212,6 +217,7 @@ int main(int argc, char** argv) {
     if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
     if (!shard.empty()) {
       run.shard = ft::ParseShard(shard);
+      const ft::WriterLock lock(run.out, run.shard);  // the shard's part of the shared --out
       const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
       std::cout << "shard " << shard << ": " << r.computed << " predictions computed, " << r.reused
                 << " reused, " << r.other_shards << " left to other shards, in "

@@ -19,6 +19,7 @@
 #include "core/rng.h"
 #include "core/tool_main.h"
 #include "core/version.h"
+#include "core/writer_lock.h"
 #include "dataset/manifest.h"
 #include "dataset/scene_files.h"
 #include "model/track_model.h"
@@ -173,6 +174,7 @@ int main(int argc, char** argv) {
       model::ReadTrainConfigJson(ft::ReadJsonFile(config_file), config_file, &cfg);
     cfg.resume = !no_resume;
     cfg.stages = SplitList(stage_list);
+    const ft::WriterLock lock(cfg.out);  // one training per --out (core/writer_lock.h)
     const auto results =
         model::Train(cfg, [](const std::string& line) { std::cout << line << std::endl; });
     for (const auto& r : results)

@@ -35,6 +35,32 @@ inline ToolResult RunBuiltTool(const std::string& tool, const std::string& args)
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// Starts `FT_BIN_DIR/<tool> <args...>` with stdout and stderr going to `output` (a file,
+// truncated; "/dev/null" to discard them). Returns its pid, or -1 when it cannot be started.
+inline pid_t SpawnBuiltTool(const std::string& tool, const std::vector<std::string>& args,
+                            const std::string& output = "/dev/null") {
+  const std::string path = std::string(FT_BIN_DIR) + "/" + tool;
+  std::vector<char*> argv{const_cast<char*>(path.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+// Waits for a process SpawnBuiltTool started: its exit status, or 128 + n when signal n ended
+// it.
+inline int WaitForTool(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 // Starts `FT_BIN_DIR/<tool> <args...>` (output discarded) and kills it with SIGKILL after
 // `delay` unless it ends first. Returns whether it was killed; when it ended by itself,
 // `ended_after` is how long it ran.
@@ -42,19 +68,9 @@ inline bool RunKilledAfter(const std::string& tool, const std::vector<std::strin
                            std::chrono::milliseconds delay,
                            std::chrono::milliseconds* ended_after) {
   using Clock = std::chrono::steady_clock;
-  const std::string path = std::string(FT_BIN_DIR) + "/" + tool;
-  std::vector<char*> argv{const_cast<char*>(path.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
   const auto t0 = Clock::now();
-  const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return false;
+  const pid_t pid = SpawnBuiltTool(tool, args);
+  if (pid < 0) return false;
   int status = 0;
   while (Clock::now() - t0 < delay) {
     if (::waitpid(pid, &status, WNOHANG) == pid) {

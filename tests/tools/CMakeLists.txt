@@ -56,3 +56,24 @@ if(TARGET run-benchmark)
                                       ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(tools_startup PROPERTIES LABELS "fast" TIMEOUT 300)
 endif()
+
+# one writer per part: a held folder or shard refuses generate-dataset, merge, run-benchmark
+# and train-forecaster before they write; another shard runs beside it
+ft_add_test(one_writer_test LIBS ft::core)
+add_dependencies(one_writer_test generate-dataset run-benchmark)
+if(TARGET train-forecaster)
+  add_dependencies(one_writer_test train-forecaster)
+  target_compile_definitions(one_writer_test PRIVATE FT_TEST_TRAIN_FORECASTER=1)
+else()
+  target_compile_definitions(one_writer_test PRIVATE FT_TEST_TRAIN_FORECASTER=0)
+endif()
+
+# two generate-dataset writers of one root (or one shard) started at random offsets, 20 trials:
+# one writes, the other is refused before it writes, and the dataset equals a single run's
+ft_add_test(two_writers_test LIBS ft::core LABELS slow)
+add_dependencies(two_writers_test generate-dataset)
+
+# generate-dataset stopped by SIGTERM or SIGINT mid-run: 128 + n, nothing in flight left, and
+# the same command resumes to an uninterrupted run's bytes
+ft_add_test(stop_signals_test LIBS ft::core LABELS slow)
+add_dependencies(stop_signals_test generate-dataset)
