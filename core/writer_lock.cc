@@ -179,8 +179,14 @@ WriterLock::WriterLock(const fs::path& dir, const Shard& shard, const std::strin
                  program_invocation_short_name, dir.c_str());
     return;
   }
+  // the highest folder of `dir` that is missing: the lock makes it and those below it
   std::error_code ec;
-  made_dir_ = fs::create_directories(dir, ec);
+  for (fs::path p = fs::absolute(dir, ec).lexically_normal(); !ec && !fs::exists(p, ec);
+       p = p.parent_path()) {
+    made_from_ = p;
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw IoError((flag.empty() ? "" : flag + ": ") + "cannot create output directory '" +
                   dir.string() + "': " + (ec ? ec.message() : "not a directory"));
@@ -251,11 +257,13 @@ void WriterLock::Release() {
     }
     whole_fd_ = -1;
   }
-  if (made_dir_) {
-    std::error_code ec;
-    fs::remove(dir_, ec);  // only when empty: nothing was written into it
-    made_dir_ = false;
+  // the folders the lock made, from `dir` up, as long as nothing was written into them
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir_, ec).lexically_normal(); !made_from_.empty() && !ec;
+       p = p.parent_path()) {
+    if (!fs::remove(p, ec) || p == made_from_) break;
   }
+  made_from_.clear();
 }
 
 }  // namespace ft

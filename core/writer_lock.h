@@ -39,8 +39,9 @@ class WriterLock {
   // says so). `flag` names the folder's flag in the error when it cannot be made ("" for none).
   explicit WriterLock(const std::filesystem::path& dir, const Shard& shard = {},
                       const std::string& flag = "--out");
-  // Releases the lock and removes its files; removes `dir` again when this lock made it and
-  // nothing else was written into it (a run refused after the lock leaves no empty folder).
+  // Releases the lock and removes its files; removes `dir` (and the parents the lock made for
+  // it) again when this lock made it and nothing else was written into it, so a run that fails
+  // after the lock leaves no empty folder.
   ~WriterLock();
   WriterLock(const WriterLock&) = delete;
   WriterLock& operator=(const WriterLock&) = delete;
@@ -52,7 +53,7 @@ class WriterLock {
 
   std::filesystem::path dir_;
   Shard shard_;
-  bool made_dir_ = false;
+  std::filesystem::path made_from_;  // the highest folder of dir_ the lock made, if any
   int whole_fd_ = -1;  // DIR/.lock: exclusive (whole folder) or shared (a shard writer)
   int shard_fd_ = -1;  // DIR/.lock.shard-I-of-N
 };

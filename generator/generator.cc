@@ -16,6 +16,7 @@
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/resume.h"
+#include "generator/run_size.h"
 #include "generator/scene_generator.h"
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
@@ -51,10 +52,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   Validate(config);
 
   // resolve everything that can fail on bad input before touching the disk
-  scenes::PresetConfig preset = scenes::PresetByName(config.preset);
-  if (!config.config_file.empty()) scenes::ApplyConfigFile(config.config_file, &preset);
-  ApplyToPreset(config, &preset);
-  scenes::Validate(preset, "preset '" + config.preset + "'");
+  const scenes::PresetConfig preset = ResolvePreset(config);
   const std::string engine_version = sim::MakeEngine(config.engine)->version();
   const std::vector<scenes::ShapeOption> shapes = scenes::BuildShapePool(preset);
 
@@ -80,6 +78,15 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
                                   OrderedJson::object()};
   dataset::CheckSplitIdentity(summary.manifest, config.split, identity);
   summary.split_dir = dataset::SplitDir(config.out, config.split);
+  // a run that fails leaves no empty split folder behind (the lock, none of the root it made)
+  struct RemoveIfEmpty {
+    fs::path dir;
+    bool armed;
+    ~RemoveIfEmpty() {
+      std::error_code ec;
+      if (armed) fs::remove(dir, ec);  // only an empty folder is removed
+    }
+  } split_made{summary.split_dir, !fs::exists(summary.split_dir)};
   CreateOutputDirectory(summary.split_dir);
 
   // what an earlier run of the same command left complete is kept (generator/resume.h)
@@ -136,6 +143,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   identity.render = {{"renderer", renderer_info}};
   dataset::MergeIntoManifest(summary.manifest, config.split, identity, entries);
   resume.RemoveRecords(config.start, config.start + config.scenes);
+  split_made.armed = false;
   summary.scenes_written = static_cast<int>(todo.size());
   summary.scenes_kept = static_cast<int>(indices.size() - todo.size());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

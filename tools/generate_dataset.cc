@@ -5,23 +5,53 @@
 #include <iostream>
 #include <optional>
 
+#include "core/byte_size.h"
 #include "core/error.h"
 #include "core/malloc_policy.h"
 #include "core/shard.h"
 #include "core/shared_library.h"
 #include "core/stop_signal.h"
+#include "core/system_resources.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/generator.h"
 #include "generator/preview.h"
+#include "generator/run_size.h"
 #include "generator/tapvid_export.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
 #include "tools/preview_library.h"
 
 namespace {
+
+// The sizes of the run against the memory it may use and the disk space it has, before any
+// work (generator/run_size.h): a run that cannot fit is refused (ft::InputError naming the
+// flags), too little disk space is warned of. Returns false for a dry run, which prints the
+// figures and stops.
+bool CheckSizes(const ft::generator::GenerateConfig& c, const std::string& max_memory,
+                bool dry_run) {
+  ft::generator::Validate(c);
+  const ft::generator::RunSize size =
+      ft::generator::EstimateRunSize(c, ft::generator::ResolvePreset(c));
+  const ft::MemoryLimit limit =
+      max_memory.empty()
+          ? ft::ProcessMemoryLimit()
+          : ft::MemoryLimit{ft::ParseByteSize(max_memory, "--max-memory"), "--max-memory"};
+  const std::int64_t free_disk = ft::FreeDiskBytes(c.out);
+  if (dry_run) {
+    std::printf("%smemory allowed: %s (%s)\ndisk free: %s\n",
+                ft::generator::DescribeRunSize(size).c_str(), ft::FormatBytes(limit.bytes).c_str(),
+                limit.source.c_str(),
+                free_disk < 0 ? "unknown" : ft::FormatBytes(free_disk).c_str());
+  }
+  ft::generator::CheckRunFits(c, size, limit);
+  const std::string warning = ft::generator::DiskWarning(size, free_disk, c.out);
+  if (!warning.empty()) std::fprintf(stderr, "generate-dataset: warning: %s\n", warning.c_str());
+  if (dry_run) std::printf("the run fits: nothing written (--dry-run)\n");
+  return !dry_run;
+}
 
 int Run(int argc, char** argv) {
   CLI::App app{"generate-dataset: simulate, render and export futuretracks scenes"};
@@ -31,7 +61,8 @@ int Run(int argc, char** argv) {
   std::optional<int> scenes, futures;
   std::optional<std::string> frames, preset;
   std::string shard, outputs = "rgb,mask";
-  bool list = false;
+  bool list = false, dry_run = false;
+  std::string max_memory;
   app.add_option("--out", c.out, "dataset root directory (created if missing)");
   app.add_option("--split", c.split, "split name: train, eval-id, eval-ood or your own")
       ->capture_default_str();
@@ -58,6 +89,11 @@ int Run(int argc, char** argv) {
                  "folder of OBJ/STL/PLY/glTF meshes joining the shape pool");
   app.add_option("--shard", shard, "generate only scenes with index % N == i (i/N)");
   app.add_flag("--list", list, "list engines and presets, then exit");
+  app.add_flag("--dry-run", dry_run,
+               "print the memory and disk the run needs and whether it fits, write nothing");
+  app.add_option("--max-memory", max_memory,
+                 "refuse a run needing more memory than this (e.g. 8G; default: what the "
+                 "machine, the cgroup and ulimit -v allow)");
 
   // generate-dataset preview SCENE_DIR: an MP4 and a trajectory PNG of one future
   CLI::App* preview =
@@ -155,6 +191,7 @@ int Run(int argc, char** argv) {
     c.shard_count = sh.count;
   }
 
+  if (!CheckSizes(c, max_memory, dry_run)) return 0;  // a dry run ends here
   const ft::generator::GenerateSummary s = ft::generator::GenerateDataset(c);
   if (s.scenes_kept > 0 && s.scenes_written == 0) {
     std::printf("all %d scene(s) of split '%s' in %s were already complete: nothing generated\n",

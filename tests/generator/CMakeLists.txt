@@ -3,6 +3,8 @@ ft_add_test(velocity_law_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes THREADED)
 ft_add_test(preview_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(write_faults_test LIBS ft::generator ft::engines THREADED)
+ft_add_test(run_size_test LIBS ft::generator)
+add_dependencies(run_size_test generate-dataset)
 
 # export-tapvid read back with numpy.load and compared with the dataset (label: python)
 ft_find_numpy_python(_ft_export_python)

@@ -86,8 +86,9 @@ TEST(WriteFaultsTest, EveryFailedWriteIsReportedAndARerunEndsIdentical) {
         EXPECT_THAT(e.what(), HasSubstr(out.string())) << "write " << n;
       }
     }
-    // nothing half written under a final name, no temporary left behind
-    for (const auto& [name, bytes] : ReadTree(out)) {
+    // nothing half written under a final name, no temporary left behind (and no root at all
+    // when no scene was finished)
+    for (const auto& [name, bytes] : fs::exists(out) ? ReadTree(out) : decltype(expected){}) {
       EXPECT_EQ(name.find(".tmp."), std::string::npos) << name << " after write " << n;
       const auto it = expected.find(name);
       if (it != expected.end()) EXPECT_TRUE(it->second == bytes) << name << " after write " << n;
@@ -97,6 +98,20 @@ TEST(WriteFaultsTest, EveryFailedWriteIsReportedAndARerunEndsIdentical) {
     if (n == total) EXPECT_EQ(rerun.scenes_kept, 3);  // only the manifest was missing
     fs::remove_all(out);
   }
+}
+
+// A run that fails before it finishes a scene leaves no folder behind: neither the split folder
+// nor the root and the parent it made.
+TEST(WriteFaultsTest, ARunFailingAtItsFirstWriteLeavesNoEmptyFolder) {
+  TempDir dir("write_faults_first");
+  const fs::path out = dir.path() / "new" / "root";
+  GenerateConfig c = Config(out);
+  c.threads = 1;
+  {
+    WriteFaults fault(1, ENOSPC);
+    EXPECT_THROW(GenerateDataset(c), IoError);
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "new"));  // the root's parent, made for it, too
 }
 
 }  // namespace

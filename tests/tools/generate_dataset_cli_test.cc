@@ -65,6 +65,39 @@ TEST_F(CliTest, UnwritableOutputAndFailedVerifyExitTwo) {
   EXPECT_THAT(r.output, HasSubstr("poses.npy: sha256 differs from the manifest"));
 }
 
+// --dry-run prints the sizes and writes nothing; a run too big for the memory it may use is
+// refused before any work, naming the flags, and leaves no folder behind (with --max-memory and
+// with the address-space limit ulimit -v sets).
+TEST_F(CliTest, SizesAreCheckedBeforeWork) {
+  const fs::path out = dir_ / "d";
+  Result r = RunTool("--out " + out.string() + " --split eval-id --scenes 2 --futures 4 --dry-run");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("memory per worker: "));
+  EXPECT_THAT(r.output, HasSubstr("disk: at most "));
+  EXPECT_THAT(r.output, HasSubstr("the run fits: nothing written (--dry-run)"));
+  EXPECT_FALSE(fs::exists(out));
+
+  const std::string big = "--out " + out.string() +
+                          " --scenes 1 --futures 64 --resolution 2048 --grid 2048 --frames none";
+  r = RunTool(big + " --max-memory 6G");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("generate-dataset: --futures 64 --frames-per-future 24 --grid "
+                                  "2048 --resolution 2048: one scene needs 59.2 GB"));
+  EXPECT_THAT(r.output, HasSubstr("allowed by --max-memory"));
+  EXPECT_FALSE(fs::exists(out));
+
+  const std::string ulimit =
+      "ulimit -v 6000000 && " + std::string(FT_BIN_DIR) + "/generate-dataset " + big + " 2>&1";
+  std::FILE* pipe = ::popen(ulimit.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+  EXPECT_THAT(output, HasSubstr("allowed by its address-space limit (ulimit -v)"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 struct BadArgs {
   const char* id;
   const char* args;
@@ -98,6 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"bad_frames", "--frames some", "--frames: expected all, first or none"},
         BadArgs{"bad_shard", "--shard 3", "--shard: expected i/N"},
         BadArgs{"unknown_config_key", "--config CFG", "no_such_field: unknown key"},
+        BadArgs{"bad_max_memory", "--max-memory 8X", "--max-memory: expected a size such as"},
         BadArgs{"unknown_flag", "--scene 3", "--scene"}),
     [](const ::testing::TestParamInfo<BadArgs>& info) { return std::string(info.param.id); });
 

@@ -38,9 +38,10 @@ bool SceneInFlight(const fs::path& dir) {
 }
 
 // What a stopped run left that an uninterrupted one never leaves: staging folders,
-// temporaries, lock files.
+// temporaries, lock files (a run stopped before its first scene was finished leaves no root).
 std::string Leftovers(const fs::path& root) {
   std::string found;
+  if (!fs::exists(root)) return found;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const std::string name = e.path().filename().string();
     if (name.find(".staging") != std::string::npos || name.find(".tmp.") != std::string::npos ||
