@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <fcntl.h>
+#include <stdio.h>  // renameat2
 #include <unistd.h>
 
 #include <algorithm>
@@ -190,8 +191,14 @@ std::string ReadFile(const fs::path& path) {
 
 void CommitDirectory(const fs::path& staged, const fs::path& final_path) {
   std::error_code ec;
+  // an existing folder is swapped with the staged one in one step where the file system can, so
+  // the final name always holds a complete folder (a reader never finds it missing)
+  if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, final_path.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(staged, ec);  // now the old one
+    return;
+  }
   if (fs::exists(final_path, ec)) {
-    // move the old one aside first so the final name never holds a mix of the two
+    // elsewhere the old one is moved aside first so the final name never holds a mix of the two
     const fs::path old = TemporarySibling(final_path);
     fs::rename(final_path, old, ec);
     if (ec) {

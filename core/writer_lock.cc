@@ -27,20 +27,20 @@ fs::path ShardLockPath(const fs::path& dir, const Shard& shard) {
          (".lock.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
 }
 
-bool IsShardLockName(const std::string& name) {
-  int i = 0, n = 0;
-  char tail = 0;
-  return std::sscanf(name.c_str(), ".lock.shard-%d-of-%d%c", &i, &n, &tail) == 2;
-}
-
 namespace {
 
 // The shard count N of a shard lock file's name (0 when it is not one).
 int ShardCountOf(const std::string& name) {
   int i = 0, n = 0;
   char tail = 0;
-  return std::sscanf(name.c_str(), ".lock.shard-%d-of-%d%c", &i, &n, &tail) == 2 ? n : 0;
+  return std::sscanf(name.c_str(), ".lock.shard-%d-of-%d%c", &i, &n, &tail) == 2 && n > 0 ? n : 0;
 }
+
+}  // namespace
+
+bool IsShardLockName(const std::string& name) { return ShardCountOf(name) > 0; }
+
+namespace {
 
 struct flock Range(short type, off_t start, off_t length) {
   struct flock fl {};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 
 #include "core/atomic_file.h"
 #include "core/checksum.h"
@@ -204,7 +205,44 @@ std::string SceneEntry::Sha256(const std::string& file) const {
   return it == sha256.end() ? std::string() : it->second;
 }
 
-Manifest Manifest::Read(const fs::path& root) { return ReadFile(ManifestPath(root)); }
+namespace {
+
+// The manifests pinned while ManifestSnapshot instances live, by absolute root.
+struct Snapshots {
+  std::mutex mu;
+  int scopes = 0;
+  std::map<std::string, Manifest> pinned;
+};
+
+Snapshots& TheSnapshots() {
+  static Snapshots* snapshots = new Snapshots;  // never destroyed: no order at exit
+  return *snapshots;
+}
+
+}  // namespace
+
+ManifestSnapshot::ManifestSnapshot() {
+  Snapshots& s = TheSnapshots();
+  const std::lock_guard<std::mutex> lock(s.mu);
+  ++s.scopes;
+}
+
+ManifestSnapshot::~ManifestSnapshot() {
+  Snapshots& s = TheSnapshots();
+  const std::lock_guard<std::mutex> lock(s.mu);
+  if (--s.scopes == 0) s.pinned.clear();
+}
+
+Manifest Manifest::Read(const fs::path& root) {
+  Snapshots& s = TheSnapshots();
+  const std::lock_guard<std::mutex> lock(s.mu);
+  if (s.scopes == 0) return ReadFile(ManifestPath(root));
+  const std::string key = (fs::absolute(root) / "").lexically_normal().string();
+  if (const auto it = s.pinned.find(key); it != s.pinned.end()) return it->second;
+  Manifest m = ReadFile(ManifestPath(root));
+  s.pinned.emplace(key, m);
+  return m;
+}
 
 Manifest Manifest::ReadFile(const fs::path& path) {
   if (!fs::is_regular_file(path)) {
@@ -252,20 +290,26 @@ void CheckSplitIdentity(const fs::path& path, const std::string& split,
   }
 }
 
-void MergeIntoManifest(const fs::path& path, const std::string& split,
-                       const SplitIdentity& identity, const std::vector<OrderedJson>& entries) {
-  OrderedJson manifest;
-  if (fs::exists(path)) {
-    manifest = ReadManifestJson(path);
-    CheckGeneratorVersion(manifest, path, identity);
-  } else {
-    manifest = {{"format", "futuretracks-dataset"},
-                {"format_version", kManifestFormatVersion},
-                {"splits", OrderedJson::object()}};
-  }
-  manifest["generator"] = identity.generator;
+namespace {
 
-  OrderedJson& splits = manifest["splits"];
+// The manifest at `path`, or a new one without splits when there is none.
+OrderedJson ReadOrNewManifest(const fs::path& path) {
+  if (fs::exists(path)) return ReadManifestJson(path);
+  return {{"format", "futuretracks-dataset"},
+          {"format_version", kManifestFormatVersion},
+          {"splits", OrderedJson::object()}};
+}
+
+// Folds scene entries into `manifest` (in memory) as MergeIntoManifest describes, checking the
+// generator version against the manifest's unless it is a new one; `path` names the file in
+// errors.
+void FoldIntoManifest(OrderedJson* manifest, bool is_new, const fs::path& path,
+                      const std::string& split, const SplitIdentity& identity,
+                      const std::vector<OrderedJson>& entries) {
+  if (!is_new) CheckGeneratorVersion(*manifest, path, identity);
+  (*manifest)["generator"] = identity.generator;
+
+  OrderedJson& splits = (*manifest)["splits"];
   std::map<int, OrderedJson> scenes;
   if (splits.contains(split)) {
     const OrderedJson& old = splits[split];
@@ -290,12 +334,27 @@ void MergeIntoManifest(const fs::path& path, const std::string& split,
   for (const auto& [name, value] : splits.items()) names.push_back(name);
   std::sort(names.begin(), names.end());
   for (const auto& name : names) sorted[name] = splits[name];
-  OrderedJson out = {{"format", manifest["format"]},
-                     {"format_version", manifest["format_version"]},
-                     {"generator", manifest["generator"]},
+  OrderedJson out = {{"format", (*manifest)["format"]},
+                     {"format_version", (*manifest)["format_version"]},
+                     {"generator", (*manifest)["generator"]},
                      {"splits", sorted}};
-  RemoveTemporarySiblings(path);  // what a killed earlier writer left
-  WriteJsonFile(path, out);
+  *manifest = std::move(out);
+}
+
+// Writes a manifest in one atomic step, removing what a killed earlier writer left.
+void WriteManifest(const fs::path& path, const OrderedJson& manifest) {
+  RemoveTemporarySiblings(path);
+  WriteJsonFile(path, manifest);
+}
+
+}  // namespace
+
+void MergeIntoManifest(const fs::path& path, const std::string& split,
+                       const SplitIdentity& identity, const std::vector<OrderedJson>& entries) {
+  const bool is_new = !fs::exists(path);
+  OrderedJson manifest = ReadOrNewManifest(path);
+  FoldIntoManifest(&manifest, is_new, path, split, identity, entries);
+  WriteManifest(path, manifest);
 }
 
 int MergeShardManifests(const fs::path& dir) {
@@ -337,14 +396,20 @@ int MergeShardManifests(const fs::path& dir) {
       CheckGeneratorVersion(ReadManifestJson(ManifestPath(dir)), ManifestPath(dir), made_by);
     }
   }
+  // every shard folded in memory, then dataset.json written once: a reader sees the manifest
+  // before the merge or after it, never one with some of the shards
+  bool is_new = !fs::exists(ManifestPath(dir));
+  OrderedJson merged = ReadOrNewManifest(ManifestPath(dir));
   for (const OrderedJson& m : manifests) {
     for (const auto& [split, entry] : m.at("splits").items()) {
       SplitIdentity identity{entry.at("config"), entry.at("preset"), entry.at("engine"),
                              entry.value("render", OrderedJson::object()), m.at("generator")};
       std::vector<OrderedJson> scenes(entry.at("scenes").begin(), entry.at("scenes").end());
-      MergeIntoManifest(ManifestPath(dir), split, identity, scenes);
+      FoldIntoManifest(&merged, is_new, ManifestPath(dir), split, identity, scenes);
+      is_new = false;
     }
   }
+  WriteManifest(ManifestPath(dir), merged);
   for (const auto& shard : shards) fs::remove(shard, ec);
   return static_cast<int>(shards.size());
 }

@@ -57,8 +57,9 @@ struct SplitEntry {
 
 class Manifest {
  public:
-  // Reads ROOT/dataset.json. Throws ft::InputError naming the file and the field when it is
-  // missing, not JSON, not a futuretracks manifest, of another format version or malformed.
+  // Reads ROOT/dataset.json (the one first read while a ManifestSnapshot lives). Throws
+  // ft::InputError naming the file and the field when it is missing, not JSON, not a
+  // futuretracks manifest, of another format version or malformed.
   static Manifest Read(const std::filesystem::path& root);
   // Reads a manifest file by path (a shard manifest, for example).
   static Manifest ReadFile(const std::filesystem::path& path);
@@ -78,6 +79,21 @@ class Manifest {
   std::filesystem::path path_;
   OrderedJson json_;
   std::vector<SplitEntry> splits_;
+};
+
+// One state per command: while an instance lives, Manifest::Read returns for each root the
+// manifest as this process first read it in that time, so a command that reads a dataset in
+// several places (run-benchmark: the runner, the nearest-neighbour train index, the report;
+// train-forecaster: the tool and the training data) sees one state of a dataset that another
+// process extends meanwhile. The manifest is replaced in one rename and the scenes it lists are
+// not rewritten, so every scene read through it is the one it lists. Instances nest; the tools'
+// mains make one. Thread-safe.
+class ManifestSnapshot {
+ public:
+  ManifestSnapshot();
+  ~ManifestSnapshot();
+  ManifestSnapshot(const ManifestSnapshot&) = delete;
+  ManifestSnapshot& operator=(const ManifestSnapshot&) = delete;
 };
 
 // dataset.json's "generator" for this build: {"name", "version", "git_commit"}.

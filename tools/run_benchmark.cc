@@ -34,6 +34,7 @@
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "core/writer_lock.h"
+#include "dataset/manifest.h"
 #include "reports/leaderboard.h"
 
 namespace {
@@ -212,6 +213,7 @@ int main(int argc, char** argv) {
     if (!cache.empty()) {
       throw ft::InputError("--cache applies only to the embedded default (no --data)");
     }
+    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
     run.data = data;
     if (!out.empty()) run.out = out;
     if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);

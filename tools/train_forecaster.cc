@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
   if (sample->parsed())
     return ft::RunToolBody(std::string(kTool) + " sample", [&] { return RunSample(sc); });
   return ft::RunToolBody(kTool, [&] {
+    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
     if (cfg.data.empty() || cfg.out.empty()) throw ft::InputError("--data and --out are required");
     for (int i = 0; i < argc; ++i) cfg.command += (i ? " " : "") + std::string(argv[i]);
     for (const model::TrainStage& s : model::TrainStages())

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -39,6 +40,13 @@ GenerateConfig Tiny(const fs::path& out) {
   return c;
 }
 
+std::atomic<int> g_manifest_writes{0};
+
+int CountManifestWrites(const fs::path& path) {
+  if (path.filename() == kManifestJson) ++g_manifest_writes;
+  return 0;
+}
+
 TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
   TempDir one("manifest_one"), sharded("manifest_sharded");
   GenerateDataset(Tiny(one.path()));
@@ -49,7 +57,12 @@ TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
     GenerateDataset(c);
   }
   EXPECT_TRUE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
+  // dataset.json is written once, with every shard: a reader never sees some of them
+  g_manifest_writes = 0;
+  SetWriteFaultHook(&CountManifestWrites);
   EXPECT_EQ(MergeShardManifests(sharded.path()), 3);
+  SetWriteFaultHook(nullptr);
+  EXPECT_EQ(g_manifest_writes.load(), 1);
   EXPECT_FALSE(fs::exists(sharded.path() / "dataset.shard-1-of-3.json"));
   EXPECT_EQ(TreeDifferences(ReadTree(one.path()), ReadTree(sharded.path())), "");
   // merging again (a rerun of a merge killed after its work) changes nothing
@@ -58,6 +71,24 @@ TEST(ManifestTest, MergedShardsAreByteIdenticalToOneRun) {
   TempDir empty("manifest_merge_empty");
   EXPECT_THAT([&] { MergeShardManifests(empty.path()); },
               ThrowsMessage<InputError>(HasSubstr("no dataset.shard-")));
+}
+
+// While a ManifestSnapshot lives, Read gives the manifest first read of a root, however the
+// root is spelled, even after another writer extended the dataset; afterwards the new one.
+TEST(ManifestTest, ASnapshotKeepsTheFirstReadManifestOfEachRoot) {
+  TempDir dir("manifest_snapshot");
+  GenerateConfig c = Tiny(dir.path());
+  c.scenes = 2;
+  GenerateDataset(c);
+  {
+    const ManifestSnapshot one_state;
+    EXPECT_EQ(Manifest::Read(dir.path()).Split("eval-id").scenes.size(), 2u);
+    c.start = 2;
+    GenerateDataset(c);
+    EXPECT_EQ(Manifest::Read(dir.path() / "").Split("eval-id").scenes.size(), 2u);
+    EXPECT_EQ(Manifest::ReadFile(ManifestPath(dir.path())).Split("eval-id").scenes.size(), 4u);
+  }
+  EXPECT_EQ(Manifest::Read(dir.path()).Split("eval-id").scenes.size(), 4u);
 }
 
 // Rewrites the generator.version of the manifest at `path`.

@@ -24,15 +24,19 @@ struct ToolResult {
   std::string output;  // stdout + stderr
 };
 
-// Runs `FT_BIN_DIR/<tool> <args>` through the shell and collects its output.
-inline ToolResult RunBuiltTool(const std::string& tool, const std::string& args) {
-  const std::string cmd = std::string(FT_BIN_DIR) + "/" + tool + " " + args + " 2>&1";
+// Runs a shell command line and collects its stdout (add 2>&1 for stderr).
+inline ToolResult RunShell(const std::string& cmd) {
   std::FILE* pipe = ::popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Runs `FT_BIN_DIR/<tool> <args>` through the shell and collects its output.
+inline ToolResult RunBuiltTool(const std::string& tool, const std::string& args) {
+  return RunShell(std::string(FT_BIN_DIR) + "/" + tool + " " + args + " 2>&1");
 }
 
 // Starts `FT_BIN_DIR/<tool> <args...>` with stdout and stderr going to `output` (a file,

@@ -77,3 +77,8 @@ add_dependencies(two_writers_test generate-dataset)
 # the same command resumes to an uninterrupted run's bytes
 ft_add_test(stop_signals_test LIBS ft::core LABELS slow)
 add_dependencies(stop_signals_test generate-dataset)
+
+# readers while another process extends the dataset: every manifest read is a state the writer
+# left, every scene it lists complete; verify runs meanwhile find nothing
+ft_add_test(readers_test LIBS ft::dataset LABELS slow)
+add_dependencies(readers_test generate-dataset)

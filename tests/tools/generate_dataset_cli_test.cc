@@ -86,15 +86,10 @@ TEST_F(CliTest, SizesAreCheckedBeforeWork) {
   EXPECT_THAT(r.output, HasSubstr("allowed by --max-memory"));
   EXPECT_FALSE(fs::exists(out));
 
-  const std::string ulimit =
-      "ulimit -v 6000000 && " + std::string(FT_BIN_DIR) + "/generate-dataset " + big + " 2>&1";
-  std::FILE* pipe = ::popen(ulimit.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
-  EXPECT_THAT(output, HasSubstr("allowed by its address-space limit (ulimit -v)"));
+  const Result limited = ft::testing::RunShell("ulimit -v 6000000 && " + std::string(FT_BIN_DIR) +
+                                               "/generate-dataset " + big + " 2>&1");
+  EXPECT_EQ(limited.code, 2) << limited.output;
+  EXPECT_THAT(limited.output, HasSubstr("allowed by its address-space limit (ulimit -v)"));
   EXPECT_FALSE(fs::exists(out));
 }
 
