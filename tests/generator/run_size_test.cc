@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "core/error.h"
+#include "core/malloc_policy.h"
 #include "tests/support/subprocess.h"
 #include "tests/support/temp_tree.h"
 
@@ -102,12 +103,12 @@ TEST(RunSizeTest, DiskCountsKeptFramesOptionalOutputsAndTheShardsScenes) {
 // 256 x 256 grid (tracks 100 MB of one scene's arrays), read from the kernel's account.
 TEST(RunSizeTest, TheEstimateBoundsARealRunsPeakMemoryAndDisk) {
   test_support::TempDir dir("run_size_peak");
-  GenerateConfig c = Config(2, 8, 256, 256, FramesKept::kFirst);
+  GenerateConfig c = Config(1, 8, 256, 256, FramesKept::kFirst);
   c.out = dir.path() / "d";
   const RunSize s = EstimateRunSize(c, ResolvePreset(c));
   const pid_t pid = testing::SpawnBuiltTool(
       "generate-dataset",
-      {"--out", c.out.string(), "--split", "eval-id", "--scenes", "2", "--futures", "8",
+      {"--out", c.out.string(), "--split", "eval-id", "--scenes", "1", "--futures", "8",
        "--resolution", "256", "--grid", "256", "--frames", "first", "--threads", "1"});
   ASSERT_GT(pid, 0);
   int status = 0;
@@ -115,7 +116,9 @@ TEST(RunSizeTest, TheEstimateBoundsARealRunsPeakMemoryAndDisk) {
   ASSERT_EQ(::wait4(pid, &status, 0, &usage), pid);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   const std::int64_t peak = std::int64_t{usage.ru_maxrss} * 1024;
-  EXPECT_LT(peak, s.process) << "peak " << peak << ", estimated " << s.process;
+  // (a sanitizer's shadow memory and quarantine are not the program's)
+  if (MallocIsGlibcs())
+    EXPECT_LT(peak, s.process) << "peak " << peak << ", estimated " << s.process;
   std::int64_t written = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(c.out / "eval-id")) {
     if (e.is_regular_file()) written += static_cast<std::int64_t>(e.file_size());

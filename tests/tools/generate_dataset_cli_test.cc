@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/malloc_policy.h"
 #include "tests/support/subprocess.h"
 
 namespace {
@@ -86,6 +87,7 @@ TEST_F(CliTest, SizesAreCheckedBeforeWork) {
   EXPECT_THAT(r.output, HasSubstr("allowed by --max-memory"));
   EXPECT_FALSE(fs::exists(out));
 
+  if (!ft::MallocIsGlibcs()) return;  // a sanitizer's shadow memory needs terabytes of addresses
   const Result limited = ft::testing::RunShell("ulimit -v 6000000 && " + std::string(FT_BIN_DIR) +
                                                "/generate-dataset " + big + " 2>&1");
   EXPECT_EQ(limited.code, 2) << limited.output;
