@@ -51,31 +51,37 @@ struct flock Range(short type, off_t start, off_t length) {
   return fl;
 }
 
-// Takes a lock of `type` on [start, start + length) of `path`'s open file description, without
-// waiting. Returns the open descriptor, or -1 when another one holds a conflicting lock. A file
-// that its releasing holder removed between the open and the lock is opened again.
+// Takes a lock of `type` on [start, start + length) of `path`'s open file description. Returns
+// the open descriptor, or -1 when another one holds a conflicting lock for longer than a moment
+// (a holder releasing its lock holds the whole file for an instant, to remove it). A file that
+// its releasing holder removed between the open and the lock is opened again.
 int OpenAndLock(const fs::path& path, short type, off_t start, off_t length) {
-  for (;;) {
+  for (int busy = 0;;) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0) {
-      if (errno == ENOENT) {  // the folder, removed by a releasing writer that had made it
-        std::error_code ec;
-        fs::create_directories(path.parent_path(), ec);
-        if (!ec) continue;
+      const int err = errno;
+      std::error_code ec;
+      // the folder, removed by a releasing writer that had made it: made again
+      if (err == ENOENT && ++busy < 10 && (fs::create_directories(path.parent_path(), ec), !ec)) {
+        continue;
       }
-      throw IoError("cannot open the lock file '" + path.string() + "': " + std::strerror(errno));
+      throw IoError("cannot open the lock file '" + path.string() + "': " + std::strerror(err));
     }
     struct flock fl = Range(type, start, length);
     if (::fcntl(fd, F_OFD_SETLK, &fl) != 0) {
       const int err = errno;
       ::close(fd);
-      if (err == EAGAIN || err == EACCES) return -1;
+      if (err == EAGAIN || err == EACCES) {
+        if (++busy >= 5) return -1;  // held: refused after 50 ms
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        continue;
+      }
       throw IoError("cannot lock '" + path.string() + "': " + std::strerror(err) +
                     " (the file system gives no working file locks; on NFS mount with locking, "
                     "or set FT_WRITER_LOCK=off and make sure one writer runs at a time)");
     }
-    struct stat opened {
-    }, named{};
+    struct stat opened {};
+    struct stat named {};
     if (::fstat(fd, &opened) == 0 && ::stat(path.c_str(), &named) == 0 &&
         opened.st_dev == named.st_dev && opened.st_ino == named.st_ino) {
       return fd;
