@@ -102,6 +102,10 @@ TEST(RunSizeTest, DiskCountsKeptFramesOptionalOutputsAndTheShardsScenes) {
 // The estimate bounds what a real run takes: the peak resident memory of generate-dataset on a
 // 256 x 256 grid (tracks 100 MB of one scene's arrays), read from the kernel's account.
 TEST(RunSizeTest, TheEstimateBoundsARealRunsPeakMemoryAndDisk) {
+  if (!MallocIsGlibcs()) {
+    // a sanitizer's shadow memory and quarantine are not the program's, and its run is slow
+    GTEST_SKIP() << "measures the program's own memory: not under a sanitizer";
+  }
   test_support::TempDir dir("run_size_peak");
   GenerateConfig c = Config(1, 8, 256, 256, FramesKept::kFirst);
   c.out = dir.path() / "d";
@@ -116,9 +120,7 @@ TEST(RunSizeTest, TheEstimateBoundsARealRunsPeakMemoryAndDisk) {
   ASSERT_EQ(::wait4(pid, &status, 0, &usage), pid);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   const std::int64_t peak = std::int64_t{usage.ru_maxrss} * 1024;
-  // (a sanitizer's shadow memory and quarantine are not the program's)
-  if (MallocIsGlibcs())
-    EXPECT_LT(peak, s.process) << "peak " << peak << ", estimated " << s.process;
+  EXPECT_LT(peak, s.process) << "peak " << peak << ", estimated " << s.process;
   std::int64_t written = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(c.out / "eval-id")) {
     if (e.is_regular_file()) written += static_cast<std::int64_t>(e.file_size());
