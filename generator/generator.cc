@@ -12,9 +12,11 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
+#include "core/writer_lock.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/resume.h"
+#include "generator/run_size.h"
 #include "generator/scene_generator.h"
 #include "scenes/preset.h"
 #include "scenes/shape_pool.h"
@@ -50,10 +52,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   Validate(config);
 
   // resolve everything that can fail on bad input before touching the disk
-  scenes::PresetConfig preset = scenes::PresetByName(config.preset);
-  if (!config.config_file.empty()) scenes::ApplyConfigFile(config.config_file, &preset);
-  ApplyToPreset(config, &preset);
-  scenes::Validate(preset, "preset '" + config.preset + "'");
+  const scenes::PresetConfig preset = ResolvePreset(config);
   const std::string engine_version = sim::MakeEngine(config.engine)->version();
   const std::vector<scenes::ShapeOption> shapes = scenes::BuildShapePool(preset);
 
@@ -61,6 +60,10 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   for (int i = config.start; i < config.start + config.scenes; ++i) {
     if (i % config.shard_count == config.shard_index) indices.push_back(i);
   }
+
+  // one writer per part of the root (core/writer_lock.h), from before the first read of what
+  // is there to the manifest
+  const WriterLock lock(config.out, Shard{config.shard_index, config.shard_count});
 
   // a split is extended only with the identity it was made with: checked before any scene is
   // written, so a refused run leaves the dataset as it was
@@ -75,6 +78,15 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
                                   OrderedJson::object()};
   dataset::CheckSplitIdentity(summary.manifest, config.split, identity);
   summary.split_dir = dataset::SplitDir(config.out, config.split);
+  // a run that fails leaves no empty split folder behind (the lock, none of the root it made)
+  struct RemoveIfEmpty {
+    fs::path dir;
+    bool armed;
+    ~RemoveIfEmpty() {
+      std::error_code ec;
+      if (armed) fs::remove(dir, ec);  // only an empty folder is removed
+    }
+  } split_made{summary.split_dir, !fs::exists(summary.split_dir)};
   CreateOutputDirectory(summary.split_dir);
 
   // what an earlier run of the same command left complete is kept (generator/resume.h)
@@ -131,6 +143,7 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
   identity.render = {{"renderer", renderer_info}};
   dataset::MergeIntoManifest(summary.manifest, config.split, identity, entries);
   resume.RemoveRecords(config.start, config.start + config.scenes);
+  split_made.armed = false;
   summary.scenes_written = static_cast<int>(todo.size());
   summary.scenes_kept = static_cast<int>(indices.size() - todo.size());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

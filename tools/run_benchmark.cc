@@ -32,8 +32,11 @@
 #include "core/malloc_policy.h"
 #include "core/progress.h"
 #include "core/shard.h"
+#include "core/stop_signal.h"
 #include "core/tool_main.h"
 #include "core/version.h"
+#include "core/writer_lock.h"
+#include "dataset/manifest.h"
 #include "reports/leaderboard.h"
 
 namespace {
@@ -53,10 +56,12 @@ void PrintMethods() {
 }
 
 // Runs `run` (the benchmark, or the embedded default) and writes its leaderboard into `out`,
-// only once it succeeded; a stale leaderboard there is removed first.
+// only once it succeeded; a stale leaderboard there is removed first. `out` is held whole
+// meanwhile (core/writer_lock.h).
 template <typename Run>
 void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options, Run run) {
   ft::reports::CheckReportOptions(options);
+  const ft::WriterLock lock(out);
   ft::reports::RemoveLeaderboard(out);
   const ft::reports::Report report = ft::reports::MakeReport(run(), options);
   ft::reports::WriteLeaderboard(report, out);
@@ -73,6 +78,7 @@ void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options
 
 int main(int argc, char** argv) {
   // the default benchmark and the oracle render (core/malloc_policy.h)
+  ft::InstallStopHandlers();  // SIGINT, SIGTERM: a clean stop (core/stop_signal.h)
   ft::KeepLargeBuffersInHeap();
   CLI::App app{
       "futuretracks benchmark: run forecasters on a dataset and write a leaderboard; "
@@ -231,12 +237,14 @@ int main(int argc, char** argv) {
     if (!cache.empty()) {
       throw ft::InputError("--cache applies only to the embedded default (no --data)");
     }
+    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
     run.data = data;
     if (!out.empty()) run.out = out;
     if (!clip_margin.empty()) run.clip_margin = ft::benchmarks::ParseClipMargin(clip_margin);
     if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
     if (!shard.empty()) {
       run.shard = ft::ParseShard(shard);
+      const ft::WriterLock lock(run.out, run.shard);  // the shard's part of the shared --out
       const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
       std::cout << "shard " << shard << ": " << r.computed << " predictions computed, " << r.reused
                 << " reused, " << r.other_shards << " left to other shards, in "
