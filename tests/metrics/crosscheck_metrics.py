@@ -109,15 +109,18 @@ def mse_metrics(gt, pred):
 
 def energy_distance(gt, pred):
     """Unbiased energy distance per scene with d = sqrt(mse), averaged over scenes."""
+    def distances(a, b):  # [Ka, Kb] RMS distances over the future frames and grid points
+        a = a[:, 1:].reshape(a.shape[0], -1, 2).astype(np.float64)
+        b = b[:, 1:].reshape(b.shape[0], -1, 2).astype(np.float64)
+        sq = ((a[:, None] - b[None]) ** 2).sum(axis=-1).mean(axis=-1)
+        return np.sqrt(sq)
     vals = []
     for s in range(gt.shape[0]):
         x, y = pred[s], gt[s]
-        d = lambda a, b: np.sqrt(mse(a, b))
         k, f = x.shape[0], y.shape[0]
-        cross = np.mean([d(x[i], y[j]) for i in range(k) for j in range(f)])
-        xx = sum(d(x[i], x[j]) for i in range(k) for j in range(k) if i != j) / (k * (k - 1))
-        yy = sum(d(y[i], y[j]) for i in range(f) for j in range(f) if i != j) / (f * (f - 1))
-        vals.append(2 * cross - xx - yy)
+        xx, yy = distances(x, x), distances(y, y)
+        vals.append(2 * distances(x, y).mean() - (xx.sum() - np.trace(xx)) / (k * (k - 1))
+                    - (yy.sum() - np.trace(yy)) / (f * (f - 1)))
     return float(np.mean(vals))
 
 
