@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/rng.h"
+#include "core/stop_signal.h"
 #include "model/network.h"
 
 namespace ft::model {
@@ -139,6 +140,14 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
   double seconds_timed = 0;
   int steps_this_run = 0;
   while (step < run.stage.steps) {
+    // SIGTERM / SIGINT (a scheduler's preemption, Ctrl-C): save where the run is, then stop;
+    // the same command resumes from here (core/stop_signal.h)
+    if (StopSignal() != 0) {
+      checkpoint();
+      log("[" + run.name + "] stopped at step " + std::to_string(step) +
+          " by a signal, state saved");
+      throw Interrupted(StopSignal());
+    }
     if (cfg.stop_after_steps > 0 && steps_this_run >= cfg.stop_after_steps) {
       checkpoint();
       log("[" + run.name + "] stopped at step " + std::to_string(step) + " (--stop-after-steps)");

@@ -17,6 +17,7 @@
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "core/rng.h"
+#include "core/stop_signal.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "core/writer_lock.h"
@@ -165,6 +166,8 @@ int main(int argc, char** argv) {
   }
   if (sample->parsed())
     return ft::RunToolBody(std::string(kTool) + " sample", [&] { return RunSample(sc); });
+  // SIGINT, SIGTERM: the stage saves its state and the run stops cleanly (core/stop_signal.h)
+  ft::InstallStopHandlers();
   return ft::RunToolBody(kTool, [&] {
     const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
     if (cfg.data.empty() || cfg.out.empty()) throw ft::InputError("--data and --out are required");

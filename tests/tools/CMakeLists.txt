@@ -21,6 +21,13 @@ if(TARGET run-benchmark)
   add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
 endif()
 
+# train-forecaster killed (SIGKILL) or stopped (SIGTERM) and rerun: the same weights
+if(TARGET train-forecaster)
+  ft_add_test(train_forecaster_resume_test LIBS ft::model ft::dataset ft::core ${TORCH_LIBRARIES}
+              LABELS slow)
+  add_dependencies(train_forecaster_resume_test train-forecaster)
+endif()
+
 # a learned method trained on other data than the split's: its rows marked in every file
 if(TARGET run-benchmark AND FT_WITH_TORCH)
   ft_add_test(run_benchmark_provenance_test LIBS ft::core)
