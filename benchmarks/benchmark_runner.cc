@@ -299,11 +299,9 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
                                        methods, plan[s], suite));
     for (const MethodScore& m : result.splits.back().methods) {
       if (m.data_differences.empty()) continue;
-      std::string w = m.name + " on " + splits[s].name + ": trained on other data (";
-      for (std::size_t i = 0; i < m.data_differences.size(); ++i) {
-        w += (i ? "; " : "") + m.data_differences[i];
-      }
-      result.warnings.push_back(w + "); its rows are marked");
+      result.warnings.push_back(m.name + " on " + splits[s].name + ": trained on other data (" +
+                                dataset::JoinDifferences(m.data_differences) +
+                                "); its rows are marked");
     }
     ScoreTrackers(manifest, splits[s], trackers, suite.threads, &result.splits.back());
   }

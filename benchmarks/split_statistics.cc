@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "benchmarks/benchmark_result.h"
 #include "metrics/metric_columns.h"
@@ -15,17 +16,16 @@ using metrics::SceneBootstrap;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The per-scene values of a column for one method (and the weights of a column that averages
-// over a count, such as lrtl's scored triples).
-std::vector<double> SceneValues(const MethodScore& m, const MetricColumn& c,
-                                std::vector<double>* weights) {
-  std::vector<double> v;
-  if (weights) weights->clear();
+// Per resample, the mean of a column's per-scene values for one method (weighted by the count
+// of a column that averages over one, such as lrtl's scored triples).
+std::vector<double> ResampledMeans(const SceneBootstrap& bootstrap, const MethodScore& m,
+                                   const MetricColumn& c) {
+  std::vector<double> values, weights;
   for (const SceneScore& s : m.scenes) {
-    v.push_back(c.get(s.metrics));
-    if (weights) weights->push_back(c.count ? static_cast<double>(c.count(s.metrics)) : 1.0);
+    values.push_back(c.get(s.metrics));
+    if (c.count) weights.push_back(static_cast<double>(c.count(s.metrics)));
   }
-  return v;
+  return bootstrap.Means(values, c.count ? &weights : nullptr);
 }
 
 // The figure a comparison ranks by, on all scenes and on every resample.
@@ -34,16 +34,15 @@ struct Figure {
   std::vector<double> resampled;
 };
 
+// From the column's resampled `means`: the distance from the reference's mean on the same
+// resample for a column read against one, the means themselves otherwise.
 Figure MakeFigure(const SceneBootstrap& bootstrap, const MethodScore& m, const MetricColumn& c,
-                  const MetricColumn* reference) {
-  std::vector<double> weights;
-  const std::vector<double> values = SceneValues(m, c, &weights);
+                  const MetricColumn* reference, std::vector<double> means) {
   Figure f;
   f.all = metrics::RankingFigure(c, m.metrics);
-  f.resampled = bootstrap.Means(values, c.count ? &weights : nullptr);
+  f.resampled = std::move(means);
   if (reference != nullptr) {
-    // the distance from the reference, both means taken on the same resample
-    const std::vector<double> ref = bootstrap.Means(SceneValues(m, *reference, nullptr));
+    const std::vector<double> ref = ResampledMeans(bootstrap, m, *reference);
     for (std::size_t b = 0; b < ref.size(); ++b)
       f.resampled[b] = std::fabs(f.resampled[b] - ref[b]);
   }
@@ -51,6 +50,17 @@ Figure MakeFigure(const SceneBootstrap& bootstrap, const MethodScore& m, const M
 }
 
 }  // namespace
+
+metrics::Interval MethodStatistics::IntervalOf(std::size_t c) const {
+  return c < intervals.size() && intervals[c] ? *intervals[c] : metrics::Interval{};
+}
+
+bool MarkedAsBest(const MethodScore& m, std::size_t c) {
+  const MethodStatistics& st = m.statistics;
+  if (st.IsBest(c)) return true;
+  return !m.privileged && c < st.comparisons.size() && st.comparisons[c] &&
+         !st.comparisons[c]->resolved;
+}
 
 void AddSplitStatistics(const SceneBootstrap& bootstrap, SplitScore* split) {
   const std::vector<MetricColumn>& columns = metrics::MetricColumns();
@@ -68,11 +78,9 @@ void AddSplitStatistics(const SceneBootstrap& bootstrap, SplitScore* split) {
     // each method's interval, and the figure its comparison ranks by
     std::vector<Figure> figures;
     for (MethodScore& m : split->methods) {
-      std::vector<double> weights;
-      const std::vector<double> values = SceneValues(m, column, &weights);
-      m.statistics.intervals[c] =
-          metrics::PercentileInterval(bootstrap.Means(values, column.count ? &weights : nullptr));
-      figures.push_back(MakeFigure(bootstrap, m, column, reference));
+      std::vector<double> means = ResampledMeans(bootstrap, m, column);
+      m.statistics.intervals[c] = metrics::PercentileInterval(means);
+      figures.push_back(MakeFigure(bootstrap, m, column, reference, std::move(means)));
     }
     if (column.better == Better::kNone) continue;
 

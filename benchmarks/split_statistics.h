@@ -30,7 +30,18 @@ struct MethodStatistics {
   std::vector<std::optional<metrics::Interval>> intervals;   // per-scene columns only
   std::vector<std::optional<MetricComparison>> comparisons;  // not for the best itself
   std::vector<bool> best;  // the best non-privileged method of the column
+
+  // Column c's interval; NaN bounds where it has none.
+  metrics::Interval IntervalOf(std::size_t c) const;
+  // Whether the method is column c's best non-privileged one.
+  bool IsBest(std::size_t c) const { return c < best.size() && best[c]; }
 };
+
+struct MethodScore;
+
+// Whether the tables mark `m` in column c: the column's best non-privileged method, or another
+// non-privileged one whose difference from it is not resolved at 95 %.
+bool MarkedAsBest(const MethodScore& m, std::size_t c);
 
 // Fills every method's statistics of `split` (its methods' per-scene scores) from one
 // bootstrap of the split's scenes.

@@ -49,6 +49,12 @@ OrderedJson DataIdentity::ToJson() const {
           {"resolution", resolution},     {"grid", grid},     {"frames", frames}};
 }
 
+std::string JoinDifferences(const std::vector<std::string>& differences) {
+  std::string s;
+  for (const std::string& d : differences) s += (s.empty() ? "" : "; ") + d;
+  return s;
+}
+
 std::vector<std::string> TrainingDataDifferences(const DataIdentity& trained,
                                                  const DataIdentity& evaluated) {
   std::vector<std::string> out;

@@ -41,4 +41,7 @@ struct DataIdentity {
 std::vector<std::string> TrainingDataDifferences(const DataIdentity& trained,
                                                  const DataIdentity& evaluated);
 
+// The differences as one phrase, "; "-separated (no commas: the leaderboard's CSV cell).
+std::string JoinDifferences(const std::vector<std::string>& differences);
+
 }  // namespace ft::dataset

@@ -74,9 +74,9 @@ const MetricColumn* FindMetricColumn(const char* key) {
   return nullptr;
 }
 
-}  // namespace ft::metrics
-
-namespace ft::metrics {
+std::size_t ColumnIndex(const MetricColumn& column) {
+  return static_cast<std::size_t>(&column - MetricColumns().data());
+}
 
 const MetricColumn& HeadlineColumn() { return *FindMetricColumn("fvmd_s"); }
 

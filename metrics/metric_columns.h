@@ -44,6 +44,9 @@ const std::vector<MetricColumn>& MetricColumns();
 // The columns of the leaderboard's tables and charts, in table order.
 std::vector<const MetricColumn*> TableColumns();
 
+// The index of `column` in MetricColumns() (a reference into that table).
+std::size_t ColumnIndex(const MetricColumn& column);
+
 // The column with this key; nullptr if there is none.
 const MetricColumn* FindMetricColumn(const char* key);
 

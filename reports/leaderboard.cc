@@ -30,50 +30,44 @@ std::string Exact(double v) {
   return buf;
 }
 
+// A number, or null for NaN.
+OrderedJson NumberOrNull(double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(); }
+
 // Every column's value (null where it is NaN), with its count where it has one.
 OrderedJson MetricsJson(const metrics::MetricSuiteResult& m) {
   OrderedJson j = OrderedJson::object();
   for (const metrics::MetricColumn& c : metrics::MetricColumns()) {
-    const double v = c.get(m);
-    j[c.key] = std::isfinite(v) ? OrderedJson(v) : OrderedJson();
+    j[c.key] = NumberOrNull(c.get(m));
     if (c.count != nullptr) j[std::string(c.key) + "_count"] = c.count(m);
   }
   return j;
 }
 
-// The interval of column i of a method (NaN bounds where it has none).
-metrics::Interval IntervalOf(const MethodScore& m, std::size_t i) {
-  const auto& all = m.statistics.intervals;
-  return i < all.size() && all[i] ? *all[i] : metrics::Interval{};
-}
-
 // {"key": [lo, hi], ...} of the per-scene columns, and per column the paired comparison with
 // the best non-privileged method ({"best": true} for that method itself).
 OrderedJson IntervalsJson(const MethodScore& m) {
-  const auto num = [](double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(); };
   OrderedJson j = OrderedJson::object();
   const std::vector<metrics::MetricColumn>& columns = metrics::MetricColumns();
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (!columns[i].per_scene) continue;
-    const metrics::Interval ci = IntervalOf(m, i);
-    j[columns[i].key] = {num(ci.lo), num(ci.hi)};
+    const metrics::Interval ci = m.statistics.IntervalOf(i);
+    j[columns[i].key] = {NumberOrNull(ci.lo), NumberOrNull(ci.hi)};
   }
   return j;
 }
 
 OrderedJson ComparisonsJson(const MethodScore& m) {
-  const auto num = [](double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(); };
   OrderedJson j = OrderedJson::object();
   const std::vector<metrics::MetricColumn>& columns = metrics::MetricColumns();
   const benchmarks::MethodStatistics& st = m.statistics;
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (i < st.best.size() && st.best[i]) {
+    if (st.IsBest(i)) {
       j[columns[i].key] = {{"best", true}};
     } else if (i < st.comparisons.size() && st.comparisons[i]) {
       const benchmarks::MetricComparison& c = *st.comparisons[i];
       j[columns[i].key] = {{"against", c.against},
-                           {"difference", num(c.difference)},
-                           {"interval", {num(c.interval.lo), num(c.interval.hi)}},
+                           {"difference", NumberOrNull(c.difference)},
+                           {"interval", {NumberOrNull(c.interval.lo), NumberOrNull(c.interval.hi)}},
                            {"resolved", c.resolved}};
     }
   }
@@ -91,15 +85,11 @@ OrderedJson TrainedOnJson(const MethodScore& m) {
 // A markdown cell: the value ± the half width of its interval; bold for the best
 // non-privileged method and every one not resolved from it.
 std::string MarkdownCell(const MethodScore& m, const metrics::MetricColumn& c) {
-  const std::size_t i = static_cast<std::size_t>(&c - metrics::MetricColumns().data());
-  const benchmarks::MethodStatistics& st = m.statistics;
+  const std::size_t i = metrics::ColumnIndex(c);
   std::string cell = FormatMetric(c.get(m.metrics));
-  const metrics::Interval ci = IntervalOf(m, i);
+  const metrics::Interval ci = m.statistics.IntervalOf(i);
   if (std::isfinite(ci.lo)) cell += " ± " + FormatMetric((ci.hi - ci.lo) / 2);
-  const bool best = i < st.best.size() && st.best[i];
-  const bool tied = !m.privileged && i < st.comparisons.size() && st.comparisons[i] &&
-                    !st.comparisons[i]->resolved;
-  return best || tied ? "**" + cell + "**" : cell;
+  return benchmarks::MarkedAsBest(m, i) ? "**" + cell + "**" : cell;
 }
 
 std::string MethodLabel(const MethodScore& m) {
@@ -142,11 +132,8 @@ std::string LeaderboardCsvHeader() {
 }
 
 std::string DataNote(const MethodScore& m) {
-  std::string s = "trained on other data than it is evaluated on (";
-  for (std::size_t i = 0; i < m.data_differences.size(); ++i) {
-    s += (i ? "; " : "") + m.data_differences[i];
-  }
-  return s + ")";
+  return "trained on other data than it is evaluated on (" +
+         dataset::JoinDifferences(m.data_differences) + ")";
 }
 
 std::vector<fs::path> LeaderboardFiles(const fs::path& out) {
@@ -266,15 +253,10 @@ std::string LeaderboardCsv(const Report& report) {
       for (std::size_t i = 0; i < columns.size(); ++i) {
         csv << "," << Exact(columns[i].get(m.metrics));
         if (!columns[i].per_scene) continue;
-        const metrics::Interval ci = IntervalOf(m, i);
+        const metrics::Interval ci = m.statistics.IntervalOf(i);
         csv << "," << Exact(ci.lo) << "," << Exact(ci.hi);
       }
-      std::string differences;  // "; "-separated, no commas
-      for (const std::string& d : m.data_differences) {
-        differences += (differences.empty() ? "" : "; ") + d;
-      }
-      csv << "," << differences;
-      csv << "\n";
+      csv << "," << dataset::JoinDifferences(m.data_differences) << "\n";
     }
   }
   return csv.str();

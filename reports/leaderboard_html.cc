@@ -44,7 +44,6 @@ namespace {
 
 using benchmarks::BenchmarkResult;
 using benchmarks::MethodScore;
-using benchmarks::MethodStatistics;
 using benchmarks::RunConfig;
 using benchmarks::SplitScore;
 
@@ -152,21 +151,19 @@ std::string SortValue(double v) {
 // One metric cell: the value, its interval's half width below, a mark where it is the best
 // non-privileged value or not resolved from it.
 void Cell(const MethodScore& m, const MetricColumn& c, std::ostringstream& h) {
-  const std::size_t i = static_cast<std::size_t>(&c - metrics::MetricColumns().data());
-  const MethodStatistics& st = m.statistics;
-  const bool best = i < st.best.size() && st.best[i];
-  const bool tied = !m.privileged && i < st.comparisons.size() && st.comparisons[i] &&
-                    !st.comparisons[i]->resolved;
+  const std::size_t i = metrics::ColumnIndex(c);
+  const bool best = m.statistics.IsBest(i);
+  const bool tied = !best && benchmarks::MarkedAsBest(m, i);
   h << "<td data-metric=\"" << c.key << "\" data-value=\""
     << SortValue(metrics::RankingFigure(c, m.metrics)) << "\""
     << (best   ? " class=\"best\""
         : tied ? " class=\"tied\""
                : "")
     << ">" << FormatMetric(c.get(m.metrics));
-  if (i < st.intervals.size() && st.intervals[i] && std::isfinite(st.intervals[i]->lo)) {
-    h << "<br><span class=\"ci\" title=\"95 % interval [" << FormatMetric(st.intervals[i]->lo)
-      << ", " << FormatMetric(st.intervals[i]->hi) << "]\">± "
-      << FormatMetric((st.intervals[i]->hi - st.intervals[i]->lo) / 2) << "</span>";
+  const metrics::Interval ci = m.statistics.IntervalOf(i);
+  if (std::isfinite(ci.lo)) {
+    h << "<br><span class=\"ci\" title=\"95 % interval [" << FormatMetric(ci.lo) << ", "
+      << FormatMetric(ci.hi) << "]\">± " << FormatMetric((ci.hi - ci.lo) / 2) << "</span>";
   }
   h << "</td>";
 }

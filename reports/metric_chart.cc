@@ -65,7 +65,7 @@ bool UseLogAxis(double lo, double hi) {
 
 std::string MetricChart(const benchmarks::SplitScore& s, const MetricColumn& c,
                         const std::vector<std::size_t>& order) {
-  const std::size_t column = static_cast<std::size_t>(&c - metrics::MetricColumns().data());
+  const std::size_t column = metrics::ColumnIndex(c);
   const MetricColumn* ref = c.reference ? metrics::FindMetricColumn(c.reference) : nullptr;
   const double reference = ref && !s.methods.empty() ? ref->get(s.methods.front().metrics) : NAN;
 
@@ -73,10 +73,8 @@ std::string MetricChart(const benchmarks::SplitScore& s, const MetricColumn& c,
   std::vector<double> all = {reference};
   for (const MethodScore& m : s.methods) {
     all.push_back(c.get(m.metrics));
-    if (column < m.statistics.intervals.size() && m.statistics.intervals[column]) {
-      all.push_back(m.statistics.intervals[column]->lo);
-      all.push_back(m.statistics.intervals[column]->hi);
-    }
+    all.push_back(m.statistics.IntervalOf(column).lo);
+    all.push_back(m.statistics.IntervalOf(column).hi);
   }
   const Axis axis = MakeAxis(all);
 
@@ -98,11 +96,11 @@ std::string MetricChart(const benchmarks::SplitScore& s, const MetricColumn& c,
       << HtmlEscape(m.name) << "</text><rect x=\"" << kLabelW << "\" y=\"" << y << "\" width=\""
       << Num(std::max(len, 1.0)) << "\" height=\"" << kBar << "\" fill=\"" << fill << "\"/>";
     double right = len;
-    if (column < m.statistics.intervals.size() && m.statistics.intervals[column] &&
-        std::isfinite(m.statistics.intervals[column]->lo)) {
+    const metrics::Interval ci = m.statistics.IntervalOf(column);
+    if (std::isfinite(ci.lo)) {
       // the 95 % interval as a whisker across the bar's end
-      const double x0 = kLabelW + axis.X(m.statistics.intervals[column]->lo);
-      const double x1 = kLabelW + axis.X(m.statistics.intervals[column]->hi);
+      const double x0 = kLabelW + axis.X(ci.lo);
+      const double x1 = kLabelW + axis.X(ci.hi);
       const int ym = y + kBar / 2;
       h << "<path class=\"whisker\" d=\"M" << Num(x0) << " " << ym << "H" << Num(x1) << "M"
         << Num(x0) << " " << ym - 4 << "V" << ym + 4 << "M" << Num(x1) << " " << ym - 4 << "V"
