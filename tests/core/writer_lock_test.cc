@@ -106,13 +106,25 @@ TEST(WriterLockTest, AKilledHoldersLockGoesWithIt) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const ft::WriterLock lock(dir);
-    const char byte = 1;
-    if (::write(ready[1], &byte, 1) != 1) ::_exit(3);
-    for (;;) ::pause();
+    try {
+      const ft::WriterLock lock(dir);
+      const char byte = 1;
+      if (::write(ready[1], &byte, 1) != 1) ::_exit(3);
+      for (;;) ::pause();
+    } catch (...) {
+      ::_exit(4);
+    }
   }
+  // the parent keeps no write end, so a child that ends before holding the lock gives EOF;
+  // the child is killed and reaped whatever happens next
+  ::close(ready[1]);
   char byte = 0;
-  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  if (::read(ready[0], &byte, 1) != 1) {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    ::close(ready[0]);
+    FAIL() << "the child did not take the lock";
+  }
   EXPECT_THAT([&] { ft::WriterLock second(dir); },
               ThrowsMessage<ft::IoError>(HasSubstr("pid " + std::to_string(child) + " on host")));
   ::kill(child, SIGKILL);
@@ -123,7 +135,6 @@ TEST(WriterLockTest, AKilledHoldersLockGoesWithIt) {
   { const ft::WriterLock taken_over(dir); }
   EXPECT_FALSE(fs::exists(ft::WholeFolderLockPath(dir)));
   ::close(ready[0]);
-  ::close(ready[1]);
 }
 
 TEST(WriterLockTest, TheWholeFolderWriterRemovesShardLocksKilledWritersLeft) {

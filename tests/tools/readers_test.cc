@@ -101,7 +101,12 @@ TEST(ReadersTest, ReadersOfAGrowingDatasetSeeOneStateAtATime) {
     const State seen = ReadAndCheck(root, &problems);
     EXPECT_TRUE(problems.empty()) << problems.front();
     const auto it = std::find(states.begin(), states.end(), seen);
-    ASSERT_NE(it, states.end()) << "a manifest listing a state the writer never left";
+    if (it == states.end()) {
+      // a failure, then the threads are joined (an ASSERT's early return would leave them
+      // running, and the test would abort instead of failing)
+      ADD_FAILURE() << "a manifest listing a state the writer never left";
+      break;
+    }
     const std::size_t k = static_cast<std::size_t>(it - states.begin());
     EXPECT_GE(k, last) << "an older state read after a newer one";
     last = k;
