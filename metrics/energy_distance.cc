@@ -35,8 +35,7 @@ double EnergyDistance(const PairwiseMse& cross, const PairwiseMse& pred_self,
 
 double EnergyDistance(const TrackSetView& pred, const TrackSetView& gt, int threads) {
   return EnergyDistance(ComputePairwiseMse(pred, gt, threads),
-                        ComputePairwiseMse(pred, pred, threads),
-                        ComputePairwiseMse(gt, gt, threads));
+                        ComputeSelfPairwiseMse(pred, threads), ComputeSelfPairwiseMse(gt, threads));
 }
 
 }  // namespace ft::metrics

@@ -84,8 +84,8 @@ MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& given,
     v.best_of_k = BestOfK(pairwise);
     v.mse_min = MseMin(pairwise);
     v.mse_mean = MseMean(pairwise);
-    v.energy_distance = EnergyDistance(pairwise, ComputePairwiseMse(pred[s], pred[s], 1),
-                                       ComputePairwiseMse(gt[s], gt[s], 1));
+    v.energy_distance = EnergyDistance(pairwise, ComputeSelfPairwiseMse(pred[s], 1),
+                                       ComputeSelfPairwiseMse(gt[s], 1));
     v.mse_meant = MseMeanT(pred[s], gt[s], 1);
     v.kappa = Kappa(pred[s]);
     v.kappa_gt = Kappa(gt[s]);

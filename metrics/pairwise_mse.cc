@@ -82,4 +82,41 @@ PairwiseMse ComputePairwiseMse(const TrackSetView& pred, const TrackSetView& gt,
   return out;
 }
 
+PairwiseMse ComputeSelfPairwiseMse(const TrackSetView& set, int threads) {
+  CheckTrackSet(set, "metrics::ComputeSelfPairwiseMse()", 1, 2);
+  PairwiseMse out;
+  out.num_pred = out.num_gt = set.num_samples;
+  const std::int64_t k = set.num_samples;
+  out.values.assign(static_cast<std::size_t>(k * k), 0.0);
+
+  const std::int64_t offset = set.FrameStride();
+  const std::int64_t length = (set.num_frames - 1) * set.FrameStride();
+  const double denominator = static_cast<double>((set.num_frames - 1) * set.NumPoints());
+  const std::int64_t blocks = (k + kRowBlock - 1) / kRowBlock;
+
+  // the upper triangle as ComputePairwiseMse() sums it (chunk, then lane); a difference squared
+  // is the same either way round, so the mirrored entry is the same bits
+  ParallelFor(blocks, threads, [&](std::int64_t block) {
+    const std::int64_t i0 = block * kRowBlock;
+    const std::int64_t i1 = std::min(k, i0 + kRowBlock);
+    double* rows = out.values.data() + i0 * k;
+    for (std::int64_t c = 0; c < length; c += kChunk) {
+      const std::int64_t n = std::min(kChunk, length - c);
+      for (std::int64_t j = i0 + 1; j < k; ++j) {
+        const float* b = set.Sample(j) + offset + c;
+        for (std::int64_t i = i0; i < std::min(i1, j); ++i) {
+          rows[(i - i0) * k + j] += SquaredDistance(set.Sample(i) + offset + c, b, n);
+        }
+      }
+    }
+    for (std::int64_t i = i0; i < i1; ++i) {
+      for (std::int64_t j = i + 1; j < k; ++j) rows[(i - i0) * k + j] /= denominator;
+    }
+  });
+  for (std::int64_t i = 0; i < k; ++i) {
+    for (std::int64_t j = i + 1; j < k; ++j) out.values[j * k + i] = out.values[i * k + j];
+  }
+  return out;
+}
+
 }  // namespace ft::metrics

@@ -30,4 +30,8 @@ double Mse(const float* a, const float* b, std::int64_t num_frames, std::int64_t
 // `threads` threads (<= 0: all cores); every entry is bit-identical for any thread count.
 PairwiseMse ComputePairwiseMse(const TrackSetView& pred, const TrackSetView& gt, int threads = 1);
 
+// The K x K matrix of one set against itself: each pair i < j computed once and mirrored (the
+// diagonal is 0), bit-identical to ComputePairwiseMse(set, set, threads) in half the work.
+PairwiseMse ComputeSelfPairwiseMse(const TrackSetView& set, int threads = 1);
+
 }  // namespace ft::metrics

@@ -54,6 +54,20 @@ TEST(PairwiseMseTest, IndependentOfThreadCount) {
   }
 }
 
+TEST(PairwiseMseTest, TheSelfMatrixIsTheFullOnesBitsForAnyThreadCount) {
+  // 9 samples: blocks of 4 rows with a partial last one; several cache chunks per entry
+  const auto set = testing::RandomWalkTracks(9, 20, 16, 16, 8);
+  const PairwiseMse full = ComputePairwiseMse(set.View(), set.View(), 1);
+  for (int threads : {1, 2, 3}) {
+    const PairwiseMse self = ComputeSelfPairwiseMse(set.View(), threads);
+    EXPECT_EQ(self.num_pred, 9);
+    EXPECT_EQ(self.num_gt, 9);
+    EXPECT_EQ(self.values, full.values) << threads << " threads";
+  }
+  const auto one = testing::RandomWalkTracks(1, 4, 4, 4, 9);
+  EXPECT_EQ(ComputeSelfPairwiseMse(one.View()).values, std::vector<double>{0.0});
+}
+
 TEST(PairwiseMseTest, RejectsMismatchedGrids) {
   const auto a = testing::RandomWalkTracks(2, 9, 6, 5, 6);
   const auto b = testing::RandomWalkTracks(2, 9, 5, 6, 7);
