@@ -4,8 +4,9 @@
 // same part refuses at once instead of interleaving its files with the first one's.
 //
 //   DIR/.lock                 the whole folder: held exclusively by a writer of all of it
-//                             (generate-dataset without --shard, merge, run-benchmark and
-//                             train-forecaster without --shard), shared by every shard writer
+//                             (generate-dataset without --shard, merge, run-benchmark
+//                             without --shard; train-forecaster locks each stage's state
+//                             folder as a whole), shared by every shard writer
 //   DIR/.lock.shard-I-of-N    shard I of N: held exclusively by its writer (--shard I/N)
 //
 // Locks are open file description locks (fcntl F_OFD_SETLK), which the kernel releases when the

@@ -14,6 +14,7 @@
 #include "core/rng.h"
 #include "core/stop_signal.h"
 #include "model/network.h"
+#include "model/trainer.h"
 
 namespace ft::model {
 
@@ -43,7 +44,11 @@ void Logger::operator()(const std::string& line) {
 }
 
 fs::path StateDir(const TrainConfig& config, const std::string& stage) {
-  return config.out / "state" / stage;
+  return StageStateDir(config.out, stage);
+}
+
+fs::path StageStateDir(const fs::path& out, const std::string& stage) {
+  return out / "state" / stage;
 }
 
 void MakeDirectories(const fs::path& dir) {

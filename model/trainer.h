@@ -9,6 +9,7 @@
 //   <out>/train.log                                       one line per logged step
 // Every random choice (initialisation, batches, noise, t) derives from (seed, stage, step),
 // so a run resumed from its last checkpoint continues exactly as an uninterrupted one.
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,5 +31,9 @@ struct StageResult {
 // made with another config) and ft::IoError. `log` receives every log line (may be empty).
 std::vector<StageResult> Train(const TrainConfig& config,
                                const std::function<void(const std::string&)>& log = {});
+
+// <out>/state/<stage>: the folder a stage's resumable state lives in, and the part of <out> a
+// run of that stage locks against a second writer (tools/train_forecaster.cc).
+std::filesystem::path StageStateDir(const std::filesystem::path& out, const std::string& stage);
 
 }  // namespace ft::model

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 #include "core/error.h"
 #include "core/json_io.h"
@@ -178,7 +180,11 @@ int main(int argc, char** argv) {
       model::ReadTrainConfigJson(ft::ReadJsonFile(config_file), config_file, &cfg);
     cfg.resume = !no_resume;
     cfg.stages = SplitList(stage_list);
-    const ft::WriterLock lock(cfg.out);  // one training per --out (core/writer_lock.h)
+    // one training per stage of an --out (core/writer_lock.h): runs of other stages, such as
+    // scripts/train.sh's two chains, share the folder
+    std::vector<std::unique_ptr<ft::WriterLock>> locks;
+    for (const std::string& stage : cfg.stages)
+      locks.push_back(std::make_unique<ft::WriterLock>(model::StageStateDir(cfg.out, stage)));
     const auto results =
         model::Train(cfg, [](const std::string& line) { std::cout << line << std::endl; });
     for (const auto& r : results)

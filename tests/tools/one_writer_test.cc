@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 using ft::testing::RunBuiltTool;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const char kTiny[] =
     " --split eval-id --scenes 2 --futures 2 --frames first --resolution 64"
@@ -95,14 +96,21 @@ TEST(OneWriterTest, RunBenchmarkHoldsItsOutOrItsShardOfIt) {
 }
 
 #if FT_TEST_TRAIN_FORECASTER
-TEST(OneWriterTest, TrainForecasterRefusesAHeldOut) {
+// train-forecaster locks the state folder of each stage it trains, so runs of other stages share
+// an --out (scripts/train.sh's two chains) while a second run of a held stage is refused.
+TEST(OneWriterTest, TrainForecasterRefusesAHeldStage) {
   ft::test_support::TempDir tmp("one_writer_train");
   const fs::path out = tmp.path() / "model";
-  const ft::WriterLock held(out);
-  const auto r = RunBuiltTool(
-      "train-forecaster", "--data " + (tmp.path() / "none").string() + " --out " + out.string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_THAT(r.output, RefusedFor(out));
+  const ft::WriterLock held(out / "state" / "vae");
+  const std::string args = "--data " + (tmp.path() / "none").string() + " --out " + out.string();
+  const auto refused = RunBuiltTool("train-forecaster", args + " --stages vae,forecaster");
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_THAT(refused.output, RefusedFor(out / "state" / "vae"));
+  // another stage gets as far as the (missing) data
+  const auto beside = RunBuiltTool("train-forecaster", args + " --stages regression");
+  EXPECT_EQ(beside.code, 2) << beside.output;
+  EXPECT_THAT(beside.output, Not(HasSubstr("being written")));
+  EXPECT_THAT(beside.output, HasSubstr((tmp.path() / "none").string()));
 }
 #endif
 
