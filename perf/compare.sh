@@ -25,6 +25,9 @@
 #   mesh 1k, mesh 100k     --split train (movi-a) --frames first with --mesh-dir holding one
 #                          closed UV sphere of 988 / 99,898 triangles (perf/tools/sphere_mesh.py),
 #                          2 scenes x 8 futures
+#   mesh 1k long, 100k long  the same scenes with 32 futures each: the time they take beyond
+#                          the 8-future rows', over the 48 rollouts more, is the per-rollout cost
+#                          without the once-per-run set-up (mesh import, validation, hull)
 # and, with FT_COMPARE_RENDER=1, from render_bench (rendering, tracks and PNG encoding without
 # file output; its threads share llvmpipe's rasteriser as LP_NUM_THREADS leaves it):
 #   render full t1 / t2   BM_FullRollout on 1 and 2 threads (rollouts/s)
@@ -130,7 +133,9 @@ rows=("full|pipeline|^BM_FullPipeline/|2|rollouts/s"
   "ood first|gen|--split eval-ood --frames first|2|rollouts/s"
   "id outputs all|gen|--split eval-id --frames all --outputs all|2|rollouts/s"
   "mesh 1k|gen|--split train --frames first --mesh-dir @mesh1k --scenes 2 --futures 8|2|rollouts/s"
-  "mesh 100k|gen|--split train --frames first --mesh-dir @mesh100k --scenes 2 --futures 8|2|rollouts/s")
+  "mesh 100k|gen|--split train --frames first --mesh-dir @mesh100k --scenes 2 --futures 8|2|rollouts/s"
+  "mesh 1k long|gen|--split train --frames first --mesh-dir @mesh1k --scenes 2 --futures 32|2|rollouts/s"
+  "mesh 100k long|gen|--split train --frames first --mesh-dir @mesh100k --scenes 2 --futures 32|2|rollouts/s")
 if [[ "${FT_COMPARE_RENDER:-0}" != 0 ]]; then
   rows+=("render full t1|render|^BM_FullRollout/real_time/threads:1$|0|rollouts/s"
     "render full t2|render|^BM_FullRollout/real_time/threads:2$|0|rollouts/s")
@@ -238,11 +243,24 @@ def scaling(two, one):
 
 scaling("full", "full 1 worker")
 scaling("render full t2", "render full t1")
-# per-rollout cost is 1 / rate: the 100k mesh's cost over the 1k mesh's
+# the whole run's cost per rollout is 1 / rate: the 100k mesh's over the 1k mesh's
 if "mesh 1k" in med and "mesh 100k" in med:
     parts = []
     for side, k in (("base", 0), ("tree", 1)):
         small, large = med["mesh 1k"][k], med["mesh 100k"][k]
         parts.append(f"{side} {small / large:.2f}" if small and large else f"{side} n/a")
-    print("per-rollout cost mesh 100k / mesh 1k: " + ", ".join(parts))
+    print("whole-run cost per rollout, mesh 100k / mesh 1k: " + ", ".join(parts))
+# per-rollout cost beyond the set-up: (time of 2 x 32 - time of 2 x 8) / 48 rollouts
+def marginal(mesh, k):
+    short, long_ = med.get(f"mesh {mesh}"), med.get(f"mesh {mesh} long")
+    if not short or not long_ or not short[k] or not long_[k]:
+        return None
+    return (64 / long_[k] - 16 / short[k]) / 48
+if "mesh 1k long" in med and "mesh 100k long" in med:
+    parts = []
+    for side, k in (("base", 0), ("tree", 1)):
+        small, large = marginal("1k", k), marginal("100k", k)
+        parts.append(f"{side} {1e3 * small:.1f} / {1e3 * large:.1f} ms = {large / small:.2f}"
+                     if small and large else f"{side} n/a")
+    print("per-rollout cost beyond set-up, mesh 1k / mesh 100k: " + ", ".join(parts))
 EOF

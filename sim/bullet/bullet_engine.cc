@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -23,57 +24,77 @@ btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z())
 
 }  // namespace
 
-// Support trees by mesh shape and scale; past kMaxPoints vertices in all, emptied before the
-// next is added.
+// The collision shapes of mesh objects by mesh shape and scale, with their support trees over
+// one checked surface per mesh shape, kept from rollout to rollout (a shape holds no state of
+// a world; building one copies and scans every vertex); past kMaxPoints vertices in all,
+// emptied before the next is added (a world holds its shapes until it ends).
 struct BulletEngine::HullCache {
   static constexpr std::size_t kMaxPoints = std::size_t{1} << 21;
   struct Entry {
     std::shared_ptr<const scenes::MeshShape> mesh;  // held, so the address stays its own
     double scale = 1.0;
-    std::shared_ptr<const HullTree> tree;
+    std::shared_ptr<HullShape> shape;
+  };
+  struct Surface {
+    std::shared_ptr<const scenes::MeshShape> mesh;
+    std::shared_ptr<const HullSurface> surface;  // null: not walked
   };
   std::vector<Entry> entries;
+  std::vector<Surface> surfaces;
   std::size_t points = 0;
 
-  std::shared_ptr<const HullTree> Get(const scenes::ObjectSpec& o) {
+  std::shared_ptr<btCollisionShape> Get(const scenes::ObjectSpec& o) {
     for (const Entry& e : entries) {
-      if (e.mesh.get() == o.mesh.get() && e.scale == o.scale) return e.tree;
+      if (e.mesh.get() == o.mesh.get() && e.scale == o.scale) return e.shape;
     }
     std::vector<btVector3> vertices;
     vertices.reserve(o.mesh->hull.vertices.size());
     for (const auto& v : o.mesh->hull.vertices) vertices.push_back(ToBt(o.scale * v));
     if (points + vertices.size() > kMaxPoints) {
       entries.clear();
+      surfaces.clear();
       points = 0;
     }
     points += vertices.size();
-    entries.push_back({o.mesh, o.scale, std::make_shared<const HullTree>(std::move(vertices))});
-    return entries.back().tree;
+    // the convex hull of the normalised mesh; Bullet inflates hulls by their margin, so the
+    // margin is kept at 1 mm (the surface error it adds) instead of the default 4 cm
+    std::shared_ptr<HullShape> shape(
+        new HullShape(std::make_shared<const HullTree>(std::move(vertices), SurfaceOf(o))));
+    shape->setMargin(0.001);
+    entries.push_back({o.mesh, o.scale, shape});
+    return shape;
+  }
+
+  std::shared_ptr<const HullSurface> SurfaceOf(const scenes::ObjectSpec& o) {
+    for (const Surface& s : surfaces) {
+      if (s.mesh.get() == o.mesh.get()) return s.surface;
+    }
+    std::vector<btVector3> vertices;
+    vertices.reserve(o.mesh->hull.vertices.size());
+    for (const auto& v : o.mesh->hull.vertices) vertices.push_back(ToBt(v));
+    std::vector<std::array<int, 3>> faces;
+    faces.reserve(o.mesh->hull.triangles.size());
+    for (const auto& t : o.mesh->hull.triangles) faces.push_back({t.x(), t.y(), t.z()});
+    surfaces.push_back({o.mesh, HullSurface::Check(vertices, faces)});
+    return surfaces.back().surface;
   }
 };
 
 namespace {
 
-// The collision shape of `o`; `hull_tree` is the support tree of a mesh shape's hull.
-std::unique_ptr<btCollisionShape> MakeShape(const scenes::ObjectSpec& o,
-                                            std::shared_ptr<const HullTree> hull_tree) {
+// The collision shape of a primitive `o` (mesh objects' come from the HullCache).
+std::shared_ptr<btCollisionShape> MakePrimitiveShape(const scenes::ObjectSpec& o) {
   const double h = 0.5 * o.scale;
   switch (o.shape) {
     case scenes::Shape::kCube:
-      return std::make_unique<btBoxShape>(btVector3(h, h, h));
+      return std::make_shared<btBoxShape>(btVector3(h, h, h));
     case scenes::Shape::kCylinder:
       // btCylinderShapeZ: axis along local z, half extents (radius, radius, half height)
-      return std::make_unique<btCylinderShapeZ>(btVector3(h, h, h));
+      return std::make_shared<btCylinderShapeZ>(btVector3(h, h, h));
     case scenes::Shape::kSphere:
-      return std::make_unique<btSphereShape>(h);
-    case scenes::Shape::kMesh: {
-      // the convex hull of the normalised mesh; Bullet inflates hulls by their margin, so
-      // the margin is kept at 1 mm (the surface error it adds) instead of the default 4 cm
-      FT_CHECK(o.mesh != nullptr && hull_tree != nullptr);
-      auto hull = std::make_unique<HullShape>(std::move(hull_tree));
-      hull->setMargin(0.001);
-      return hull;
-    }
+      return std::make_shared<btSphereShape>(h);
+    case scenes::Shape::kMesh:
+      break;
   }
   FT_CHECK(false);
 }
@@ -99,7 +120,7 @@ struct World {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::shared_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
 
@@ -107,7 +128,7 @@ struct World {
     for (auto& b : bodies) world.removeRigidBody(b.get());
   }
 
-  btRigidBody* AddBody(std::unique_ptr<btCollisionShape> shape, double mass,
+  btRigidBody* AddBody(std::shared_ptr<btCollisionShape> shape, double mass,
                        const btVector3& inertia, const btTransform& pose, double friction,
                        double restitution) {
     motion_states.push_back(std::make_unique<btDefaultMotionState>(pose));
@@ -173,7 +194,7 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
   // the floor: a static plane z = 0
   btTransform identity;
   identity.setIdentity();
-  w.AddBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, btVector3(0, 0, 0),
+  w.AddBody(std::make_shared<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, btVector3(0, 0, 0),
             identity, scene.floor.friction, scene.floor.restitution)
       ->setUserIndex(0);  // instance ids, for contact reports
 
@@ -186,7 +207,8 @@ void BulletEngine::DoSimulate(const scenes::SceneSpec& scene,
     const Eigen::Quaterniond q = o.rotation.normalized();
     pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
     const Eigen::Vector3d inertia = scenes::ObjectPrincipalInertia(o);
-    auto shape = MakeShape(o, o.shape == scenes::Shape::kMesh ? hulls_->Get(o) : nullptr);
+    FT_CHECK(o.shape != scenes::Shape::kMesh || o.mesh != nullptr);
+    auto shape = o.shape == scenes::Shape::kMesh ? hulls_->Get(o) : MakePrimitiveShape(o);
     btRigidBody* body = w.AddBody(std::move(shape), o.mass, ToBt(inertia), pose,
                                   o.material.friction, o.material.restitution);
     body->setLinearVelocity(ToBt(velocities[i]));

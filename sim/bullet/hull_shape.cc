@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "core/error.h"
@@ -11,6 +12,12 @@ namespace {
 
 constexpr int kLeafSize = 8;
 constexpr int kStackSize = 128;
+// The walk's margin, relative to extent * (|dx| + |dy| + |dz|), which bounds every |dot
+// product|: a computed dot product is within 3.4e-16 of that of its exact one.
+constexpr btScalar kWalkMargin = 1e-6;
+// How far (relative to the extent) a vertex may lie above the plane of a face it shares a
+// vertex with for the surface to count as convex.
+constexpr btScalar kConvexTolerance = 1e-12;
 
 // The largest computed dot product of `d` with a point of the box [lo, hi], in the order of
 // btVector3::dot (x + y, then + z).
@@ -23,8 +30,70 @@ btScalar Bound(const btVector3& lo, const btVector3& hi, const btVector3& d) {
 
 }  // namespace
 
-HullTree::HullTree(std::vector<btVector3> points) : points_(std::move(points)) {
+std::shared_ptr<const HullSurface> HullSurface::Check(
+    const std::vector<btVector3>& points, const std::vector<std::array<int, 3>>& faces) {
+  const int n = static_cast<int>(points.size());
+  if (n == 0 || faces.empty()) return nullptr;
+  // closed: every directed edge once, and its reverse too
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * faces.size());
+  for (const auto& f : faces) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      if (a < 0 || a >= n || b < 0 || b >= n || a == b) return nullptr;
+      edges.emplace_back(a, b);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return nullptr;
+  for (const auto& [a, b] : edges) {
+    if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(b, a))) return nullptr;
+  }
+  std::shared_ptr<HullSurface> surface(new HullSurface());
+  surface->offsets_.assign(n + 1, 0);
+  for (const auto& [a, b] : edges) ++surface->offsets_[a + 1];
+  for (int v = 0; v < n; ++v) surface->offsets_[v + 1] += surface->offsets_[v];
+  surface->neighbours_.reserve(edges.size());
+  for (const auto& [a, b] : edges) surface->neighbours_.push_back(b);  // sorted by a
+  // connected, with every vertex on the surface
+  std::vector<char> seen(n, 0);
+  std::vector<int> queue = {0};
+  seen[0] = 1;
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    for (const int* w = surface->begin(queue[i]); w != surface->end(queue[i]); ++w) {
+      if (!seen[*w]) {
+        seen[*w] = 1;
+        queue.push_back(*w);
+      }
+    }
+  }
+  if (static_cast<int>(queue.size()) != n) return nullptr;
+  // convex
+  btScalar extent = 0;
+  for (const btVector3& p : points) {
+    extent = std::max({extent, std::fabs(p.x()), std::fabs(p.y()), std::fabs(p.z())});
+  }
+  const btScalar tolerance = kConvexTolerance * extent;
+  for (const auto& f : faces) {
+    const btVector3& a = points[f[0]];
+    btVector3 normal = (points[f[1]] - a).cross(points[f[2]] - a);
+    const btScalar length = normal.length();
+    if (!(length > 1e-12 * extent * extent)) continue;
+    normal /= length;
+    for (int corner : f) {
+      for (const int* w = surface->begin(corner); w != surface->end(corner); ++w) {
+        if ((points[*w] - a).dot(normal) > tolerance) return nullptr;
+      }
+    }
+  }
+  return surface;
+}
+
+HullTree::HullTree(std::vector<btVector3> points, std::shared_ptr<const HullSurface> surface)
+    : points_(std::move(points)), surface_(std::move(surface)) {
   const int n = static_cast<int>(points_.size());
+  FT_CHECK_MSG(surface_ == nullptr || surface_->vertices() == n,
+               "HullTree: the surface is of another vertex count");
   order_.resize(n);
   for (int i = 0; i < n; ++i) order_[i] = i;
   // a median split needs at most log2(n / kLeafSize) + 1 levels
@@ -32,6 +101,9 @@ HullTree::HullTree(std::vector<btVector3> points) : points_(std::move(points)) {
   if (n > 0) Build(0, n);
   leaf_points_.reserve(n);
   for (int v : order_) leaf_points_.push_back(points_[v]);
+  for (const btVector3& p : points_) {
+    extent_ = std::max({extent_, std::fabs(p.x()), std::fabs(p.y()), std::fabs(p.z())});
+  }
 }
 
 void HullTree::Build(int begin, int end) {
@@ -60,8 +132,87 @@ void HullTree::Build(int begin, int end) {
   Build(mid, end);
 }
 
-int HullTree::SupportIndex(const btVector3& d) const {
+int HullTree::SupportIndex(const btVector3& d, int hint) const {
   if (nodes_.empty()) return -1;
+  // the walk's margin needs finite products that do not underflow
+  const btScalar scale = extent_ * (std::fabs(d.x()) + std::fabs(d.y()) + std::fabs(d.z()));
+  if (!walks() || !(scale > 1e-250 && scale < 1e250)) return TreeSupport(d);
+  int start = TreeStart(d);
+  if (hint >= 0 && hint < static_cast<int>(points_.size()) &&
+      points_[hint].dot(d) > points_[start].dot(d)) {
+    start = hint;
+  }
+  return Walk(d, start);
+}
+
+int HullTree::TreeStart(const btVector3& d) const {
+  // down the child of the larger bound to a leaf, and its best vertex
+  int at = 0;
+  while (nodes_[at].count == 0) {
+    const int first = at + 1, second = nodes_[at].first;
+    at = Bound(nodes_[first].lo, nodes_[first].hi, d) >=
+                 Bound(nodes_[second].lo, nodes_[second].hi, d)
+             ? first
+             : second;
+  }
+  const Node& leaf = nodes_[at];
+  int best = leaf.first;
+  for (int i = leaf.first + 1; i < leaf.first + leaf.count; ++i) {
+    if (leaf_points_[i].dot(d) > leaf_points_[best].dot(d)) best = i;
+  }
+  return order_[best];
+}
+
+int HullTree::Walk(const btVector3& d, int start) const {
+  // climb while a neighbour is higher
+  int top = start;
+  btScalar m = points_[top].dot(d);
+  for (int from = -1; from != top;) {
+    from = top;
+    for (const int* w = surface_->begin(from); w != surface_->end(from); ++w) {
+      const btScalar dot = points_[*w].dot(d);
+      if (dot > m) {
+        m = dot;
+        top = *w;
+      }
+    }
+  }
+  if (std::isnan(m)) return TreeSupport(d);
+  // every vertex connected to the top through vertices at least m - margin
+  const btScalar floor =
+      m - kWalkMargin * extent_ * (std::fabs(d.x()) + std::fabs(d.y()) + std::fabs(d.z()));
+  // a vertex is visited in this query when its mark is this query's number
+  thread_local std::vector<unsigned> mark;
+  thread_local unsigned query = 0;
+  if (mark.size() < points_.size()) mark.resize(points_.size(), 0);
+  if (++query == 0) {
+    std::fill(mark.begin(), mark.end(), 0);
+    query = 1;
+  }
+  thread_local std::vector<int> visited;
+  visited.assign(1, top);
+  mark[top] = query;
+  int index = top;
+  btScalar best = m;
+  for (std::size_t i = 0; i < visited.size(); ++i) {
+    const int u = visited[i];
+    for (const int* it = surface_->begin(u); it != surface_->end(u); ++it) {
+      const int w = *it;
+      if (mark[w] == query) continue;
+      const btScalar dot = points_[w].dot(d);
+      if (!(dot >= floor)) continue;
+      mark[w] = query;
+      visited.push_back(w);
+      if (dot > best || (dot == best && w < index)) {
+        best = dot;
+        index = w;
+      }
+    }
+  }
+  return index;
+}
+
+int HullTree::TreeSupport(const btVector3& d) const {
   btScalar best = -SIMD_INFINITY;
   int index = -1;
   // nodes to visit with their bounds; a node whose bound equals the best may hold an equal
@@ -109,7 +260,8 @@ HullShape::HullShape(std::shared_ptr<const HullTree> tree) : tree_(std::move(tre
 btVector3 HullShape::localGetSupportingVertexWithoutMargin(const btVector3& direction) const {
   // as btConvexHullShape: the direction scaled, the vertex scaled back
   const btVector3 scaled = direction * getLocalScalingNV();
-  const int i = tree_->SupportIndex(scaled);
+  const int i = tree_->SupportIndex(scaled, last_support_);
+  last_support_ = i;
   if (i < 0) {
     return getNumPoints() > 0 ? getUnscaledPoints()[0] * getLocalScalingNV() : btVector3(0, 0, 0);
   }

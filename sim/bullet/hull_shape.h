@@ -1,34 +1,74 @@
 #pragma once
 // A Bullet convex hull whose support queries find the same vertex as btConvexHullShape's
-// scan of every vertex, in time that grows with the logarithm of the vertex count: the
-// collision test asks for a support vertex many times per contact and step, and a hull of
-// tens of thousands of vertices (a finely tessellated user mesh) made each query a scan.
+// scan of every vertex, in time that hardly grows with the vertex count: the collision test
+// asks for a support vertex many times per contact and step, and a hull of tens of thousands
+// of vertices (a finely tessellated user mesh) made each query a scan.
 //
-// The vertices are held in a tree of axis-aligned boxes. A box's bound on the dot product of
-// its vertices with the query direction is evaluated with the same floating-point operations
-// in the same order as a vertex's dot product (x, y, z products, summed left to right), with
-// each product replaced by the larger of the box's two corners': rounding is monotonic, so no
-// vertex's computed dot product exceeds its box's computed bound, and a box whose bound is
-// below the best dot product found is skipped exactly. The answer is the vertex with the
-// largest computed dot product, the lowest index among equal ones: the scan's.
+// The answer is the vertex with the largest computed dot product with the query direction
+// (x, y, z products summed left to right, as btVector3::dot), the lowest index among equal
+// ones: the scan's. Two exact ways to it:
+//  * A tree of axis-aligned boxes. A box's bound is evaluated with the same floating-point
+//    operations in the same order as a vertex's dot product, with each product replaced by the
+//    larger of the box's two corners': rounding is monotonic, so no vertex's computed dot
+//    product exceeds its box's computed bound, and a box whose bound is below the best dot
+//    product found is skipped exactly. Near the answer many boxes reach above it, so a query
+//    still visits thousands of the vertices of a fine sphere.
+//  * A walk on the hull's surface, given its faces. On a convex polytope, the vertices whose
+//    dot product with d is at least t are connected by the edges of any triangulation of its
+//    surface, for every t (an edge path rises from any vertex to the top). From a start near
+//    the answer (the previous query's, or the tree's first leaf), the walk climbs to a vertex
+//    v none of whose neighbours is higher, then visits every vertex connected to v through
+//    vertices of computed dot product at least m - margin (m: v's). The margin exceeds the
+//    rounding error of any dot product many times over, so the visited vertices hold every
+//    vertex whose computed dot product can reach m, the answer among them. The faces are
+//    checked once: a surface that is not closed, connected and convex to within a
+//    millionth of the margin is not walked (HullSurface), and the tree answers instead.
 #include <btBulletDynamicsCommon.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
 namespace ft::sim::bullet {
 
+// The edges of a hull's triangulated surface, for walks on it; made only for a surface that is
+// closed (every edge in two faces, once each way), connected, holds every vertex, and is convex:
+// no vertex next to a face lies above its plane by more than 1e-12 of the largest
+// |coordinate| (faces of no area say nothing). A positive uniform scale of the points keeps
+// all of that, so one surface serves every scale of a mesh.
+class HullSurface {
+ public:
+  // The surface of `faces` (indices into `points`, wound outward), or null when it is not one
+  // the walk may take.
+  static std::shared_ptr<const HullSurface> Check(const std::vector<btVector3>& points,
+                                                  const std::vector<std::array<int, 3>>& faces);
+  int vertices() const { return static_cast<int>(offsets_.size()) - 1; }
+  // The neighbours of vertex v: [begin(v), end(v)).
+  const int* begin(int v) const { return neighbours_.data() + offsets_[v]; }
+  const int* end(int v) const { return neighbours_.data() + offsets_[v + 1]; }
+
+ private:
+  HullSurface() = default;
+  std::vector<int> offsets_;
+  std::vector<int> neighbours_;
+};
+
 // The vertices of a hull and their tree, built once and shared by every HullShape of them
 // (immutable, so shapes of any number of worlds may use one).
 class HullTree {
  public:
-  explicit HullTree(std::vector<btVector3> points);
+  // `surface`: the hull's surface over these points (HullSurface::Check), or null.
+  explicit HullTree(std::vector<btVector3> points,
+                    std::shared_ptr<const HullSurface> surface = nullptr);
 
   // The index into points() of the vertex with the largest computed dot product with
   // `direction`, the lowest index among equal ones; -1 without vertices or when every dot
-  // product is NaN.
-  int SupportIndex(const btVector3& direction) const;
+  // product is NaN. `hint` (a vertex index, or -1) is where a walk may start: the answer does
+  // not depend on it.
+  int SupportIndex(const btVector3& direction, int hint = -1) const;
   const std::vector<btVector3>& points() const { return points_; }
+  // Whether SupportIndex walks the surface, or searches the tree.
+  bool walks() const { return surface_ != nullptr; }
 
  private:
   struct Node {
@@ -37,11 +77,16 @@ class HullTree {
     int count = 0;     // leaf: number of vertices; inner: 0 (the first child follows)
   };
   void Build(int begin, int end);
+  int TreeSupport(const btVector3& d) const;
+  int TreeStart(const btVector3& d) const;
+  int Walk(const btVector3& d, int start) const;
 
   std::vector<btVector3> points_;
   std::vector<Node> nodes_;
   std::vector<int> order_;              // vertex indices, in leaf order
   std::vector<btVector3> leaf_points_;  // the vertices, in leaf order
+  std::shared_ptr<const HullSurface> surface_;
+  btScalar extent_ = 0;  // the largest |coordinate| of a vertex
 };
 
 class HullShape : public btConvexHullShape {
@@ -59,6 +104,8 @@ class HullShape : public btConvexHullShape {
 
  private:
   std::shared_ptr<const HullTree> tree_;
+  // the last answer, where the next walk starts (a shape is queried by its world's thread)
+  mutable int last_support_ = -1;
 };
 
 }  // namespace ft::sim::bullet

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "scenes/convex_hull.h"
 
 namespace ft::sim::bullet {
 namespace {
@@ -113,6 +117,90 @@ TEST(HullShape, SupportIsBulletsScanVertexForEveryDirection) {
     EXPECT_EQ(hi1, hi2);
     EXPECT_EQ(shape.getMarginNonVirtual(), reference.getMarginNonVirtual());
   }
+}
+
+// The scan: the first vertex of the largest dot product.
+int ScanSupport(const std::vector<btVector3>& points, const btVector3& d) {
+  int want = -1;
+  btScalar best = -SIMD_INFINITY;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (points[i].dot(d) > best) {
+      best = points[i].dot(d);
+      want = i;
+    }
+  }
+  return want;
+}
+
+// Qhull's hull of `points`: its vertices and faces, as the engine builds a mesh's tree.
+std::pair<std::vector<btVector3>, std::vector<std::array<int, 3>>> Hull(
+    const std::vector<btVector3>& points) {
+  scenes::TriangleMesh mesh;
+  for (const btVector3& p : points) mesh.vertices.emplace_back(p.x(), p.y(), p.z());
+  const scenes::TriangleMesh hull = scenes::ConvexHull(mesh, "test points");
+  std::vector<btVector3> vertices;
+  for (const auto& v : hull.vertices) vertices.emplace_back(v.x(), v.y(), v.z());
+  std::vector<std::array<int, 3>> faces;
+  for (const auto& t : hull.triangles) faces.push_back({t.x(), t.y(), t.z()});
+  return {vertices, faces};
+}
+
+TEST(HullShape, TheWalkOnAHullsSurfaceFindsTheScanVertexFromAnyStart) {
+  std::mt19937_64 rng(12);
+  const std::vector<btVector3> directions = Directions(rng);
+  for (const auto& set : PointSets()) {
+    const auto [points, faces] = Hull(set);
+    const HullTree tree(points, HullSurface::Check(points, faces));
+    ASSERT_TRUE(tree.walks()) << points.size() << " vertices";
+    std::uniform_int_distribution<int> any(0, static_cast<int>(points.size()) - 1);
+    int previous = -1;
+    for (const btVector3& d : directions) {
+      const int want = ScanSupport(points, d);
+      ASSERT_EQ(tree.SupportIndex(d), want) << d.x() << " " << d.y() << " " << d.z();
+      ASSERT_EQ(tree.SupportIndex(d, any(rng)), want) << d.x() << " " << d.y() << " " << d.z();
+      ASSERT_EQ(tree.SupportIndex(d, previous), want);
+      previous = want;
+    }
+    // a shape of the tree remembers its last answer as the next start
+    HullShape shape(std::make_shared<const HullTree>(points, HullSurface::Check(points, faces)));
+    btConvexHullShape reference;
+    for (const btVector3& p : points) reference.addPoint(p, false);
+    reference.recalcLocalAabb();
+    for (const btVector3& d : directions) {
+      ASSERT_EQ(shape.localGetSupportVertexNonVirtual(d),
+                reference.localGetSupportVertexNonVirtual(d));
+    }
+  }
+}
+
+TEST(HullShape, ASurfaceThatIsNotAClosedConvexHullIsNotWalked) {
+  // a fine sphere's hull with one vertex pushed out along its direction: still closed, but no
+  // longer convex where the vertex's old faces meet
+  auto [points, faces] = Hull(PointSets()[0]);
+  ASSERT_NE(HullSurface::Check(points, faces), nullptr);
+  std::vector<btVector3> bumped = points;
+  bumped[7] *= 1.01;
+  std::vector<btVector3> dented = points;
+  dented[7] *= 0.99;
+  EXPECT_EQ(HullSurface::Check(bumped, faces), nullptr);
+  EXPECT_EQ(HullSurface::Check(dented, faces), nullptr);
+  // a face missing, a face twice
+  std::vector<std::array<int, 3>> open(faces.begin() + 1, faces.end());
+  EXPECT_EQ(HullSurface::Check(points, open), nullptr);
+  std::vector<std::array<int, 3>> twice = faces;
+  twice.push_back(faces[0]);
+  EXPECT_EQ(HullSurface::Check(points, twice), nullptr);
+  // a vertex on no face
+  std::vector<btVector3> extra = points;
+  extra.emplace_back(0, 0, 0);
+  EXPECT_EQ(HullSurface::Check(extra, faces), nullptr);
+  // a scaled copy of a checked surface's points walks it to the scan vertex
+  std::vector<btVector3> scaled = points;
+  for (btVector3& p : scaled) p *= 0.37;
+  const HullTree tree(scaled, HullSurface::Check(points, faces));
+  std::mt19937_64 rng(13);
+  for (const btVector3& d : Directions(rng))
+    ASSERT_EQ(tree.SupportIndex(d, 0), ScanSupport(scaled, d));
 }
 
 TEST(HullShape, EmptyHullHasNoSupport) {
