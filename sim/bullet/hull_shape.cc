@@ -28,7 +28,59 @@ btScalar Bound(const btVector3& lo, const btVector3& hi, const btVector3& d) {
   return x + y + z;
 }
 
+// The cube map of directions the walk's starts are kept on: the face of the largest |component|
+// (the lowest axis among equal ones) and its sign, and a cells x cells grid of the other two
+// components over it. -1 for the zero direction.
+int CubeCell(const btVector3& d, int cells) {
+  const btScalar ax = std::fabs(d.x()), ay = std::fabs(d.y()), az = std::fabs(d.z());
+  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  const btScalar major = std::fabs(d[axis]);
+  if (!(major > 0) || !std::isfinite(major)) return -1;
+  const int face = 2 * axis + (d[axis] < 0 ? 1 : 0);
+  auto cell = [&](btScalar c) {
+    const btScalar t = (c / major + 1) * btScalar(0.5) * cells;  // in [0, cells]
+    return std::clamp(static_cast<int>(t), 0, cells - 1);
+  };
+  return (face * cells + cell(d[(axis + 1) % 3])) * cells + cell(d[(axis + 2) % 3]);
+}
+
+// The direction through the centre of cube-map cell `index`.
+btVector3 CubeCellCentre(int index, int cells) {
+  const int j = index % cells, i = (index / cells) % cells, face = index / (cells * cells);
+  const int axis = face / 2;
+  btVector3 d;
+  d[axis] = face % 2 ? -1 : 1;
+  d[(axis + 1) % 3] = (i + btScalar(0.5)) / cells * 2 - 1;
+  d[(axis + 2) % 3] = (j + btScalar(0.5)) / cells * 2 - 1;
+  return d;
+}
+
 }  // namespace
+
+// From `start`, to a neighbour of larger computed dot product with `d` while there is one (the
+// largest among them); returns the vertex where it stops and its dot product in `*top_dot`.
+int HullSurface::Climb(const std::vector<btVector3>& points, const btVector3& d, int start,
+                       btScalar* top_dot) const {
+  int top = start;
+  btScalar m = points[top].dot(d);
+  for (int from = -1; from != top;) {
+    from = top;
+    for (const int* w = begin(from); w != end(from); ++w) {
+      const btScalar dot = points[*w].dot(d);
+      if (dot > m) {
+        m = dot;
+        top = *w;
+      }
+    }
+  }
+  *top_dot = m;
+  return top;
+}
+
+int HullSurface::Start(const btVector3& d) const {
+  const int cell = CubeCell(d, cells_);
+  return cell < 0 ? 0 : starts_[cell];
+}
 
 std::shared_ptr<const HullSurface> HullSurface::Check(
     const std::vector<btVector3>& points, const std::vector<std::array<int, 3>>& faces) {
@@ -86,6 +138,18 @@ std::shared_ptr<const HullSurface> HullSurface::Check(
       }
     }
   }
+  // the walk's starts: the top of each cube-map cell's centre direction, about one cell per
+  // vertex spacing of a round hull (a cell spans 90 / cells degrees), each climbed to from the
+  // previous cell's
+  surface->cells_ = std::clamp(static_cast<int>(std::ceil(0.45 * std::sqrt(n))), 1, 128);
+  const int count = 6 * surface->cells_ * surface->cells_;
+  surface->starts_.resize(count);
+  int top = 0;
+  btScalar unused;
+  for (int c = 0; c < count; ++c) {
+    top = surface->Climb(points, CubeCellCentre(c, surface->cells_), top, &unused);
+    surface->starts_[c] = top;
+  }
   return surface;
 }
 
@@ -134,49 +198,18 @@ void HullTree::Build(int begin, int end) {
 
 int HullTree::SupportIndex(const btVector3& d, int hint) const {
   if (nodes_.empty()) return -1;
+  // every dot product with the zero direction is zero: the first vertex
+  if (d.x() == 0 && d.y() == 0 && d.z() == 0 && std::isfinite(extent_)) return 0;
   // the walk's margin needs finite products that do not underflow
   const btScalar scale = extent_ * (std::fabs(d.x()) + std::fabs(d.y()) + std::fabs(d.z()));
   if (!walks() || !(scale > 1e-250 && scale < 1e250)) return TreeSupport(d);
-  int start = TreeStart(d);
-  if (hint >= 0 && hint < static_cast<int>(points_.size()) &&
-      points_[hint].dot(d) > points_[start].dot(d)) {
-    start = hint;
-  }
-  return Walk(d, start);
-}
-
-int HullTree::TreeStart(const btVector3& d) const {
-  // down the child of the larger bound to a leaf, and its best vertex
-  int at = 0;
-  while (nodes_[at].count == 0) {
-    const int first = at + 1, second = nodes_[at].first;
-    at = Bound(nodes_[first].lo, nodes_[first].hi, d) >=
-                 Bound(nodes_[second].lo, nodes_[second].hi, d)
-             ? first
-             : second;
-  }
-  const Node& leaf = nodes_[at];
-  int best = leaf.first;
-  for (int i = leaf.first + 1; i < leaf.first + leaf.count; ++i) {
-    if (leaf_points_[i].dot(d) > leaf_points_[best].dot(d)) best = i;
-  }
-  return order_[best];
+  const bool hinted = hint >= 0 && hint < static_cast<int>(points_.size());
+  return Walk(d, hinted ? hint : surface_->Start(d));
 }
 
 int HullTree::Walk(const btVector3& d, int start) const {
-  // climb while a neighbour is higher
-  int top = start;
-  btScalar m = points_[top].dot(d);
-  for (int from = -1; from != top;) {
-    from = top;
-    for (const int* w = surface_->begin(from); w != surface_->end(from); ++w) {
-      const btScalar dot = points_[*w].dot(d);
-      if (dot > m) {
-        m = dot;
-        top = *w;
-      }
-    }
-  }
+  btScalar m;
+  const int top = surface_->Climb(points_, d, start, &m);
   if (std::isnan(m)) return TreeSupport(d);
   // every vertex connected to the top through vertices at least m - margin
   const btScalar floor =
@@ -260,8 +293,7 @@ HullShape::HullShape(std::shared_ptr<const HullTree> tree) : tree_(std::move(tre
 btVector3 HullShape::localGetSupportingVertexWithoutMargin(const btVector3& direction) const {
   // as btConvexHullShape: the direction scaled, the vertex scaled back
   const btVector3 scaled = direction * getLocalScalingNV();
-  const int i = tree_->SupportIndex(scaled, last_support_);
-  last_support_ = i;
+  const int i = tree_->SupportIndex(scaled);
   if (i < 0) {
     return getNumPoints() > 0 ? getUnscaledPoints()[0] * getLocalScalingNV() : btVector3(0, 0, 0);
   }

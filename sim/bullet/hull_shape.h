@@ -16,7 +16,7 @@
 //  * A walk on the hull's surface, given its faces. On a convex polytope, the vertices whose
 //    dot product with d is at least t are connected by the edges of any triangulation of its
 //    surface, for every t (an edge path rises from any vertex to the top). From a start near
-//    the answer (the previous query's, or the tree's first leaf), the walk climbs to a vertex
+//    the answer (the top of the nearest of a map of directions), the walk climbs to a vertex
 //    v none of whose neighbours is higher, then visits every vertex connected to v through
 //    vertices of computed dot product at least m - margin (m: v's). The margin exceeds the
 //    rounding error of any dot product many times over, so the visited vertices hold every
@@ -46,11 +46,20 @@ class HullSurface {
   // The neighbours of vertex v: [begin(v), end(v)).
   const int* begin(int v) const { return neighbours_.data() + offsets_[v]; }
   const int* end(int v) const { return neighbours_.data() + offsets_[v + 1]; }
+  // A vertex near the top in direction `d` (of the points it was checked with, or of any
+  // positive scale of them), from a map of directions to tops; 0 for the zero direction.
+  int Start(const btVector3& d) const;
+  // From `start`, to the neighbour of largest computed dot product with `d` while one is
+  // larger: the vertex it stops at, and its dot product in `*top_dot`.
+  int Climb(const std::vector<btVector3>& points, const btVector3& d, int start,
+            btScalar* top_dot) const;
 
  private:
   HullSurface() = default;
   std::vector<int> offsets_;
   std::vector<int> neighbours_;
+  int cells_ = 0;            // the cube map's cells per face edge
+  std::vector<int> starts_;  // the top of each cell's centre direction
 };
 
 // The vertices of a hull and their tree, built once and shared by every HullShape of them
@@ -78,7 +87,6 @@ class HullTree {
   };
   void Build(int begin, int end);
   int TreeSupport(const btVector3& d) const;
-  int TreeStart(const btVector3& d) const;
   int Walk(const btVector3& d, int start) const;
 
   std::vector<btVector3> points_;
@@ -104,8 +112,6 @@ class HullShape : public btConvexHullShape {
 
  private:
   std::shared_ptr<const HullTree> tree_;
-  // the last answer, where the next walk starts (a shape is queried by its world's thread)
-  mutable int last_support_ = -1;
 };
 
 }  // namespace ft::sim::bullet
