@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <tuple>
 
 #include "benchmarks/forecaster.h"
 #include "core/parallel_for.h"
@@ -28,8 +29,7 @@ VideoScore ScoreVideo(const TrackOutput& tracked, const float* gt_tracks,
   metrics::PointTrackPair pair;
   pair.gt = {gt_tracks, gt_visible, in.frames, points};
   pair.pred = {tracked.tracks.data(), tracked.visible.data(), in.frames, points};
-  pair.scale_x = 256.0 / in.width;
-  pair.scale_y = 256.0 / in.height;
+  std::tie(pair.scale_x, pair.scale_y) = metrics::TapVidScale(in.width, in.height);
   VideoScore s;
   s.all = metrics::ComputeTapVidVideo(pair);
   const std::vector<std::uint8_t> moving =

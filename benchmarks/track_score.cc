@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/version.h"
+#include "metrics/point_tracks.h"
 
 namespace ft::benchmarks {
 namespace fs = std::filesystem;
@@ -131,8 +132,9 @@ OrderedJson TapVidJson(const metrics::TapVidMetrics& m) {
 metrics::TapVidMetrics RunTrackScore(const TrackScoreConfig& config) {
   if (config.json.empty()) throw InputError("--json: an output path is required");
   const PointSubset subset = ParsePointSubset(config.subset, "--subset");
-  const auto [width, height] =
-      config.size.empty() ? std::pair<int, int>{256, 256} : ParseSize(config.size);
+  const auto [width, height] = config.size.empty() ? std::pair<int, int>{metrics::kTapVidFrameSize,
+                                                                         metrics::kTapVidFrameSize}
+                                                   : ParseSize(config.size);
 
   // the four arrays, each checked against --gt-tracks' sizes
   const NpyArray gt = ReadChecked(config.gt_tracks, "--gt-tracks", true, {});
@@ -143,7 +145,7 @@ metrics::TapVidMetrics RunTrackScore(const TrackScoreConfig& config) {
 
   const int videos = static_cast<int>(sizes[0]), frames = static_cast<int>(sizes[1]);
   const int points = static_cast<int>(sizes[2] * sizes[3]);
-  const double scale_x = 256.0 / width, scale_y = 256.0 / height;
+  const auto [scale_x, scale_y] = metrics::TapVidScale(width, height);
   const metrics::TapVidResult r = ScoreTracking(
       gt.Data<float>(), gt_visible.Data<std::uint8_t>(), pred.Data<float>(),
       pred_visible.Data<std::uint8_t>(), videos, frames, points, subset, scale_x, scale_y);

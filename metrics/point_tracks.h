@@ -5,9 +5,20 @@
 // evaluated, frame 0 never is. Thresholds apply in pixels of a 256 x 256 frame: positions are
 // multiplied by (scale_x, scale_y) = (256 / W, 256 / H) before any distance is taken.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace ft::metrics {
+
+// The side of the frame TAP-Vid's pixel thresholds refer to (256 x 256).
+inline constexpr int kTapVidFrameSize = 256;
+
+// (kTapVidFrameSize / width, kTapVidFrameSize / height): what positions in pixels of a
+// width x height frame are multiplied by before the thresholds apply.
+inline std::pair<double, double> TapVidScale(int width, int height) {
+  return {static_cast<double>(kTapVidFrameSize) / width,
+          static_cast<double>(kTapVidFrameSize) / height};
+}
 
 // Non-owning view of one video's tracks: xy float32 [T, P, 2] and visible uint8 [T, P]
 // (1 visible, 0 occluded), C order. For a grid, P = Gy * Gx in [gy, gx] order.
