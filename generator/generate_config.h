@@ -59,8 +59,8 @@ void Validate(const GenerateConfig& config);
 void ApplyToPreset(const GenerateConfig& config, scenes::PresetConfig* preset);
 
 // The fields that determine the output (threads and shards do not), for the manifest. The
-// outputs list is recorded only when it is not the default rgb,mask, so a default dataset's
-// manifest has the same bytes as before the list existed.
+// outputs list is recorded only when it is not the default rgb,mask: a default dataset's
+// manifest has no "outputs" field.
 OrderedJson OutputDefiningJson(const GenerateConfig& config);
 
 }  // namespace ft::generator

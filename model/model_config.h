@@ -57,7 +57,7 @@ struct ModelConfig {
   // to the image tokens of the denoiser (the VAE sees frame 0 only, as in the paper)
   int cond_frames = 1;
   // motion mask (model/motion_mask.h): channels of its pixel-aligned CNN; 0 = none (every
-  // point's displacement is generated as is; checkpoints made before the mask existed)
+  // point's displacement is generated as is; the default of a config that omits the field)
   int motion_mask_width = 0;
 
   // trajectory representation
@@ -65,7 +65,7 @@ struct ModelConfig {
   int latent_channels = 8;    // D of the VAE latent
   int fourier_features = 16;  // learnable Fourier features per point (even)
   // VAE decoder output (model/trajectory_vae.h): 0 = a linear map of each latent cell's token
-  // to its r x r points' displacements (checkpoints made before the point decoder existed);
+  // to its r x r points' displacements (the default of a config that omits the field);
   // > 0 = the point decoder, with pixel-aligned image features of this many channels: each
   // point attends over its sample's cells and takes an affine motion of its frame-0 position
   int point_decoder_width = 0;
