@@ -17,6 +17,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy chromium clang-format clang clang-14 llvm-14 libclang-rt-14-dev
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch python3-pil python3-venv
+  python3-pip python3-setuptools python3-wheel
   slurm-wlm munge
 )
 
