@@ -122,3 +122,15 @@ def test_pip_wheel_installs_for_the_system_interpreter(tmp_path):
     run([sys.executable, *PIP, "uninstall", "-y", "--break-system-packages", "futuretracks"],
         elsewhere, env)
     assert [p for p in user.rglob("*") if not p.is_dir()] == []
+
+
+def test_an_unconfigured_build_folder_is_named(tmp_path):
+    env = clean_env()
+    env["FT_BUILD_DIR"] = str(tmp_path / "none")
+    r = subprocess.run([sys.executable, *PIP, "wheel", *OFFLINE, "--no-deps", "-w",
+                        tmp_path / "wheels", SOURCE], cwd=tmp_path, env=env, capture_output=True,
+                       text=True)
+    assert r.returncode != 0
+    assert (f"FT_BUILD_DIR='{tmp_path / 'none'}' is not a configured CMake build folder"
+            in r.stdout + r.stderr)
+    assert not (tmp_path / "none").exists() and not list((tmp_path / "wheels").glob("*.whl"))
