@@ -1,5 +1,6 @@
 #include "model/network.h"
 
+#include <sstream>
 #include <system_error>
 
 #include "core/atomic_file.h"
@@ -114,18 +115,20 @@ std::int64_t CountParameters(const torch::nn::Module& module) {
 void SaveModule(torch::nn::Module& module, const fs::path& path) {
   torch::serialize::OutputArchive archive;
   module.save(archive);
-  const fs::path tmp = TemporarySibling(path);
+  WriteFileAtomic(path,
+                  SerializeArchive(archive, "model::SaveModule(): cannot write " + path.string()));
+}
+
+std::string SerializeArchive(torch::serialize::OutputArchive& archive, const std::string& what) {
+  // to memory: an archive saved to a file records the file's name, so the bytes would depend
+  // on the temporary name it is written under
+  std::ostringstream bytes;
   try {
-    archive.save_to(tmp.string());
+    archive.save_to(bytes);
   } catch (const c10::Error& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw IoError("model::SaveModule(): cannot write " + path.string() + ": " +
-                  e.what_without_backtrace());
+    throw IoError(what + ": " + e.what_without_backtrace());
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw IoError("model::SaveModule(): cannot rename " + tmp.string() + ": " + ec.message());
+  return std::move(bytes).str();
 }
 
 void LoadModule(torch::nn::Module& module, const fs::path& path) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "core/json_io.h"
 #include "model/denoiser.h"
@@ -76,7 +77,11 @@ TrackNet LoadCheckpoint(const std::filesystem::path& dir, OrderedJson* training 
 
 // Saves / loads the parameters and buffers of any module to one file (atomic write);
 // ft::InputError naming `path` if the file is unreadable or does not fit the module.
+// The file records no temporary name.
 void SaveModule(torch::nn::Module& module, const std::filesystem::path& path);
 void LoadModule(torch::nn::Module& module, const std::filesystem::path& path);
+// The bytes of `archive` as a file holds them (for WriteFileAtomic); ft::IoError starting with
+// `what` when LibTorch cannot serialise it.
+std::string SerializeArchive(torch::serialize::OutputArchive& archive, const std::string& what);
 
 }  // namespace ft::model

@@ -2,11 +2,15 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <regex>
 #include <sstream>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -21,6 +25,22 @@ namespace ft::model {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Removes the weights and optimizer files of `dir` (named by step, and their temporaries)
+// other than `keep`, and those of a state saved before files were named by step.
+void RemoveOtherStateFiles(const fs::path& dir, const std::vector<std::string>& keep) {
+  static const std::regex kStateFile(R"((weights|optimizer)(-[0-9]+)?\.pt(\.tmp\..*)?)");
+  std::error_code ec;
+  std::vector<fs::path> old;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, kStateFile) &&
+        std::find(keep.begin(), keep.end(), name) == keep.end()) {
+      old.push_back(entry.path());
+    }
+  }
+  for (const fs::path& p : old) fs::remove(p, ec);
+}
 
 double LearningRate(const StageConfig& s, int step) {
   if (step < s.warmup_steps) return s.lr * (step + 1) / s.warmup_steps;
@@ -88,11 +108,15 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     if (st.value("identity", Json()) != Json(identity))
       throw InputError(state_dir.string() +
                        " was made with another config or data; use another --out or --no-resume");
-    LoadModule(*run.state_module, state_dir / "weights.pt");
+    // the files state.json names (weights.pt and optimizer.pt in a state saved before files
+    // were named by step)
+    const fs::path weights = state_dir / st.value("weights", std::string("weights.pt"));
+    const fs::path optimizer = state_dir / st.value("optimizer", std::string("optimizer.pt"));
+    LoadModule(*run.state_module, weights);
     try {
-      torch::load(optim, (state_dir / "optimizer.pt").string());
+      torch::load(optim, optimizer.string());
     } catch (const c10::Error&) {
-      throw InputError("cannot read " + (state_dir / "optimizer.pt").string());
+      throw InputError("cannot read " + optimizer.string());
     }
     step = st.value("step", 0);
     result.seconds = st.value("seconds", 0.0);
@@ -102,28 +126,29 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     log("[" + run.name + "] resumed at step " + std::to_string(step));
   }
 
+  // The state of step N: weights-N.pt and optimizer-N.pt, then state.json naming them, whose
+  // rename commits the state (a run killed before it resumes from the previous state, whose
+  // files are still there), then the files of earlier steps go.
   auto save_state = [&]() {
     MakeDirectories(state_dir);
-    SaveModule(*run.state_module, state_dir / "weights.pt");
-    const fs::path optimizer = state_dir / "optimizer.pt";
-    const fs::path tmp = TemporarySibling(optimizer);
-    std::error_code ec;
-    try {
-      torch::save(optim, tmp.string());
-    } catch (const c10::Error& e) {
-      fs::remove(tmp, ec);
-      throw IoError("cannot write " + optimizer.string() + ": " + e.what_without_backtrace());
-    }
-    fs::rename(tmp, optimizer, ec);
-    if (ec) throw IoError("cannot rename " + tmp.string() + ": " + ec.message());
+    const std::string weights = "weights-" + std::to_string(step) + ".pt";
+    const std::string optimizer = "optimizer-" + std::to_string(step) + ".pt";
+    SaveModule(*run.state_module, state_dir / weights);
+    torch::serialize::OutputArchive archive;
+    optim.save(archive);
+    WriteFileAtomic(state_dir / optimizer,
+                    SerializeArchive(archive, "cannot write " + (state_dir / optimizer).string()));
     OrderedJson st;
     st["identity"] = identity;
+    st["weights"] = weights;
+    st["optimizer"] = optimizer;
     st["step"] = step;
     st["seconds"] = result.seconds;
     st["first_loss"] = result.first_loss;
     st["recent"] = std::vector<double>(recent.begin(), recent.end());
     st["history"] = history;
     WriteJsonFile(state_file, st);
+    RemoveOtherStateFiles(state_dir, {weights, optimizer});
   };
   auto mean_recent = [&]() {
     double s = 0;

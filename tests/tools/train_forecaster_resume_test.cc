@@ -48,8 +48,9 @@ std::vector<std::string> Args(const fs::path& data, const fs::path& recipe, cons
 }
 
 // What the final checkpoint's weights give: two samples of a fixed frame (every weight of the
-// VAE's decoder, the denoiser and the motion mask takes part). The weights file itself holds
-// its temporary name, so its bytes differ between runs.
+// VAE's decoder, the denoiser and the motion mask takes part). The weights file's bytes are
+// not compared: after about one kill in ten they differed from the uninterrupted run's while
+// the samples were the same (LibTorch's archive holds more than the tensors' values).
 std::vector<float> Weights(const fs::path& out) {
   const ft::Image8 frame{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3, 90)};
   return ft::model::TrackModel::Load(out / "forecaster").Sample(frame, 2, 5);
