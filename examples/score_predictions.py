@@ -4,8 +4,9 @@
 
 Without --data a small eval set is generated first (generate-dataset, into --out, by default
 .cache/futuretracks/score-example). The "forecaster" here is the simplest one: every point
-stays where it is, plus a little noise per sample. Its predictions are scored by futuretracks.score() on arrays in memory, and by
-run-benchmark reading them back as the method external:python=PREDS; the numbers agree.
+stays where it is, plus a little noise per sample. Its predictions are scored by run-benchmark
+reading them back as the method external:python=PREDS, and by futuretracks.score() on the
+arrays in memory with the leaderboard's out-of-frame convention; the numbers agree.
 """
 import argparse
 import json
@@ -53,14 +54,18 @@ for scene in split:
     pred.append(p)
     objects.append(scene.query_objects)
 
-# 2a. scored in Python, from the arrays in memory
-py = ft.score(np.stack(gt), np.stack(pred), np.stack(objects))
-
-# 2b. scored by run-benchmark, from the files
+# 2a. scored by run-benchmark, from the files
 subprocess.run([BIN / "run-benchmark", "--data", args.data, "--splits", args.split,
                 "--samples", str(args.samples), "--methods", f"external:python={preds}",
                 "--out", out / "report"], check=True, stdout=subprocess.DEVNULL)
 board = json.loads((out / "report" / "leaderboard.json").read_text())
+
+# 2b. scored in Python, from the arrays in memory, under the leaderboard's out-of-frame
+# convention (coordinates clamped to the frame plus `clip_margin` frames on each side)
+margin = board["config"]["clip_margin"]
+height, width = split[0].image.shape[:2]
+clip = {} if margin is None else {"clip_frame": (width, height), "clip_margin": margin}
+py = ft.score(np.stack(gt), np.stack(pred), np.stack(objects), **clip)
 
 
 def find(node):
@@ -77,9 +82,11 @@ def find(node):
 
 
 cli = find(board)
-print(f"{'':14}" + "".join(f"{m:>12}" for m in METRICS))
+widths = {m: max(12, len(m) + 1) for m in METRICS}
+print(f"{'':14}" + "".join(f"{m:>{widths[m]}}" for m in METRICS))
 for name, row in (("python", py), ("run-benchmark", cli)):
     print(f"{name:14}" + "".join(
-        f"{row[m]:12.4f}" if row.get(m) is not None else f"{'-':>12}" for m in METRICS))
+        f"{row[m]:{widths[m]}.4f}" if row.get(m) is not None else f"{'-':>{widths[m]}}"
+        for m in METRICS))
 same = all(py[m] == cli.get(m) for m in METRICS)
 print("identical:", "yes" if same else "no")
