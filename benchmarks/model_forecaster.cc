@@ -25,9 +25,7 @@ MethodFactory ModelMethod(const std::string& variant) {
     // a missing or broken checkpoint fails here
     m.inputs.frame1 = torch.cond_frames(checkpoint) >= 2;
     m.make = [checkpoint, &torch] { return torch.make_forecaster(checkpoint); };
-    const fs::path config = checkpoint / "config.json";
-    m.trained_on = dataset::DataIdentity::FromTrainingRecord(
-        ReadJsonFile(config).value("training", Json::object()), "'" + config.string() + "'");
+    m.trained_on = dataset::DataIdentity::OfCheckpoint(checkpoint);
     m.cache_key_fields = [checkpoint](const ForecastInput&) {
       return OrderedJson{{"checkpoint",
                           {{"dir", checkpoint.string()},

@@ -17,6 +17,29 @@ DataIdentity DataIdentity::OfSplit(const Manifest& manifest, const std::string& 
   return id;
 }
 
+Json ReadCheckpointConfig(const std::filesystem::path& checkpoint_dir) {
+  const std::filesystem::path path = checkpoint_dir / "config.json";
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError("'" + checkpoint_dir.string() +
+                     "': no config.json (not a forecaster checkpoint folder)");
+  Json j = ReadJsonFile(path);
+  const std::string where = "'" + path.string() + "'";
+  const auto format = j.is_object() ? j.find("format") : j.end();
+  if (format == j.end() || *format != kCheckpointFormat)
+    throw InputError(where + ": not a '" + kCheckpointFormat + "' file (its \"format\")");
+  const auto version = j.find("format_version");
+  if (version == j.end() || *version != kCheckpointFormatVersion)
+    throw InputError(where + ": unsupported format_version (this build reads " +
+                     std::to_string(kCheckpointFormatVersion) + ")");
+  return j;
+}
+
+DataIdentity DataIdentity::OfCheckpoint(const std::filesystem::path& checkpoint_dir) {
+  const Json j = ReadCheckpointConfig(checkpoint_dir);
+  return FromTrainingRecord(j.contains("training") ? j["training"] : Json::object(),
+                            "'" + (checkpoint_dir / "config.json").string() + "'");
+}
+
 DataIdentity DataIdentity::FromTrainingRecord(const Json& training, const std::string& where) {
   DataIdentity id;
   const Json* generator = nullptr;

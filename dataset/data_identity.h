@@ -3,6 +3,9 @@
 // "Provenance"): the generator version that made it and the preset, engine, resolution, grid
 // and clip length it was made with. A checkpoint records the identity of its training split;
 // the benchmark compares it with the split it evaluates on and marks the rows that differ.
+// The record is read from a checkpoint folder's config.json here, without LibTorch, for the
+// benchmark and the Python package (futuretracks.trained_on).
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,17 @@
 #include "dataset/manifest.h"
 
 namespace ft::dataset {
+
+// The format name and version in a forecaster checkpoint's config.json (docs/forecaster.md,
+// "The checkpoint folder"), here so that its training record reads without LibTorch.
+inline constexpr const char* kCheckpointFormat = "futuretracks-forecaster";
+inline constexpr int kCheckpointFormatVersion = 1;
+
+// The config.json of the checkpoint folder `checkpoint_dir`, its format and format_version
+// checked. Throws ft::InputError naming the folder when there is no config.json and naming
+// the file when it is not JSON or not a forecaster checkpoint's; ft::IoError when it cannot be
+// read.
+Json ReadCheckpointConfig(const std::filesystem::path& checkpoint_dir);
 
 struct DataIdentity {
   std::string generator_version;  // dataset.json's generator.version ("0.3.0")
@@ -28,6 +42,9 @@ struct DataIdentity {
   // data.generator object, or for an older record its "version" with recorded = false.
   // Throws ft::InputError naming `where` when neither is there.
   static DataIdentity FromTrainingRecord(const Json& training, const std::string& where);
+  // The identity a checkpoint folder records: FromTrainingRecord of the "training" of its
+  // config.json (ReadCheckpointConfig, whose errors it throws).
+  static DataIdentity OfCheckpoint(const std::filesystem::path& checkpoint_dir);
 
   // {"version", "preset", "engine", "resolution", "grid", "frames"}: the training record's
   // data.generator.

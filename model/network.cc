@@ -181,20 +181,12 @@ void SaveCheckpoint(const fs::path& dir, TrackNet& net, const OrderedJson& train
 TrackNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
   const std::string where = "model::LoadCheckpoint(" + dir.string() + ")";
   const fs::path cfg_path = dir / "config.json";
-  if (!fs::is_regular_file(cfg_path))
-    throw InputError(where + ": no config.json (not a forecaster checkpoint folder)");
   Json j;
   try {
-    j = ReadJsonFile(cfg_path);
+    j = dataset::ReadCheckpointConfig(dir);
   } catch (const Error& e) {
     throw InputError(where + ": " + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != kCheckpointFormat)
-    throw InputError(where + ": config.json is not a '" + std::string(kCheckpointFormat) +
-                     "' file");
-  if (j.value("format_version", -1) != kCheckpointFormatVersion)
-    throw InputError(where + ": unsupported format_version (this build reads " +
-                     std::to_string(kCheckpointFormatVersion) + ")");
   if (!j.contains("model") || !j.contains("weights") || !j["weights"].is_object())
     throw InputError(where + ": config.json lacks 'model' or 'weights'");
   const ModelConfig config = ModelConfigFromJson(j["model"], cfg_path.string() + ": model");

@@ -12,14 +12,15 @@
 #include <filesystem>
 
 #include "core/json_io.h"
+#include "dataset/data_identity.h"
 #include "model/denoiser.h"
 #include "model/model_config.h"
 #include "model/trajectory_vae.h"
 
 namespace ft::model {
 
-inline constexpr const char* kCheckpointFormat = "futuretracks-forecaster";
-inline constexpr int kCheckpointFormatVersion = 1;
+using dataset::kCheckpointFormat;  // the checkpoint's format name and version
+using dataset::kCheckpointFormatVersion;
 
 // The normalised query grid [G, G, 2] (x, y) of `config` on `device` (docs/format.md: point
 // [iy, ix] sits at pixel grid_offset + grid_stride * (ix, iy)).

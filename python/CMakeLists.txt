@@ -4,7 +4,8 @@
 # <prefix>/lib/python3.X/site-packages (a virtual environment's, for example).
 set(FT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/futuretracks)
 pybind11_add_module(ft_python_core MODULE
-  module.cc py_arrays.cc py_score.cc py_dataset.cc py_generate.cc py_predictions.cc)
+  module.cc py_arrays.cc py_score.cc py_dataset.cc py_generate.cc py_predictions.cc
+  py_checkpoint.cc)
 target_link_libraries(ft_python_core PRIVATE ft::benchmarks ft::generator ft::dataset ft::core
                                              ft::render)
 target_compile_options(ft_python_core PRIVATE -Wall -Wextra)

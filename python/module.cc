@@ -20,7 +20,8 @@ py::object JsonToPython(const std::string& text) {
 }  // namespace ft::python
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "futuretracks' C++ core: scoring, dataset files and scene generation.";
+  m.doc() =
+      "futuretracks' C++ core: scoring, dataset files, scene generation and checkpoint records.";
   m.attr("__version__") = ft::kVersion;
   m.attr("git_commit") = ft::kGitCommit;
   py::register_exception_translator([](std::exception_ptr p) {
@@ -38,4 +39,5 @@ PYBIND11_MODULE(_core, m) {
   ft::python::BindDataset(m);
   ft::python::BindGenerate(m);
   ft::python::BindPredictions(m);
+  ft::python::BindCheckpoint(m);
 }

@@ -10,12 +10,13 @@ same checks, numbers and bytes as the command-line tools ``generate-dataset`` an
 - ``generate_scene(seed, scene_index, ...)``: one scene as ``generate-dataset`` writes it;
 - ``write_predictions(root, split, scene_id, tracks)``: predictions for ``run-benchmark
   --methods external:NAME=DIR``;
+- ``trained_on(checkpoint)``: the data a forecaster checkpoint was trained on (no LibTorch);
 - ``futuretracks.torch``: PyTorch datasets over the two (imported on its own).
 """
 import os as _os
 
 from . import _core
-from ._core import generate_scene, metric_columns, score, write_predictions
+from ._core import generate_scene, metric_columns, score, trained_on, write_predictions
 from ._dataset import Dataset, Scene, Split, open_dataset
 
 __version__ = _core.__version__
@@ -27,6 +28,7 @@ __all__ = [
     "metric_columns",
     "open_dataset",
     "score",
+    "trained_on",
     "write_predictions",
 ]
 

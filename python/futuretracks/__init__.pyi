@@ -43,6 +43,10 @@ def write_predictions(
 ) -> str:
     """Writes root/<split>/<scene_id>/tracks.npy for run-benchmark's external:NAME=root."""
 
+def trained_on(checkpoint: Union[str, PathLike]) -> Dict[str, Any]:
+    """The data a forecaster checkpoint was trained on: version, preset, engine, resolution,
+    grid, frames and recorded (False, the rest None, for a record that predates them)."""
+
 class Scene:
     @property
     def id(self) -> str: ...

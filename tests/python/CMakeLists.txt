@@ -6,7 +6,7 @@ if(_ft_no_pytest)
   message(STATUS "futuretracks: python3-pytest not found: the python tests are not registered")
   return()
 endif()
-set(_ft_py_tests score dataset generate predictions torch examples install)
+set(_ft_py_tests score dataset generate predictions checkpoint torch examples install)
 foreach(_t ${_ft_py_tests})
   add_test(NAME python_${_t}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

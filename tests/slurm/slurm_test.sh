@@ -1,9 +1,7 @@
 #!/usr/bin/env bash
-# A real one-node SLURM on this machine: munged, slurmctld and slurmd started from a temporary
-# folder (generated slurm.conf; state, spool, logs and pid files there), the chain of
+# On a real one-node SLURM started on this machine (one_node_cluster.sh), the chain of
 # scripts/slurm/submit.sh run on a small dataset and a benchmark, and its results compared with
-# a single-process run: the merged dataset byte-identical, the leaderboard the same. Every
-# daemon it started is stopped by pid, also when it fails. Then a running generation task is
+# a single-process run: the merged dataset byte-identical, the leaderboard the same. Then a running generation task is
 # requeued (killed and queued again, as a preemption does) and the chain still ends with the
 # identical dataset; and a task cancelled with scancel, whose chain SLURM then cancels, is
 # submitted again and the second chain resumes to the identical dataset.
@@ -11,73 +9,7 @@
 set -euo pipefail
 bin=$1
 src=$2
-for p in slurmctld slurmd munged sbatch; do
-  command -v "$p" >/dev/null || { echo "skipped: $p not installed (scripts/setup.sh)"; exit 77; }
-done
-[ "$(id -u)" = 0 ] || { echo "skipped: needs root to start the daemons"; exit 77; }
-
-work=$(mktemp -d /tmp/ft_slurm.XXXXXX)
-started_munge=0
-cleanup() {
-  for f in "$work/slurmd.pid" "$work/slurmctld.pid"; do
-    [ -f "$f" ] && kill "$(cat "$f")" 2>/dev/null || true
-  done
-  pkill -f -- "-f $work/slurm.conf" 2>/dev/null || true  # one that died before its pid file
-  if [ "$started_munge" = 1 ] && [ -f "$work/munged.pid" ]; then
-    kill "$(cat "$work/munged.pid")" 2>/dev/null || true
-  fi
-  sleep 1
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-# munge, as its own user, where Debian puts its key and socket
-if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
-  install -d -o munge -g munge -m 0755 /run/munge
-  runuser -u munge -- /usr/sbin/munged
-  started_munge=1
-  for _ in $(seq 20); do [ -s /run/munge/munged.pid ] && break; sleep 0.2; done
-  cp /run/munge/munged.pid "$work/munged.pid" || { echo "munged did not start"; exit 1; }
-  munge -n | unmunge >/dev/null || { echo "munge does not answer"; exit 1; }
-fi
-
-host=$(hostname -s)
-mkdir -p "$work/state" "$work/spool"
-cat >"$work/slurm.conf" <<CONF
-ClusterName=futuretracks-test
-SlurmctldHost=$host
-SlurmUser=root
-SlurmctldPort=16817
-SlurmdPort=16818
-AuthType=auth/munge
-StateSaveLocation=$work/state
-SlurmdSpoolDir=$work/spool
-SlurmctldPidFile=$work/slurmctld.pid
-SlurmdPidFile=$work/slurmd.pid
-SlurmctldLogFile=$work/slurmctld.log
-SlurmdLogFile=$work/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-MpiDefault=none
-ReturnToService=2
-SchedulerType=sched/backfill
-SelectType=select/cons_tres
-SelectTypeParameters=CR_Core
-AccountingStorageType=accounting_storage/none
-JobAcctGatherType=jobacct_gather/none
-JobCompType=jobcomp/none
-MinJobAge=600
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
-PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
-CONF
-export SLURM_CONF=$work/slurm.conf
-slurmctld -f "$SLURM_CONF"
-slurmd -f "$SLURM_CONF"
-for _ in $(seq 60); do
-  sinfo -h -o %T 2>/dev/null | grep -q idle && break
-  sleep 1
-done
-sinfo -h -o %T | grep -q idle || { echo "node did not come up"; tail "$work"/*.log; exit 1; }
+. "$(dirname "$0")/one_node_cluster.sh"
 
 # the chain: 4 generation shards, merge, 4 prediction shards, scoring
 flags=(--split eval-id --scenes 8 --futures 4 --seed 3 --frames first)
@@ -105,14 +37,6 @@ running_task() {
   done
   [ -n "$task" ] || { echo "no task of $1 started" >&2; return 1; }
   echo "$task"
-}
-# waits until job $1 has left the queue; prints its final state
-final_state() {
-  for _ in $(seq 600); do
-    squeue -h -j "$1" 2>/dev/null | grep -q . || break
-    sleep 1
-  done
-  scontrol show job "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p'
 }
 
 # preemption: a running generation task is killed and put back in the queue (scontrol
