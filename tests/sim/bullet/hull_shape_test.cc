@@ -70,6 +70,19 @@ std::vector<btVector3> Directions(std::mt19937_64& rng) {
   return out;
 }
 
+// The scan: the first vertex of the largest dot product.
+int ScanSupport(const std::vector<btVector3>& points, const btVector3& d) {
+  int want = -1;
+  btScalar best = -SIMD_INFINITY;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (points[i].dot(d) > best) {
+      best = points[i].dot(d);
+      want = i;
+    }
+  }
+  return want;
+}
+
 TEST(HullShape, SupportIsBulletsScanVertexForEveryDirection) {
   std::mt19937_64 rng(11);
   const std::vector<btVector3> directions = Directions(rng);
@@ -82,15 +95,7 @@ TEST(HullShape, SupportIsBulletsScanVertexForEveryDirection) {
     EXPECT_EQ(shape.getShapeType(), CUSTOM_POLYHEDRAL_SHAPE_TYPE);
     ASSERT_EQ(shape.getNumPoints(), static_cast<int>(points.size()));
     for (const btVector3& d : directions) {
-      // the scan: the first vertex of the largest dot product
-      int want = -1;
-      btScalar best = -SIMD_INFINITY;
-      for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-        if (points[i].dot(d) > best) {
-          best = points[i].dot(d);
-          want = i;
-        }
-      }
+      const int want = ScanSupport(points, d);
       ASSERT_EQ(tree->SupportIndex(d), want) << d.x() << " " << d.y() << " " << d.z();
       const btVector3 got = shape.localGetSupportingVertexWithoutMargin(d);
       const btVector3 bullet = reference.localGetSupportingVertexWithoutMargin(d);
@@ -117,19 +122,6 @@ TEST(HullShape, SupportIsBulletsScanVertexForEveryDirection) {
     EXPECT_EQ(hi1, hi2);
     EXPECT_EQ(shape.getMarginNonVirtual(), reference.getMarginNonVirtual());
   }
-}
-
-// The scan: the first vertex of the largest dot product.
-int ScanSupport(const std::vector<btVector3>& points, const btVector3& d) {
-  int want = -1;
-  btScalar best = -SIMD_INFINITY;
-  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    if (points[i].dot(d) > best) {
-      best = points[i].dot(d);
-      want = i;
-    }
-  }
-  return want;
 }
 
 // Qhull's hull of `points`: its vertices and faces, as the engine builds a mesh's tree.
