@@ -28,9 +28,10 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model/recipe.json ${FT_SHARE_DIR}/recipe.
 
 enable_testing()
 
-# libraries in data-flow order: scenes -> sim -> render -> dataset (the format) -> generator;
-# dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
-ft_add_subdirectories(core scenes sim render metrics dataset model generator benchmarks reports tools)
+# libraries in data-flow order: scenes -> sim -> render -> dataset (the format) -> generator ->
+# viewer; dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
+ft_add_subdirectories(core scenes sim render metrics dataset model generator viewer benchmarks
+                      reports tools)
 if(FT_WITH_PYTHON)
   add_subdirectory(python)  # the Python package futuretracks (docs/python.md)
 endif()

@@ -46,6 +46,10 @@ fs::path SceneRecordPath(const fs::path& root, const std::string& split,
   return SplitDir(root, split) / ("." + scene_id + ".record.json");
 }
 
+fs::path DefaultViewerDir(const fs::path& root, const std::string& split) {
+  return root / (split + ".view");
+}
+
 fs::path FutureFramesDir(int future) { return fs::path("frames") / Format("f%03d", future); }
 
 fs::path FrameRgbPath(int future, int frame) {

@@ -16,6 +16,9 @@
 //   .../<scene>/frames/fFFF/rgb_TTTTT.png, mask_TTTTT.png   (frames kept "all")
 //   .../<scene>/frames/fFFF/depth.npy, forward_flow.npy, backward_flow.npy, events.json
 //                                                           (outputs depth, flow, events)
+//   ROOT/<split>.view/index.html             the split's browser viewer, by default
+//                                            (`generate-dataset view`; not part of the data:
+//                                            no manifest entry, never read by a reader)
 #include <filesystem>
 #include <string>
 
@@ -30,6 +33,8 @@ inline constexpr char kTracksNpy[] = "tracks.npy";
 inline constexpr char kVisibleNpy[] = "visible.npy";
 inline constexpr char kQueryObjectsNpy[] = "query_objects.npy";
 inline constexpr char kManifestJson[] = "dataset.json";
+// The page of a viewer folder (`generate-dataset view`).
+inline constexpr char kViewerPage[] = "index.html";
 
 // "%05d" of a scene index.
 std::string SceneId(int index);
@@ -54,6 +59,11 @@ std::filesystem::path SceneStagingDir(const std::filesystem::path& root, const s
 // not yet written its manifest, so that a rerun after a kill keeps the scene.
 std::filesystem::path SceneRecordPath(const std::filesystem::path& root, const std::string& split,
                                       const std::string& scene_id);
+
+// ROOT/<split>.view: where `generate-dataset view` writes the split's viewer unless told
+// otherwise (a split name holds no '.', so no split is called so), and where the leaderboard
+// looks for it.
+std::filesystem::path DefaultViewerDir(const std::filesystem::path& root, const std::string& split);
 
 // Paths of a kept frame relative to a scene directory: frames/fFFF/rgb_TTTTT.png and
 // frames/fFFF/mask_TTTTT.png (future F, frame T; frame 0 is the initial state).

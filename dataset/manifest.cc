@@ -7,6 +7,8 @@
 #include "core/atomic_file.h"
 #include "core/checksum.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
+#include "core/progress.h"
 #include "core/version.h"
 #include "core/writer_lock.h"
 #include "dataset/layout.h"
@@ -441,6 +443,31 @@ std::vector<std::string> CheckSceneFolder(const fs::path& dir, const OrderedJson
   }
   if (ec) problems.push_back(dir.string() + ": cannot be read: " + ec.message());
   return problems;
+}
+
+std::vector<std::string> VerifySplit(const Manifest& manifest, const std::string& split,
+                                     int threads, Progress* progress, long* files_checked) {
+  const SplitEntry& entry = manifest.Split(split);  // names the splits there are, if not this
+  const OrderedJson& scenes = manifest.json().at("splits").at(split).at("scenes");
+  const std::int64_t n = static_cast<std::int64_t>(scenes.size());
+  std::vector<std::vector<std::string>> problems(static_cast<std::size_t>(n));
+  std::vector<long> checked(static_cast<std::size_t>(n), 0);
+  ParallelFor(n, threads, [&](std::int64_t i) {
+    const OrderedJson& scene = scenes[static_cast<std::size_t>(i)];
+    const fs::path dir = SceneDir(manifest.root(), entry.name, scene.at("id").get<std::string>());
+    problems[static_cast<std::size_t>(i)] =
+        CheckSceneFolder(dir, scene.at("files"), &checked[static_cast<std::size_t>(i)]);
+    if (progress != nullptr) progress->Advance();
+  });
+  std::vector<std::string> all;
+  for (auto& scene_problems : problems) {
+    for (std::string& p : scene_problems) all.push_back(std::move(p));
+  }
+  if (files_checked != nullptr) {
+    *files_checked = 0;
+    for (long c : checked) *files_checked += c;
+  }
+  return all;
 }
 
 std::vector<std::string> VerifyDataset(const fs::path& dir, long* files_checked) {

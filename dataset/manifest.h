@@ -14,6 +14,10 @@
 
 #include "core/json_io.h"
 
+namespace ft {
+class Progress;
+}  // namespace ft
+
 namespace ft::dataset {
 
 inline constexpr int kManifestFormatVersion = 1;
@@ -139,6 +143,14 @@ int MergeShardManifests(const std::filesystem::path& dir);
 // incremented for every file read.
 std::vector<std::string> CheckSceneFolder(const std::filesystem::path& dir,
                                           const OrderedJson& files, long* files_checked = nullptr);
+
+// VerifyDataset's checks for the scenes of one split of `manifest` (the state it was read in),
+// on up to `threads` threads (ResolveThreads): one line per problem, in scene order. `progress`,
+// if given, advances by one per scene; `files_checked`, if given, receives the files read.
+// ft::InputError naming the file when the manifest lacks the split.
+std::vector<std::string> VerifySplit(const Manifest& manifest, const std::string& split,
+                                     int threads, Progress* progress = nullptr,
+                                     long* files_checked = nullptr);
 
 // `generate-dataset verify DIR`: checks every file listed in DIR/dataset.json against its
 // sha256 and that each scene directory holds no unlisted file. Returns one line per problem

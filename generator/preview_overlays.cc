@@ -28,6 +28,14 @@ cv::Mat FlowToBgr(const float* flow, int width, int height, double max_magnitude
   return bgr;
 }
 
+Image8 FlowToRgb(const float* flow, int width, int height, double max_magnitude) {
+  cv::Mat rgb;
+  cv::cvtColor(FlowToBgr(flow, width, height, max_magnitude), rgb, cv::COLOR_BGR2RGB);
+  Image8 image{width, height, 3, {}};
+  image.pixels.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  return image;
+}
+
 double MaxFlowMagnitude(const float* flow, std::size_t count) {
   double m = 1.0;
   for (std::size_t k = 0; k < count; ++k) {

@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/json_io.h"
+#include "generator/flow_colours.h"
 
 namespace ft::generator {
 
@@ -11,9 +12,6 @@ namespace ft::generator {
 // saturation the magnitude relative to `max_magnitude` (px; saturated above), white where the
 // flow is zero, black where it is not finite.
 cv::Mat FlowToBgr(const float* flow, int width, int height, double max_magnitude);
-
-// The largest finite flow magnitude (px) over `count` (dx, dy) pairs, at least 1.
-double MaxFlowMagnitude(const float* flow, std::size_t count);
 
 // Marks the collisions of `events` (events.json) that happened at frame `frame` or the two
 // frames before it: a ring at each event's image position (times `scale`), fading with age.

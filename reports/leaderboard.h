@@ -50,9 +50,6 @@ std::string FormatMetric(double value);
 // `s` with &, <, > and " escaped for HTML text and attributes.
 std::string HtmlEscape(const std::string& s);
 
-// Standard base64 (RFC 4648, with padding), for inline images.
-std::string Base64(const std::string& bytes);
-
 // Removes the four files from `out` if they are there (a stale leaderboard of an earlier run
 // must not outlive a failing one). Throws ft::IoError.
 void RemoveLeaderboard(const std::filesystem::path& out);

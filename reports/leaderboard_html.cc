@@ -10,6 +10,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/base64.h"
 #include "core/progress.h"
 #include "reports/leaderboard.h"
 #include "reports/metric_chart.h"
@@ -205,11 +206,17 @@ void Table(const SplitScore& s, const std::vector<std::size_t>& order, std::ostr
     << metrics::HeadlineColumn().title << "; click a column to sort by it.</p>\n";
 }
 
-// Tracks over frame 0: one path per time step, holding that step's segment of every track.
+// Tracks over frame 0: one path per time step, holding that step's segment of every track. The
+// picture is a link to the scene's page in the viewer, where one was written.
 void Trajectories(const ScenePicture& p, const TrackPicture& tracks, const std::string& css,
                   const std::string& caption, std::ostringstream& h) {
   const int show = 192;  // displayed size (px)
-  h << "<figure class=\"traj\"><div class=\"frame " << css << "\" style=\"width:" << show
+  h << "<figure class=\"traj\">";
+  if (!p.viewer_link.empty()) {
+    h << "<a class=\"view\" href=\"" << Escape(p.viewer_link) << "\" title=\"scene " << Escape(p.id)
+      << " in the viewer\">";
+  }
+  h << "<div class=\"frame " << css << "\" style=\"width:" << show
     << "px;height:" << show * p.height / std::max(1, p.width) << "px\">"
     << "<svg class=\"traj\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << p.width << " "
     << p.height << "\" width=\"100%\" height=\"100%\" preserveAspectRatio=\"none\">";
@@ -226,7 +233,15 @@ void Trajectories(const ScenePicture& p, const TrackPicture& tracks, const std::
     h << "<path d=\"" << d.str() << "\" stroke=\""
       << TimeColour((t - 1.0) / std::max(1, p.frames - 2)) << "\"/>";
   }
-  h << "</svg></div><figcaption>" << Escape(caption) << "</figcaption></figure>\n";
+  h << "</svg></div>" << (p.viewer_link.empty() ? "" : "</a>") << "<figcaption>" << Escape(caption)
+    << "</figcaption></figure>\n";
+}
+
+// What the pictures link to: the split's viewer, or the command that writes one.
+std::string ViewerNote(const RunConfig& c, const std::string& split, const ScenePicture& p) {
+  if (!p.viewer_link.empty()) return "A picture opens its scene in the split's viewer.";
+  return "<code>generate-dataset view " + Escape(c.data.string()) + " --split " + Escape(split) +
+         "</code> writes a viewer of every scene, to which these pictures then link.";
 }
 
 }  // namespace
@@ -263,6 +278,7 @@ std::string LeaderboardHtml(const Report& report) {
        "span.ci{font-size:11px;color:#666;font-weight:400}\n"
        "svg.chart text.axis{font-size:10px;fill:#777}\n"
        "figure.traj{margin:0}figure.traj figcaption{font-size:11px;color:#444;text-align:center}\n"
+       "figure.traj a.view{display:block}\n"
        ".frame{background-size:100% 100%;image-rendering:auto}\n"
        "svg.traj path{fill:none;stroke-width:1.6;stroke-linecap:round}\n"
        ".legend{display:inline-block;width:160px;height:10px;vertical-align:middle;"
@@ -306,7 +322,8 @@ std::string LeaderboardHtml(const Report& report) {
     const std::vector<ScenePicture>& pictures = report.pictures[s];
     if (!pictures.empty()) {
       h << "<h3>Sampled trajectories (sample 0) over frame 0</h3>\n<p class=\"note\">Time: "
-        << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ".</p>\n";
+        << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ". "
+        << ViewerNote(c, split.name, pictures.front()) << "</p>\n";
       // one wrapping row per scene: the truth, then the methods in table order
       for (std::size_t i = 0; i < pictures.size(); ++i) {
         const ScenePicture& p = pictures[i];

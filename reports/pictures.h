@@ -25,6 +25,9 @@ struct ScenePicture {
   int points = 0;                     // tracks drawn
   TrackPicture truth;                 // true future 0
   std::vector<TrackPicture> methods;  // per MethodScore, same order
+  // the scene's page in the split's viewer, relative to the leaderboard's folder; "" when no
+  // viewer has been written for the dataset (viewer/viewer_layout.h)
+  std::string viewer_link;
 };
 
 // The pictures of the first `count` scenes of `split`, read from the dataset `data` (frame 0,

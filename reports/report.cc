@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "dataset/manifest.h"
+#include "viewer/viewer_layout.h"
 
 namespace ft::reports {
 
@@ -16,6 +17,11 @@ Report MakeReport(benchmarks::BenchmarkResult result, const ReportOptions& optio
   const dataset::Manifest data = dataset::Manifest::Read(result.config.data);
   for (const benchmarks::SplitScore& split : result.splits) {
     report.pictures.push_back(SplitPictures(data, split, result.config.samples, options.pictures));
+    // each pictured scene links to its page in the split's viewer, where one was written
+    for (ScenePicture& p : report.pictures.back()) {
+      p.viewer_link =
+          viewer::DefaultViewerSceneLink(result.config.data, split.name, p.id, result.config.out);
+    }
   }
   report.result = std::move(result);
   return report;

@@ -12,7 +12,7 @@ endfunction()
 # `generate-dataset preview` loads the previews (OpenCV's video writer) from libft_preview.so
 # (preview_library.h)
 ft_add_module(ft_preview SOURCES preview_library.cc LIBS ft::generator)
-ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::generator)
+ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::generator ft::viewer)
 add_dependencies(generate-dataset ft_preview)
 ft_add_tool(run-benchmark SOURCES run_benchmark.cc LIBS ft::benchmarks ft::reports)
 if(FT_WITH_TORCH)

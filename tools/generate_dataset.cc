@@ -1,5 +1,5 @@
-// generate-dataset: writes a futuretracks dataset (docs/format.md), previews, verifies and merges
-// one. Exit codes: core/tool_main.h.
+// generate-dataset: writes a futuretracks dataset (docs/format.md), previews, verifies, merges and
+// views one. Exit codes: core/tool_main.h.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -23,6 +23,7 @@
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
 #include "tools/preview_library.h"
+#include "viewer/viewer.h"
 
 namespace {
 
@@ -124,6 +125,14 @@ int Run(int argc, char** argv) {
       ->capture_default_str();
   tapvid->add_option("--threads", tapvid_config.threads, "worker threads, 0 = all cores")
       ->capture_default_str();
+  // generate-dataset view DATASET [--split S] [--out DIR]: a static page for a browser
+  CLI::App* view = app.add_subcommand("view", "write a page for looking at a split in a browser");
+  ft::viewer::ViewerConfig view_config;
+  view->add_option("dataset", view_config.dataset, "dataset root")->required();
+  view->add_option("--split", view_config.split, "the split to view")->capture_default_str();
+  view->add_option("--out", view_config.out, "the viewer's folder (default: DATASET/<split>.view)");
+  view->add_option("--threads", view_config.threads, "worker threads, 0 = all cores")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -158,6 +167,15 @@ int Run(int argc, char** argv) {
     const auto s = ft::generator::ExportTapVid(tapvid_config);
     std::printf("wrote %d TAP-Vid file(s), %lld query points, to %s\n", s.files, s.points,
                 s.dir.c_str());
+    return 0;
+  }
+  if (view->parsed()) {
+    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
+    const auto s = ft::viewer::WriteViewer(view_config);
+    std::printf(
+        "checked %ld files against the manifest; wrote the viewer of %d scene(s), %d "
+        "future(s), in %.2f s: %s\n",
+        s.files_checked, s.scenes, s.futures, s.seconds, s.page.c_str());
     return 0;
   }
   if (preview->parsed()) {

@@ -17,6 +17,8 @@ TEST(LayoutTest, PathsFollowTheFormat) {
   EXPECT_EQ(SceneDir(root, "eval-id", "00003"), "/data/ds/eval-id/00003");
   EXPECT_EQ(SceneStagingDir(root, "train", "00003"), "/data/ds/train/.00003.staging");
   EXPECT_EQ(SceneRecordPath(root, "train", "00003"), "/data/ds/train/.00003.record.json");
+  EXPECT_EQ(DefaultViewerDir(root, "eval-id"), "/data/ds/eval-id.view");
+  EXPECT_EQ(DefaultViewerDir(root, "eval-id") / kViewerPage, "/data/ds/eval-id.view/index.html");
   EXPECT_EQ(FutureFramesDir(7), "frames/f007");
   EXPECT_EQ(FrameRgbPath(0, 1), "frames/f000/rgb_00001.png");
   EXPECT_EQ(FrameMaskPath(12, 23), "frames/f012/mask_00023.png");

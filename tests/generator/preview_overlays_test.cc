@@ -31,6 +31,16 @@ TEST(PreviewOverlaysTest, FlowColourIsWhiteWhenStillSaturatedWhenFastBlackWhenUn
     const cv::Vec3b c = bgr.at<cv::Vec3b>(0, i);
     EXPECT_EQ(std::min({c[0], c[1], c[2]}), 0) << i;
   }
+  // the same colours in RGB order, for the viewer's pictures
+  const Image8 rgb = FlowToRgb(flow.data(), 4, 1, 8.0);
+  ASSERT_EQ(rgb.channels, 3);
+  ASSERT_EQ(rgb.pixels.size(), 12u);
+  for (int i = 0; i < 4; ++i) {
+    const cv::Vec3b c = bgr.at<cv::Vec3b>(0, i);
+    EXPECT_EQ(rgb.pixels[3 * i], c[2]) << i;
+    EXPECT_EQ(rgb.pixels[3 * i + 1], c[1]) << i;
+    EXPECT_EQ(rgb.pixels[3 * i + 2], c[0]) << i;
+  }
 }
 
 TEST(PreviewOverlaysTest, CollisionsAreMarkedForThreeFrames) {

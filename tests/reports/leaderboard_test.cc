@@ -51,17 +51,12 @@ Report SmallReport() {
   return r;
 }
 
-TEST(Leaderboard, FormatsMetricsAndBase64) {
+TEST(Leaderboard, FormatsMetrics) {
   EXPECT_EQ(FormatMetric(12345.6), "12346");
   EXPECT_EQ(FormatMetric(123.25), "123.2");  // 123.25 is exact in binary: round half to even
   EXPECT_EQ(FormatMetric(1.5), "1.50");
   EXPECT_EQ(FormatMetric(0.0), "0.00");
   EXPECT_EQ(FormatMetric(std::nan("")), "n/a");
-  EXPECT_EQ(Base64(""), "");
-  EXPECT_EQ(Base64("f"), "Zg==");
-  EXPECT_EQ(Base64("fo"), "Zm8=");
-  EXPECT_EQ(Base64("foo"), "Zm9v");
-  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
 }
 
 TEST(Leaderboard, CsvHasEveryColumnWithTheIntervalBesideEachPerSceneMetric) {
@@ -120,6 +115,36 @@ TEST(Leaderboard, HtmlIsSelfContained) {
     EXPECT_THAT(html, Not(HasSubstr(external))) << external;
   }
   EXPECT_THAT(html, Not(HasSubstr("METRICS.md")));
+}
+
+// A pictured scene links to its page in the split's viewer when one was written; otherwise the
+// note names the command that writes one.
+TEST(Leaderboard, HtmlPicturesLinkToTheViewerOrNameTheCommand) {
+  Report r = SmallReport();
+  ScenePicture p;
+  p.id = "00000";
+  p.width = p.height = 64;
+  p.frames = 2;
+  p.points = 1;
+  p.truth.xy = {4, 4, 6, 5};
+  p.methods = {p.truth, p.truth};
+  r.pictures[0] = {p};
+  std::string html = LeaderboardHtml(r);
+  EXPECT_THAT(html, Not(HasSubstr("<a class=\"view\"")));
+  EXPECT_THAT(html, HasSubstr("<code>generate-dataset view data --split eval-id</code> writes a "
+                              "viewer of every scene"));
+  r.pictures[0][0].viewer_link = "../data/eval-id.view/index.html#scene=00000";
+  html = LeaderboardHtml(r);
+  const std::string link =
+      "<a class=\"view\" href=\"../data/eval-id.view/index.html#scene=00000\" title=\"scene 00000 "
+      "in the viewer\"><div class=\"frame f0\"";
+  std::size_t links = 0;
+  for (std::size_t at = html.find(link); at != std::string::npos; at = html.find(link, at + 1)) {
+    ++links;
+  }
+  EXPECT_EQ(links, 3u);  // the truth and both methods
+  EXPECT_THAT(html, HasSubstr("A picture opens its scene in the split's viewer."));
+  EXPECT_THAT(html, Not(HasSubstr("<code>generate-dataset view")));
 }
 
 TEST(Leaderboard, HtmlRowsAreSortedByTheHeadlineMetricWithPrivilegedRowsApart) {

@@ -21,6 +21,11 @@ if(TARGET run-benchmark)
   add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
 endif()
 
+# generate-dataset view: the page driven in headless Chromium (slider, futures, layers), the drawn
+# tracks against tracks.npy, and a 1,000-scene split that loads only the scene shown
+ft_add_test(generate_dataset_view_browser_test LIBS ft::core ft::metrics LABELS browser)
+add_dependencies(generate_dataset_view_browser_test generate-dataset)
+
 # train-forecaster killed (SIGKILL) or stopped (SIGTERM) and rerun: the same weights
 if(TARGET train-forecaster)
   ft_add_test(train_forecaster_resume_test LIBS ft::model ft::dataset ft::core ${TORCH_LIBRARIES}

@@ -66,6 +66,45 @@ TEST_F(CliTest, UnwritableOutputAndFailedVerifyExitTwo) {
   EXPECT_THAT(r.output, HasSubstr("poses.npy: sha256 differs from the manifest"));
 }
 
+// view: a page for a split, exit 0; a damaged dataset (as verify finds it), a split the dataset
+// lacks and an --out inside the data are refused with exit 2 on one line naming the file, the
+// split or the flag, and no viewer folder is left behind.
+TEST_F(CliTest, ViewWritesAPageAndRefusesADamagedDataset) {
+  const fs::path data = dir_ / "d";
+  ASSERT_EQ(
+      RunTool("--out " + data.string() + " --split train --scenes 2 --resolution 32 --grid 4").code,
+      0);
+  Result r = RunTool("view " + data.string() + " --split train");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("wrote the viewer of 2 scene(s), 2 future(s)"));
+  EXPECT_TRUE(fs::is_regular_file(data / "train.view" / "index.html"));
+  EXPECT_TRUE(fs::is_regular_file(data / "train.view" / "data" / "scenes" / "00001.js"));
+  r = RunTool("verify " + data.string());  // the viewer is no part of the data
+  EXPECT_EQ(r.code, 0) << r.output;
+
+  for (const auto& [args, message] :
+       {std::pair<std::string, std::string>{"view " + data.string() + " --split eval-id",
+                                            "no split 'eval-id' (the dataset has: train)"},
+        {"view " + data.string() + " --split train --out " + (data / "train" / "v").string(),
+         "lies in the folder of split 'train'"},
+        {"view " + data.string() + " --split train --out " + data.string(),
+         "is the dataset root"}}) {
+    r = RunTool(args);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message)) << args;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(data / "train" / "v"));
+
+  ft::WriteFileAtomic(data / "train" / "00001" / "visible.npy", "not an array");
+  r = RunTool("view " + data.string() + " --split train --out " + (dir_ / "v").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr((data / "train" / "00001" / "visible.npy").string() +
+                                  ": sha256 differs from the manifest"));
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "v"));
+}
+
 // --dry-run prints the sizes and writes nothing; a run too big for the memory it may use is
 // refused before any work, naming the flags, and leaves no folder behind (with --max-memory and
 // with the address-space limit ulimit -v sets).

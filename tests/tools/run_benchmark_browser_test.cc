@@ -1,8 +1,8 @@
 // The HTML leaderboard in a real browser: headless Chromium (Debian package `chromium`) loads
 // leaderboard.html from disk with the network off, and the rendered DOM must hold the table,
 // the metric charts (a log axis where values span decades) and every trajectory picture; it
-// fits a 1280 px and a 1920 px window, and sorts by the column asked for; a screenshot is taken
-// too. Skipped when
+// fits a 1280 px and a 1920 px window, sorts by the column asked for, and its pictures link to
+// their scenes in the split's viewer; a screenshot is taken too. Skipped when
 // Chromium is not installed. Set FT_CHROMIUM to use another binary, and
 // FT_LEADERBOARD_SCREENSHOT=<png> to keep the screenshot (docs/images/leaderboard.png).
 #include <gmock/gmock.h>
@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "tests/benchmarks/benchmark_test_data.h"
+#include "tests/support/headless_browser.h"
 
 namespace {
 
@@ -24,10 +25,7 @@ using ::ft::benchmarks::testing::RunTool;
 using ::ft::benchmarks::testing::ToolResult;
 using ::testing::HasSubstr;
 
-std::string Chromium() {
-  const char* env = std::getenv("FT_CHROMIUM");
-  return env != nullptr && *env != '\0' ? env : "/usr/bin/chromium";
-}
+std::string Chromium() { return ::ft::testing::ChromiumPath(); }
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -37,20 +35,22 @@ std::size_t Count(const std::string& text, const std::string& what) {
 
 // Chromium with everything that could reach a network or a profile turned off.
 std::string ChromiumCommand(const fs::path& profile) {
-  return "'" + Chromium() +
-         "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-         "--disable-background-networking --disable-component-update --disable-sync "
-         "--hide-scrollbars --user-data-dir='" +
-         profile.string() + "'";
+  std::string command = "'" + Chromium() + "'";
+  for (const std::string& flag : ::ft::testing::ChromiumFlags(profile))
+    command += " '" + flag + "'";
+  return command;
 }
 
 TEST(RunBenchmarkBrowser, RenderedReportHasTheTableChartsAndPictures) {
-  if (::access(Chromium().c_str(), X_OK) != 0) {
+  if (!::ft::testing::ChromiumAvailable()) {
     GTEST_SKIP() << Chromium() << " not found (apt-get install chromium, or set FT_CHROMIUM)";
   }
   const fs::path dir = FreshTempDir("ft_bench_browser");
   const std::string error = MakeTinyDataset(dir / "data", 2, 4, 4);
   ASSERT_EQ(error, "") << error;
+  // the split's viewer, to which the pictures then link
+  const ToolResult view = RunTool("generate-dataset", "view '" + (dir / "data").string() + "'");
+  ASSERT_EQ(view.code, 0) << view.output;
   const ToolResult run =
       RunTool("run-benchmark",
               "--data '" + (dir / "data").string() +
@@ -84,6 +84,10 @@ TEST(RunBenchmarkBrowser, RenderedReportHasTheTableChartsAndPictures) {
   EXPECT_EQ(Count(dom, "<figcaption>"), 2u * (4 + 1));
   EXPECT_GE(Count(dom, "<path d=\"M"), 2u * (4 + 1));
   EXPECT_THAT(dom, HasSubstr("data:image/png;base64,iVBORw0KGgo"));  // frame 0, inline
+  // every picture opens its scene in the viewer, by a link that reaches the page
+  EXPECT_EQ(Count(dom, "<a class=\"view\" href=\"../data/eval-id.view/index.html#scene=0000"),
+            2u * (4 + 1));
+  EXPECT_TRUE(fs::is_regular_file(dir / "report/../data/eval-id.view/index.html"));
   // LRTL spans decades (static's tracks are rigid to 1e-12 px): a log axis, said on the chart
   EXPECT_THAT(dom, HasSubstr("data-metric=\"lrtl\" data-scale=\"log\""));
   EXPECT_THAT(dom, HasSubstr("LRTL ↓ (log scale)"));
