@@ -3,7 +3,8 @@
 // binary): the flags that keep it off every network and profile, and a page driven through the
 // DevTools protocol over a pipe (--remote-debugging-pipe: commands on the browser's fd 3,
 // replies on its fd 4, each a JSON message ended by a NUL byte), so that a test can run script
-// in the page, press keys and click as a user would, and take a screenshot.
+// in the page, press keys and click as a user would, read the page's CPU time and take a
+// screenshot.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -95,6 +96,7 @@ class HeadlessPage {
       session_ = Call("Target.attachToTarget", {{"targetId", target}, {"flatten", true}}, false)
                      .at("sessionId")
                      .get<std::string>();
+      Call("Performance.enable", Json::object());  // for MainThreadCpuSeconds
     } catch (...) {
       Close();
       throw;
@@ -161,6 +163,17 @@ class HeadlessPage {
                                       {"windowsVirtualKeyCode", key_code},
                                       {"nativeVirtualKeyCode", key_code}});
     }
+  }
+
+  // The CPU seconds the page's main thread has used so far (DevTools' Performance.getMetrics,
+  // "ThreadTime"): the page's own work, which other processes on the machine do not stretch as
+  // they stretch wall-clock time.
+  double MainThreadCpuSeconds() {
+    const Json metrics = Call("Performance.getMetrics", Json::object());
+    for (const Json& m : metrics.at("metrics")) {
+      if (m.at("name") == "ThreadTime") return m.at("value").get<double>();
+    }
+    throw std::runtime_error("HeadlessPage: the browser reports no ThreadTime");
   }
 
   // The window's content as PNG bytes.

@@ -249,11 +249,13 @@ TEST_F(ViewerBrowser, AThousandSceneSplitLoadsOnlyTheShownSceneAndShowsItInUnder
   EXPECT_EQ(Count(page, "script[data-kind=page]"), 2);
 
   // scenes opened by their links: each loads its script and its one future's, nothing else
-  std::vector<double> shown_ms;
+  std::vector<double> shown_ms, cpu_ms;
   int futures = 0;
   for (const std::string id : {"00999", "00998", "00500"}) {
+    const double cpu = page.MainThreadCpuSeconds();
     page.Evaluate("location.hash = '#scene=" + id + "'");
     ASSERT_TRUE(page.WaitFor(Shown(id, "0", 0))) << id;
+    cpu_ms.push_back(1000 * (page.MainThreadCpuSeconds() - cpu));
     shown_ms.push_back(std::stod(
         page.Evaluate("document.getElementById('stage').dataset.shownMs").get<std::string>()));
     EXPECT_EQ(Count(page, "script[data-kind=scene]"), static_cast<int>(shown_ms.size()));
@@ -276,10 +278,14 @@ TEST_F(ViewerBrowser, AThousandSceneSplitLoadsOnlyTheShownSceneAndShowsItInUnder
   };
   const double since_script = figure("sinceScriptMs"), since_load = figure("sinceLoadMs");
   std::printf(
-      "1,000-scene split: scenes 00999, 00998, 00500 shown %.1f, %.1f, %.1f ms after "
-      "they were asked for; a fresh page at scene 00500 shown %.1f ms after its script "
-      "began, %.1f ms after the browser began to load it\n",
-      shown_ms[0], shown_ms[1], shown_ms[2], since_script, since_load);
+      "1,000-scene split: scenes 00999, 00998, 00500 shown %.1f, %.1f, %.1f ms after they were "
+      "asked for (the page's main thread busy %.1f, %.1f, %.1f ms of CPU meanwhile, the test's "
+      "polling included); a fresh page at scene 00500 shown %.1f ms after its script began, "
+      "%.1f ms after the browser began to load it\n",
+      shown_ms[0], shown_ms[1], shown_ms[2], cpu_ms[0], cpu_ms[1], cpu_ms[2], since_script,
+      since_load);
+  // the page's own work for a scene, whatever else the machine runs
+  for (double ms : cpu_ms) EXPECT_LT(ms, 250.0);
   // Under a second: the median of the three, and the fresh page from its script's start (the
   // browser's own start-up is not the page's). Wall-clock figures only mean that on a machine
   // that is not oversubscribed: with more than two runnable processes per core (other work
