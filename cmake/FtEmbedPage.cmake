@@ -1,9 +1,14 @@
 # cmake -DFT_PAGE_DIR=<viewer/page> -DFT_PAGE_OUT=<file.cc> -P FtEmbedPage.cmake
 # Writes the viewer's page (viewer/viewer_page.h) as a C++ string: viewer.html with viewer.css
-# and viewer.js put in place of its /*@VIEWER_CSS@*/ and /*@VIEWER_JS@*/ markers.
+# and the script files (load.js, draw.js, details.js, viewer.js, in that order: they share one
+# scope) put in place of its /*@VIEWER_CSS@*/ and /*@VIEWER_JS@*/ markers.
 file(READ ${FT_PAGE_DIR}/viewer.html _html)
 file(READ ${FT_PAGE_DIR}/viewer.css _css)
-file(READ ${FT_PAGE_DIR}/viewer.js _js)
+set(_js "")
+foreach(_part load draw details viewer)
+  file(READ ${FT_PAGE_DIR}/${_part}.js _text)
+  string(APPEND _js "${_text}")
+endforeach()
 foreach(_marker /*@VIEWER_CSS@*/ /*@VIEWER_JS@*/)
   string(FIND "${_html}" "${_marker}" _at)
   if(_at LESS 0)

@@ -8,7 +8,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated/viewer
   COMMAND ${CMAKE_COMMAND} -DFT_PAGE_DIR=${_page_dir} -DFT_PAGE_OUT=${_page_cc}
           -P ${PROJECT_SOURCE_DIR}/cmake/FtEmbedPage.cmake
-  DEPENDS ${_page_dir}/viewer.html ${_page_dir}/viewer.css ${_page_dir}/viewer.js
+  DEPENDS ${_page_dir}/viewer.html ${_page_dir}/viewer.css ${_page_dir}/load.js
+          ${_page_dir}/draw.js ${_page_dir}/details.js ${_page_dir}/viewer.js
           ${PROJECT_SOURCE_DIR}/cmake/FtEmbedPage.cmake
   COMMENT "futuretracks: the viewer's page"
   VERBATIM)

@@ -25,8 +25,7 @@ std::string Link(const dataset::SceneFiles& scene, const SceneContext& context,
 OrderedJson IdOrNull(const std::string& id) { return id.empty() ? OrderedJson() : OrderedJson(id); }
 
 void WriteScript(const fs::path& path, const std::string& function, const OrderedJson& value) {
-  WriteFileAtomic(path, DataScript(function, value.dump(-1, ' ', false,
-                                                        OrderedJson::error_handler_t::replace)));
+  WriteFileAtomic(path, DataScript(function, value));
 }
 
 // One future's data script and pictures; returns the script's link.
@@ -50,19 +49,18 @@ std::string WriteFuture(const dataset::SceneFiles& scene, const SceneContext& co
   j["visible"] = Base64(PackBits(vis, entries));
   j["moving"] = Base64(PackBits(moving.data(), moving.size()));
   // the kept frames' pictures, in the dataset; null where they were not kept
-  const bool frames = split.has_frames();
-  for (const auto& [key, output] : {std::pair{"rgb", "rgb"}, std::pair{"mask", "mask"}}) {
-    if (!frames || !split.has_output(output)) {
-      j[key] = nullptr;
+  for (const char* output : {"rgb", "mask"}) {
+    if (!split.has_frames() || !split.has_output(output)) {
+      j[output] = nullptr;
       continue;
     }
+    const bool rgb = std::string(output) == "rgb";
     OrderedJson links = OrderedJson::array();
     for (int t = 0; t < T; ++t) {
-      links.push_back(Link(
-          scene, context,
-          std::string(key) == "rgb" ? dataset::FrameRgbPath(f, t) : dataset::FrameMaskPath(f, t)));
+      links.push_back(
+          Link(scene, context, rgb ? dataset::FrameRgbPath(f, t) : dataset::FrameMaskPath(f, t)));
     }
-    j[key] = links;
+    j[output] = links;
   }
   j["depth"] = nullptr;
   if (split.has_output("depth")) {

@@ -1,5 +1,6 @@
 #include "viewer/viewer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -21,7 +22,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Whether `path` is `dir` or lies inside it (both weakly canonical).
+// `path` with its symbolic links resolved as far as it exists, else absolute and normal.
+fs::path Resolved(const fs::path& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  return ec ? fs::absolute(path).lexically_normal() : p;
+}
+
+// Whether `path` is `dir` or lies inside it (both Resolved).
 bool Within(const fs::path& path, const fs::path& dir) {
   const fs::path rel = path.lexically_relative(dir);
   return !rel.empty() && *rel.begin() != "..";
@@ -30,15 +38,15 @@ bool Within(const fs::path& path, const fs::path& dir) {
 // The viewer folder must be a folder of its own, outside the data: the dataset root's lock
 // belongs to its writers, and a split folder holds only scenes.
 void CheckOutsideTheData(const dataset::Manifest& manifest, const fs::path& out) {
-  const fs::path root = fs::weakly_canonical(manifest.root());
-  const fs::path dir = fs::weakly_canonical(out);
+  const fs::path root = Resolved(manifest.root());
+  const fs::path dir = Resolved(out);
   if (dir == root) {
     throw InputError("--out: '" + out.string() + "' is the dataset root; the viewer needs a " +
                      "folder of its own (by default " +
                      dataset::DefaultViewerDir(manifest.root(), "<split>").string() + ")");
   }
   for (const std::string& split : manifest.SplitNames()) {
-    if (Within(dir, fs::weakly_canonical(dataset::SplitDir(manifest.root(), split)))) {
+    if (Within(dir, Resolved(dataset::SplitDir(manifest.root(), split)))) {
       throw InputError("--out: '" + out.string() + "' lies in the folder of split '" + split +
                        "', which holds only its scenes; choose a folder outside it");
     }
@@ -94,10 +102,6 @@ OrderedJson IndexJson(const dataset::Manifest& manifest, const dataset::SplitEnt
   return j;
 }
 
-std::string Script(const std::string& function, const OrderedJson& value) {
-  return DataScript(function, value.dump(-1, ' ', false, OrderedJson::error_handler_t::replace));
-}
-
 // Removes the staging folder unless the run got as far as renaming it.
 class StagingFolder {
  public:
@@ -137,8 +141,7 @@ ViewerSummary WriteViewer(const ViewerConfig& config) {
   const std::vector<dataset::SceneFiles> scenes = dataset::SplitScenes(manifest, config.split);
   const std::int64_t n = static_cast<std::int64_t>(scenes.size());
   SceneContext context;
-  context.dataset_link =
-      fs::weakly_canonical(manifest.root()).lexically_relative(fs::weakly_canonical(out));
+  context.dataset_link = Resolved(manifest.root()).lexically_relative(Resolved(out));
   std::vector<OrderedJson> entries(static_cast<std::size_t>(n));
   {
     const StagingFolder staging(out / DataStagingDir());
@@ -162,10 +165,10 @@ ViewerSummary WriteViewer(const ViewerConfig& config) {
         page.push_back(entries[static_cast<std::size_t>(i)]);
       }
       WriteFileAtomic(staging.path() / ListPageScript(p),
-                      Script("ftViewer.page", {{"page", p}, {"scenes", page}}));
+                      DataScript("ftViewer.page", {{"page", p}, {"scenes", page}}));
     }
     WriteFileAtomic(staging.path() / IndexScript(),
-                    Script("ftViewer.index", IndexJson(manifest, split, pages)));
+                    DataScript("ftViewer.index", IndexJson(manifest, split, pages)));
     CommitDirectory(staging.path(), out / DataDir());
   }
   summary.page = out / dataset::kViewerPage;

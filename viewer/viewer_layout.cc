@@ -61,13 +61,15 @@ std::string DefaultViewerSceneLink(const fs::path& dataset, const std::string& s
   std::error_code ec;
   if (!fs::is_regular_file(page, ec)) return "";
   const fs::path base = fs::weakly_canonical(from.empty() ? fs::path(".") : from, ec);
+  if (ec) return "";
   const fs::path target = fs::weakly_canonical(page, ec);
   if (ec) return "";
   return UrlOf(target.lexically_relative(base)) + SceneAddress(id);
 }
 
-std::string DataScript(const std::string& function, const std::string& json_value) {
-  return function + "(" + json_value + ");\n";
+std::string DataScript(const std::string& function, const OrderedJson& value) {
+  return function + "(" + value.dump(-1, ' ', false, OrderedJson::error_handler_t::replace) +
+         ");\n";
 }
 
 }  // namespace ft::viewer

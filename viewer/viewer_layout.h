@@ -1,8 +1,8 @@
 #pragma once
 // The files of a viewer folder (`generate-dataset view`, viewer.h), stated once. Paths are
 // relative to the folder, which holds the page; the page (page/viewer.js) builds only the
-// index's and a scene's script name itself (a link names the scene by id) and reads every other
-// path from the data scripts.
+// index's and a scene's script name itself (a link names the scene by id) and reads every
+// other path from the data scripts.
 //
 //   DIR/index.html                       the page (viewer_page.h): the same for every dataset
 //   DIR/.lock                            the writer's lock, while it writes (core/writer_lock.h)
@@ -19,6 +19,8 @@
 // with one JSON value, so that a page opened from file:// loads it with a <script> tag.
 #include <filesystem>
 #include <string>
+
+#include "core/json_io.h"
 
 namespace ft::viewer {
 
@@ -48,7 +50,8 @@ std::string SceneAddress(const std::string& id);
 std::string DefaultViewerSceneLink(const std::filesystem::path& dataset, const std::string& split,
                                    const std::string& id, const std::filesystem::path& from);
 
-// The text of a data script: `<function>(<value>);` and a newline.
-std::string DataScript(const std::string& function, const std::string& json_value);
+// The text of a data script: `<function>(<value as compact JSON>);` and a newline (a byte that
+// is not UTF-8 becomes U+FFFD).
+std::string DataScript(const std::string& function, const OrderedJson& value);
 
 }  // namespace ft::viewer

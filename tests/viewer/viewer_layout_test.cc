@@ -43,8 +43,10 @@ TEST(ViewerLayoutTest, TheLeaderboardsLinkFindsTheViewerWhereItIsWrittenByDefaul
 }
 
 TEST(ViewerLayoutTest, ADataScriptCallsItsFunctionWithTheValue) {
-  EXPECT_EQ(DataScript("ftViewer.scene", "{\"id\":\"00001\"}"),
-            "ftViewer.scene({\"id\":\"00001\"});\n");
+  EXPECT_EQ(DataScript("ftViewer.scene", OrderedJson{{"id", "00001"}, {"seed", "42"}}),
+            "ftViewer.scene({\"id\":\"00001\",\"seed\":\"42\"});\n");
+  // a name that is not UTF-8 (a mesh file's) still gives a script the page can run
+  EXPECT_EQ(DataScript("f", OrderedJson("a\xff")), "f(\"a\xef\xbf\xbd\");\n");
 }
 
 }  // namespace
