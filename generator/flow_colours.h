@@ -9,7 +9,7 @@
 namespace ft::generator {
 
 // One frame of flow (float32 [H, W, 2], (dx, dy) px) as an 8-bit RGB image, the colours of
-// FlowToBgr (preview_overlays.h) with `max_magnitude` (px) fully saturated.
+// the previews (FlowToBgr, preview_overlays.h) with `max_magnitude` (px) fully saturated.
 Image8 FlowToRgb(const float* flow, int width, int height, double max_magnitude);
 
 // The largest finite flow magnitude (px) over `count` (dx, dy) pairs, at least 1.
