@@ -52,9 +52,11 @@ merge=$(echo "$ids" | sed -n 's/^merge: //p')
 task=$(running_task "$gen")
 sleep 1  # into its first scenes
 scontrol requeue "$task"
-# SLURM holds a requeued job back for a while (BeginTime); let it start at once
+# SLURM holds a requeued job back for a while (BeginTime); let it start soon. Not at once: the
+# node revokes the credentials of the task's ended run, by the second, and a run launched within
+# that second is refused ("Job credential revoked") and fails
 for _ in $(seq 100); do [ "$(squeue -h -j "$task" -o %T)" = PENDING ] && break; sleep 0.1; done
-scontrol update JobId="$task" StartTime=now
+scontrol update JobId="$task" StartTime=now+3
 [ "$(final_state "$merge")" = COMPLETED ] ||
   { echo "merge did not complete"; scontrol show job "$merge"; tail -n 20 "$work"/requeued/slurm-logs/*; exit 1; }
 scontrol show job "$task" | grep -q "Restarts=1" ||

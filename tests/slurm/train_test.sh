@@ -68,9 +68,11 @@ log=$work/train-$job.out
 await_line "$log" '^\[vae\] step 50/'
 scancel --batch --signal=USR1 "$job"
 for _ in $(seq 300); do [ "$(job_field "$job" Restarts)" = 1 ] && break; sleep 0.1; done
-# SLURM holds a requeued job back for a while (BeginTime); let it start at once
+# SLURM holds a requeued job back for a while (BeginTime); let it start soon. Not at once: the
+# node revokes the credentials of the job's ended run, by the second, and a run launched within
+# that second is refused ("Job credential revoked") and fails
 for _ in $(seq 600); do [ "$(job_field "$job" JobState)" = PENDING ] && break; sleep 0.1; done
-scontrol update JobId="$job" StartTime=now
+scontrol update JobId="$job" StartTime=now+3
 state=$(final_state "$job")
 [ "$state" = COMPLETED ] || {
   echo "training job ended $state"
