@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -120,6 +121,9 @@ int main(int argc, char** argv) {
   std::string stage_list = all_stages;
   int batch_size = cfg.vae.batch_size;
   bool no_resume = false;
+  // model settings given on the command line win over the --config file's
+  std::optional<int> cond_frames;
+  std::optional<double> gate_threshold;
   app.add_option("--data", cfg.data, "dataset root (holds dataset.json)");
   app.add_option("--split", cfg.split, "split to train on")->capture_default_str();
   app.add_option("--out", cfg.out, "output folder (checkpoints, state, train.log)");
@@ -140,6 +144,12 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-every", cfg.checkpoint_every, "steps between checkpoints")
       ->capture_default_str();
   app.add_option("--log-every", cfg.log_every, "steps between log lines")->capture_default_str();
+  app.add_option("--cond-frames", cond_frames,
+                 "frames the denoiser conditions on: 1 (frame 0) or 2 (frames 0 and 1; the split "
+                 "must be generated with --frames all); overrides the config's model.cond_frames");
+  app.add_option("--motion-gate-threshold", gate_threshold,
+                 "the motion mask's cut at sampling (p > cut moves), written into the "
+                 "checkpoints; overrides the config's model.motion_gate_threshold");
   app.add_flag("--no-resume", no_resume, "start over even if <out>/state exists");
   app.add_option("--stop-after-steps", cfg.stop_after_steps,
                  "stop, checkpointed, after this many steps of this run (0: run to the end)")
@@ -178,6 +188,8 @@ int main(int argc, char** argv) {
       (cfg.*s.settings).batch_size = batch_size;
     if (!config_file.empty())
       model::ReadTrainConfigJson(ft::ReadJsonFile(config_file), config_file, &cfg);
+    if (cond_frames) cfg.model.cond_frames = *cond_frames;
+    if (gate_threshold) cfg.model.motion_gate_threshold = *gate_threshold;
     cfg.resume = !no_resume;
     cfg.stages = SplitList(stage_list);
     // one training per stage of an --out (core/writer_lock.h): runs of other stages, such as
