@@ -24,12 +24,14 @@ def copy_config(variant, tmp_path, edit):
     return folder
 
 
-def test_shipped_checkpoints_predate_the_record():
-    # trained on generator 0.1 data, when the record held only the training tool's version
+def test_shipped_checkpoints_record_their_data():
+    # trained on a train split of this generator version, at the dataset's defaults
+    version = ft.__version__
     for variant in ("forecaster", "regression", "raw-flow"):
-        assert ft.trained_on(SHIPPED / variant) == dict(version="0.1.0", recorded=False,
-                                                        **UNKNOWN)
-    assert ft.trained_on(str(SHIPPED / "forecaster"))["version"] == "0.1.0"  # str or PathLike
+        assert ft.trained_on(SHIPPED / variant) == dict(
+            version=version, recorded=True, preset="movi-a", engine="bullet", resolution=256,
+            grid=32, frames=24)
+    assert ft.trained_on(str(SHIPPED / "forecaster"))["version"] == version  # str or PathLike
 
 
 def test_a_recorded_identity_and_another_version(tmp_path):
@@ -42,7 +44,8 @@ def test_a_recorded_identity_and_another_version(tmp_path):
     assert ft.trained_on(copy_config("forecaster", tmp_path, record)) == dict(generator,
                                                                               recorded=True)
 
-    def older_version(config):
+    def older_version(config):  # a record from before the data identity
+        del config["training"]["data"]["generator"]
         config["training"]["version"] = "0.0.9"
 
     assert ft.trained_on(copy_config("regression", tmp_path, older_version)) == dict(

@@ -1,7 +1,7 @@
 // A learned method whose checkpoint was trained on other data than the split it is scored on
-// is marked in every leaderboard file and said so on stderr: the shipped regression checkpoint,
-// whose record predates the data identity (its training tool was 0.1.0), against a copy whose
-// record names the data of this generator version, which is not marked.
+// is marked in every leaderboard file and said so on stderr: a copy of the shipped regression
+// checkpoint whose record names data of another generator version, against the shipped one,
+// whose record names the data of this generator version, which is not marked.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -26,16 +26,16 @@ TEST(RunBenchmarkProvenance, RowsOfACheckpointTrainedOnOtherDataAreMarked) {
                                             "' --split eval-id --scenes 1 --futures 2 --seed 3")
                 .code,
             0);
-  // "stale": the shipped checkpoint as it is; "current": its record names this generator's data
+  // "current": the shipped checkpoint as it is; "stale": its record names another version's data
   fs::create_directories(dir / "stale");
   fs::create_directories(dir / "current");
   fs::copy(shipped, dir / "stale/regression");
   fs::copy(shipped, dir / "current/regression");
   ft::OrderedJson config = ft::OrderedJson::parse(ft::ReadFile(shipped / "config.json"));
-  config["training"]["data"]["generator"] = {
-      {"version", ft::kVersion}, {"preset", "movi-a"}, {"engine", "bullet"},
-      {"resolution", 256},       {"grid", 32},         {"frames", 24}};
-  ft::WriteFileAtomic(dir / "current/regression/config.json", config.dump(2) + "\n");
+  ASSERT_EQ(config["training"]["data"]["generator"]["version"], ft::kVersion)
+      << "the shipped checkpoint was trained on another generator version's data";
+  config["training"]["data"]["generator"]["version"] = "0.2.0";
+  ft::WriteFileAtomic(dir / "stale/regression/config.json", config.dump(2) + "\n");
 
   const auto run = [&](const std::string& checkpoints) {
     return RunTool("run-benchmark", "--data '" + (dir / "data").string() +
@@ -46,7 +46,7 @@ TEST(RunBenchmarkProvenance, RowsOfACheckpointTrainedOnOtherDataAreMarked) {
   };
   const ToolResult stale = run("stale");
   ASSERT_EQ(stale.code, 0) << stale.output;
-  const std::string note = "generator 0.1.0, evaluated on " + std::string(ft::kVersion);
+  const std::string note = "generator 0.2.0, evaluated on " + std::string(ft::kVersion);
   EXPECT_THAT(stale.output, HasSubstr("run-benchmark: warning: regression on eval-id: trained on "
                                       "other data (" +
                                       note + ")"));
@@ -60,8 +60,8 @@ TEST(RunBenchmarkProvenance, RowsOfACheckpointTrainedOnOtherDataAreMarked) {
   for (const ft::Json& m : board["splits"][0]["methods"]) {
     if (m["method"] == "regression") {
       EXPECT_EQ(m["data_differences"], ft::Json::array({note}));
-      EXPECT_EQ(m["trained_on"]["version"], "0.1.0");
-      EXPECT_FALSE(m["trained_on"]["recorded"].get<bool>());
+      EXPECT_EQ(m["trained_on"]["version"], "0.2.0");
+      EXPECT_TRUE(m["trained_on"]["recorded"].get<bool>());
     } else {
       EXPECT_TRUE(m["trained_on"].is_null());
       EXPECT_TRUE(m["data_differences"].empty());
