@@ -116,7 +116,7 @@ metrics::TapVidResult ScoreTracking(const float* gt_tracks, const std::uint8_t* 
   }
   try {
     return metrics::ComputeTapVid(pairs);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (subset '" + PointSubsetName(subset) + "')");
   }
 }

@@ -1,12 +1,13 @@
 #include "metrics/best_of_k.h"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 
 double BestOfK(const PairwiseMse& pairwise) {
-  if (pairwise.values.empty()) throw std::invalid_argument("metrics::BestOfK(): empty matrix");
+  if (pairwise.values.empty()) throw InputError("metrics::BestOfK(): empty matrix");
   return *std::min_element(pairwise.values.begin(), pairwise.values.end());
 }
 

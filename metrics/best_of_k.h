@@ -6,7 +6,7 @@
 
 namespace ft::metrics {
 
-// min over (i, j) of pairwise.At(i, j); throws std::invalid_argument if the matrix is empty.
+// min over (i, j) of pairwise.At(i, j); throws ft::InputError if the matrix is empty.
 double BestOfK(const PairwiseMse& pairwise);
 
 // Convenience: BestOfK(ComputePairwiseMse(pred, gt, threads)).

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "core/error.h"
 #include "core/rng.h"
 
 namespace ft::metrics {
@@ -11,8 +11,7 @@ namespace ft::metrics {
 SceneBootstrap::SceneBootstrap(std::int64_t num_scenes, int resamples, std::uint64_t seed)
     : num_scenes_(num_scenes), resamples_(resamples) {
   if (num_scenes < 1 || resamples < 1) {
-    throw std::invalid_argument(
-        "metrics::SceneBootstrap(): expected at least one scene and one resample");
+    throw InputError("metrics::SceneBootstrap(): expected at least one scene and one resample");
   }
   counts_.assign(static_cast<std::size_t>(num_scenes * resamples), 0);
   for (int b = 0; b < resamples; ++b) {
@@ -26,7 +25,7 @@ std::vector<double> SceneBootstrap::Means(const std::vector<double>& values,
                                           const std::vector<double>* weights) const {
   if (static_cast<std::int64_t>(values.size()) != num_scenes_ ||
       (weights != nullptr && weights->size() != values.size())) {
-    throw std::invalid_argument("metrics::SceneBootstrap::Means(): expected one value per scene");
+    throw InputError("metrics::SceneBootstrap::Means(): expected one value per scene");
   }
   std::vector<double> means(static_cast<std::size_t>(resamples_));
   for (int b = 0; b < resamples_; ++b) {
@@ -48,7 +47,7 @@ std::vector<double> SceneBootstrap::Means(const std::vector<double>& values,
 
 Interval PercentileInterval(std::vector<double> statistics, double level) {
   if (!(level > 0.0 && level < 1.0)) {
-    throw std::invalid_argument("metrics::PercentileInterval(): expected 0 < level < 1");
+    throw InputError("metrics::PercentileInterval(): expected 0 < level < 1");
   }
   statistics.erase(std::remove_if(statistics.begin(), statistics.end(),
                                   [](double v) { return !std::isfinite(v); }),

@@ -24,7 +24,7 @@ struct Interval {
 
 class SceneBootstrap {
  public:
-  // `resamples` resamples of `num_scenes` scenes (both >= 1). Throws std::invalid_argument.
+  // `resamples` resamples of `num_scenes` scenes (both >= 1). Throws ft::InputError.
   explicit SceneBootstrap(std::int64_t num_scenes, int resamples = kBootstrapResamples,
                           std::uint64_t seed = kBootstrapSeed);
 

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 
 ClipWindow ClipWindow::Frame(int width, int height, double margin) {
   if (width < 1 || height < 1 || !std::isfinite(margin) || margin < 0) {
-    throw std::invalid_argument(
+    throw InputError(
         "metrics::ClipWindow::Frame(): expected a positive frame size and a margin >= 0");
   }
   ClipWindow w;

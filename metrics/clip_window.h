@@ -15,7 +15,7 @@ struct ClipWindow {
   float x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;  // pixels, inclusive
 
   // The frame of width x height pixels extended by `margin` frame sizes on every side
-  // (margin 1: [-W, 2W] x [-H, 2H]). Throws std::invalid_argument for a non-positive size or
+  // (margin 1: [-W, 2W] x [-H, 2H]). Throws ft::InputError for a non-positive size or
   // a negative or non-finite margin.
   static ClipWindow Frame(int width, int height, double margin = 1.0);
 };

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 namespace {
@@ -25,8 +26,7 @@ double EnergyDistance(const PairwiseMse& cross, const PairwiseMse& pred_self,
                       const PairwiseMse& gt_self) {
   if (pred_self.num_pred != cross.num_pred || pred_self.num_gt != cross.num_pred ||
       gt_self.num_pred != cross.num_gt || gt_self.num_gt != cross.num_gt || cross.values.empty()) {
-    throw std::invalid_argument(
-        "metrics::EnergyDistance(): expected K x F, K x K and F x F matrices");
+    throw InputError("metrics::EnergyDistance(): expected K x F, K x K and F x F matrices");
   }
   if (cross.num_pred < 2 || cross.num_gt < 2) return std::numeric_limits<double>::quiet_NaN();
   return 2.0 * MeanDistance(cross, false) - MeanDistance(pred_self, true) -

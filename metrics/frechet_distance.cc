@@ -5,8 +5,9 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 namespace {
@@ -33,7 +34,7 @@ double TraceSqrtProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   m = 0.5 * (m + m.transpose()).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
   if (eig.info() != Eigen::Success) {
-    throw std::runtime_error(
+    throw InternalError(
         "metrics::FrechetDistance(): eigensolver did not converge (d = " + std::to_string(d) + ")");
   }
   double sum = 0.0;
@@ -45,16 +46,15 @@ double TraceSqrtProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 Eigen::MatrixXd FeatureMoments::Covariance() const {
   if (count < 2) {
-    throw std::invalid_argument(
-        "metrics::FeatureMoments::Covariance(): needs at least 2 samples, got " +
-        std::to_string(count));
+    throw InputError("metrics::FeatureMoments::Covariance(): needs at least 2 samples, got " +
+                     std::to_string(count));
   }
   return scatter / static_cast<double>(count - 1);
 }
 
 FeatureMoments ComputeMoments(const FeatureMatrix& features) {
   if (features.rows() < 1 || features.cols() < 1) {
-    throw std::invalid_argument("metrics::ComputeMoments(): empty feature matrix");
+    throw InputError("metrics::ComputeMoments(): empty feature matrix");
   }
   FeatureMoments m;
   m.count = features.rows();
@@ -75,7 +75,7 @@ void MergeMoments(const FeatureMoments& other, FeatureMoments* into) {
     return;
   }
   if (other.mean.size() != into->mean.size()) {
-    throw std::invalid_argument("metrics::MergeMoments(): dimensions differ");
+    throw InputError("metrics::MergeMoments(): dimensions differ");
   }
   const double na = static_cast<double>(into->count), nb = static_cast<double>(other.count);
   const double n = na + nb;
@@ -91,8 +91,8 @@ double FrechetDistance(const Eigen::VectorXd& mu1, const Eigen::MatrixXd& sigma1
   const Eigen::Index d = mu1.size();
   if (d == 0 || mu2.size() != d || sigma1.rows() != d || sigma1.cols() != d || sigma2.rows() != d ||
       sigma2.cols() != d || null_dims < 0) {
-    throw std::invalid_argument(
-        "metrics::FrechetDistance(): inconsistent sizes (d = " + std::to_string(d) + ")");
+    throw InputError("metrics::FrechetDistance(): inconsistent sizes (d = " + std::to_string(d) +
+                     ")");
   }
   const double mean_term = (mu1 - mu2).squaredNorm();
   const double trace_term = sigma1.trace() + sigma2.trace();
@@ -110,10 +110,9 @@ double FrechetDistance(const FeatureMoments& a, const FeatureMoments& b, int nul
 double FrechetDistance(const FeatureMatrix& a, const FeatureMatrix& b, int null_dims) {
   const Eigen::Index d = a.cols();
   if (b.cols() != d || a.rows() < 2 || b.rows() < 2 || null_dims < 0) {
-    throw std::invalid_argument("metrics::FrechetDistance(): feature sets of " +
-                                std::to_string(a.rows()) + " x " + std::to_string(a.cols()) +
-                                " and " + std::to_string(b.rows()) + " x " +
-                                std::to_string(b.cols()) + " (need >= 2 rows, equal columns)");
+    throw InputError("metrics::FrechetDistance(): feature sets of " + std::to_string(a.rows()) +
+                     " x " + std::to_string(a.cols()) + " and " + std::to_string(b.rows()) + " x " +
+                     std::to_string(b.cols()) + " (need >= 2 rows, equal columns)");
   }
   const Eigen::Index na = a.rows(), nb = b.rows(), m = na + nb;
   if (m >= d) return FrechetDistance(ComputeMoments(a), ComputeMoments(b), null_dims);

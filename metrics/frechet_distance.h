@@ -43,7 +43,7 @@ void MergeMoments(const FeatureMoments& other, FeatureMoments* into);
 // FD between two Gaussians given by means and covariances (symmetric positive semidefinite,
 // same size d). `null_dims` counts extra dimensions, left out of mu/S, in which both
 // distributions have zero variance and equal means: each adds sqrt(eps * eps) = eps to
-// tr sqrtm (see FvmdCompactFeatures()). Throws std::invalid_argument on mismatched sizes.
+// tr sqrtm (see FvmdCompactFeatures()). Throws ft::InputError on mismatched sizes.
 double FrechetDistance(const Eigen::VectorXd& mu1, const Eigen::MatrixXd& sigma1,
                        const Eigen::VectorXd& mu2, const Eigen::MatrixXd& sigma2,
                        int null_dims = 0);

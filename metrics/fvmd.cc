@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <mutex>
-#include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "core/parallel_for.h"
 #include "metrics/frechet_distance.h"
 
@@ -15,9 +15,9 @@ FvmdResult ComputeFvmd(const std::vector<TrackSetView>& pred, const std::vector<
   // contract: matching scenes, enough clips on every side that is compared
   const std::int64_t num_scenes = static_cast<std::int64_t>(pred.size());
   if (num_scenes == 0 || gt.size() != pred.size()) {
-    throw std::invalid_argument("metrics::ComputeFvmd(): " + std::to_string(pred.size()) +
-                                " predicted and " + std::to_string(gt.size()) +
-                                " ground-truth scenes (need the same, at least 1)");
+    throw InputError("metrics::ComputeFvmd(): " + std::to_string(pred.size()) + " predicted and " +
+                     std::to_string(gt.size()) +
+                     " ground-truth scenes (need the same, at least 1)");
   }
   std::int64_t pred_rows = 0, gt_rows = 0;
   for (std::int64_t s = 0; s < num_scenes; ++s) {
@@ -27,14 +27,14 @@ FvmdResult ComputeFvmd(const std::vector<TrackSetView>& pred, const std::vector<
     CheckSameGrid(pred[s], pred[0], "metrics::ComputeFvmd(): scenes");
     const std::int64_t clips = FvmdClipsPerSample(pred[s].num_frames);
     if (options.per_scene && (pred[s].num_samples * clips < 2 || gt[s].num_samples * clips < 2)) {
-      throw std::invalid_argument("metrics::ComputeFvmd(): scene " + std::to_string(s) +
-                                  " has fewer than 2 clips on one side (K * (T - 15) < 2)");
+      throw InputError("metrics::ComputeFvmd(): scene " + std::to_string(s) +
+                       " has fewer than 2 clips on one side (K * (T - 15) < 2)");
     }
     pred_rows += pred[s].num_samples * clips;
     gt_rows += gt[s].num_samples * clips;
   }
   if (pred_rows < 2 || gt_rows < 2) {
-    throw std::invalid_argument("metrics::ComputeFvmd(): fewer than 2 clips in total on one side");
+    throw InputError("metrics::ComputeFvmd(): fewer than 2 clips in total on one side");
   }
 
   FvmdResult result;

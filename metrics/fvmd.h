@@ -33,7 +33,7 @@ struct FvmdResult {
 // identical for any thread count. Sets with fewer clips than feature dimensions take the
 // exact low-rank route of FrechetDistance(FeatureMatrix, ...). Needs
 // T >= 16, Gy, Gx >= 4, and at least 2 clips per set compared (K * (T - 15) >= 2).
-// Throws std::invalid_argument on a contract violation.
+// Throws ft::InputError on a contract violation.
 FvmdResult ComputeFvmd(const std::vector<TrackSetView>& pred, const std::vector<TrackSetView>& gt,
                        const FvmdOptions& options = {});
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/parallel_for.h"
 
 namespace ft::metrics {
@@ -103,9 +103,8 @@ void BlockHistogram(const FrameCounts& counts, std::int64_t c, int b, int zeroed
 void CheckFeatureInput(const TrackSetView& set, const char* what) {
   CheckTrackSet(set, what, 1, kFvmdClipFrames);
   if (set.grid_h < kFvmdCellsPerAxis || set.grid_w < kFvmdCellsPerAxis) {
-    throw std::invalid_argument(std::string(what) +
-                                ": FVMD needs a grid of at least 4 x 4 points, got " +
-                                std::to_string(set.grid_h) + " x " + std::to_string(set.grid_w));
+    throw InputError(std::string(what) + ": FVMD needs a grid of at least 4 x 4 points, got " +
+                     std::to_string(set.grid_h) + " x " + std::to_string(set.grid_w));
   }
 }
 

@@ -9,7 +9,7 @@
 namespace ft::metrics {
 
 // NaN when the denominator is 0 (nothing visible, nothing predicted visible). Throws
-// std::invalid_argument for a malformed pair.
+// ft::InputError for a malformed pair.
 double Jaccard(const PointTrackPair& pair, double threshold);
 
 }  // namespace ft::metrics

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "core/parallel_for.h"
 
 namespace ft::metrics {
@@ -43,14 +43,14 @@ double LowRankResidual(const TrackSetView& set, std::int64_t k,
 std::vector<LrtlValue> LrtlValues(const TrackSetView& pred, const std::int32_t* objects,
                                   int threads) {
   CheckTrackSet(pred, "metrics::LrtlValues(): pred");
-  if (objects == nullptr) throw std::invalid_argument("metrics::LrtlValues(): null objects");
+  if (objects == nullptr) throw InputError("metrics::LrtlValues(): null objects");
 
   // objects with enough points, ascending id
   std::map<std::int32_t, std::vector<std::int64_t>> members;
   for (std::int64_t p = 0; p < pred.NumPoints(); ++p) {
     if (objects[p] < 0) {
-      throw std::invalid_argument("metrics::LrtlValues(): negative object id " +
-                                  std::to_string(objects[p]) + " at point " + std::to_string(p));
+      throw InputError("metrics::LrtlValues(): negative object id " + std::to_string(objects[p]) +
+                       " at point " + std::to_string(p));
     }
     if (objects[p] >= 1) members[objects[p]].push_back(p);
   }

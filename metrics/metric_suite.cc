@@ -1,8 +1,8 @@
 #include "metrics/metric_suite.h"
 
-#include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "core/parallel_for.h"
 #include "metrics/best_of_k.h"
 #include "metrics/energy_distance.h"
@@ -49,13 +49,13 @@ std::vector<SceneTracks> ClippedScenes(const std::vector<SceneTracks>& scenes,
 MetricSuiteResult ComputeMetricSuite(const std::vector<SceneTracks>& given,
                                      const MetricSuiteOptions& options,
                                      std::vector<MetricSuiteResult>* per_scene) {
-  if (given.empty()) throw std::invalid_argument("metrics::ComputeMetricSuite(): no scenes");
+  if (given.empty()) throw InputError("metrics::ComputeMetricSuite(): no scenes");
   std::vector<std::vector<float>> clipped;
   const std::vector<SceneTracks> scenes = ClippedScenes(given, options, &clipped);
   const bool with_objects = scenes[0].objects != nullptr;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     if ((scenes[s].objects != nullptr) != with_objects) {
-      throw std::invalid_argument(
+      throw InputError(
           "metrics::ComputeMetricSuite(): objects given for some "
           "scenes but not for scene " +
           std::to_string(s));

@@ -47,7 +47,7 @@ struct MetricSuiteResult {
 };
 
 // Computes the suite (T >= 16, Gy, Gx >= 4, at least 2 clips per set). Results are
-// bit-identical for any thread count. Throws std::invalid_argument on a contract violation.
+// bit-identical for any thread count. Throws ft::InputError on a contract violation.
 // With `per_scene`, also each scene's own suite, from the same pass: what the suite of that
 // scene alone would give (its fvmd and fvmd_s are both the scene's Frechet distance, the one
 // averaged into fvmd_s).

@@ -1,11 +1,11 @@
 #include "metrics/mse_mean.h"
 
-#include <stdexcept>
+#include "core/error.h"
 
 namespace ft::metrics {
 
 double MseMean(const PairwiseMse& pairwise) {
-  if (pairwise.values.empty()) throw std::invalid_argument("metrics::MseMean(): empty matrix");
+  if (pairwise.values.empty()) throw InputError("metrics::MseMean(): empty matrix");
   double sum = 0.0;
   for (std::int64_t j = 0; j < pairwise.num_gt; ++j) {
     double column = 0.0;

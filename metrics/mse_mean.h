@@ -6,7 +6,7 @@
 namespace ft::metrics {
 
 // mean of all entries (summed column by column, rows in order); throws
-// std::invalid_argument if empty.
+// ft::InputError if empty.
 double MseMean(const PairwiseMse& pairwise);
 
 // Convenience: MseMean(ComputePairwiseMse(pred, gt, threads)).

@@ -1,12 +1,13 @@
 #include "metrics/mse_min.h"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 
 double MseMin(const PairwiseMse& pairwise) {
-  if (pairwise.values.empty()) throw std::invalid_argument("metrics::MseMin(): empty matrix");
+  if (pairwise.values.empty()) throw InputError("metrics::MseMin(): empty matrix");
   double sum = 0.0;
   for (std::int64_t j = 0; j < pairwise.num_gt; ++j) {
     double best = pairwise.At(0, j);

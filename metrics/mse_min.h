@@ -6,7 +6,7 @@
 
 namespace ft::metrics {
 
-// mean over columns j of the column minimum; throws std::invalid_argument if empty.
+// mean over columns j of the column minimum; throws ft::InputError if empty.
 double MseMin(const PairwiseMse& pairwise);
 
 // Convenience: MseMin(ComputePairwiseMse(pred, gt, threads)).

@@ -6,7 +6,7 @@
 
 namespace ft::metrics {
 
-// NaN when nothing is evaluated (an empty subset). Throws std::invalid_argument for a
+// NaN when nothing is evaluated (an empty subset). Throws ft::InputError for a
 // malformed pair (CheckPointTrackPair).
 double OcclusionAccuracy(const PointTrackPair& pair);
 

@@ -1,8 +1,8 @@
 #include "metrics/pairwise_mse.h"
 
 #include <algorithm>
-#include <stdexcept>
 
+#include "core/error.h"
 #include "core/parallel_for.h"
 
 namespace ft::metrics {
@@ -35,7 +35,7 @@ double SquaredDistance(const float* a, const float* b, std::int64_t n) {
 
 double Mse(const float* a, const float* b, std::int64_t num_frames, std::int64_t num_points) {
   if (num_frames < 2 || num_points < 1) {
-    throw std::invalid_argument("metrics::Mse(): needs T >= 2 and at least one point");
+    throw InputError("metrics::Mse(): needs T >= 2 and at least one point");
   }
   // future frames only: skip frame 0, then chunk by chunk as ComputePairwiseMse() does
   const std::int64_t offset = num_points * 2;

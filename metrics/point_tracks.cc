@@ -1,6 +1,6 @@
 #include "metrics/point_tracks.h"
 
-#include <stdexcept>
+#include "core/error.h"
 
 namespace ft::metrics {
 
@@ -8,13 +8,13 @@ void CheckPointTrackPair(const PointTrackPair& pair) {
   const PointTrackView& g = pair.gt;
   const PointTrackView& p = pair.pred;
   if (g.xy == nullptr || g.visible == nullptr || p.xy == nullptr || p.visible == nullptr) {
-    throw std::invalid_argument("point tracks: null tracks or visibility");
+    throw InputError("point tracks: null tracks or visibility");
   }
   if (g.frames != p.frames || g.points != p.points) {
-    throw std::invalid_argument("point tracks: prediction and ground truth differ in T or P");
+    throw InputError("point tracks: prediction and ground truth differ in T or P");
   }
   if (g.frames < 2 || g.points < 1) {
-    throw std::invalid_argument("point tracks: expected T >= 2 frames and P >= 1 points");
+    throw InputError("point tracks: expected T >= 2 frames and P >= 1 points");
   }
 }
 

@@ -56,7 +56,7 @@ struct PointTrackPair {
   }
 };
 
-// Throws std::invalid_argument unless both views are non-null with the same T >= 2 and P >= 1.
+// Throws ft::InputError unless both views are non-null with the same T >= 2 and P >= 1.
 void CheckPointTrackPair(const PointTrackPair& pair);
 
 // Number of evaluated (frame, point) entries: (T - 1) x the points in the subset.

@@ -7,7 +7,7 @@
 
 namespace ft::metrics {
 
-// NaN when no evaluated entry is truly visible. Throws std::invalid_argument for a malformed
+// NaN when no evaluated entry is truly visible. Throws ft::InputError for a malformed
 // pair.
 double PointsWithin(const PointTrackPair& pair, double threshold);
 

@@ -1,7 +1,6 @@
 #include "metrics/tapvid_metrics.h"
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "metrics/jaccard.h"
 #include "metrics/occlusion_accuracy.h"
 #include "metrics/points_within.h"
@@ -48,7 +47,7 @@ TapVidMetrics ComputeTapVidVideo(const PointTrackPair& pair) {
 }
 
 TapVidMetrics MeanTapVid(const std::vector<TapVidMetrics>& per_video) {
-  if (per_video.empty()) throw std::invalid_argument("point tracks: no video to average");
+  if (per_video.empty()) throw InputError("point tracks: no video to average");
   const double n = static_cast<double>(per_video.size());
   TapVidMetrics mean;
   for (const TapVidMetrics& m : per_video) {
@@ -78,7 +77,7 @@ TapVidResult ComputeTapVid(const std::vector<PointTrackPair>& videos) {
     r.scored.push_back(static_cast<int>(v));
   }
   if (r.per_video.empty()) {
-    throw std::invalid_argument("point tracks: no video has a point in the evaluated subset");
+    throw InputError("point tracks: no video has a point in the evaluated subset");
   }
 
   r.mean = MeanTapVid(r.per_video);

@@ -29,7 +29,7 @@ struct TapVidMetrics {
 };
 
 // One video's metrics (NaN where a ratio has a zero denominator). Throws
-// std::invalid_argument for a malformed pair.
+// ft::InputError for a malformed pair.
 TapVidMetrics ComputeTapVidVideo(const PointTrackPair& pair);
 
 // Each key's mean over `per_video` (not empty).
@@ -43,7 +43,7 @@ struct TapVidResult {
 };
 
 // Every video with at least one point in its subset is scored; a video whose subset is empty
-// (e.g. no moving point) is left out of the mean. Throws std::invalid_argument when no video
+// (e.g. no moving point) is left out of the mean. Throws ft::InputError when no video
 // is left or a pair is malformed.
 TapVidResult ComputeTapVid(const std::vector<PointTrackPair>& videos);
 

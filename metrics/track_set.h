@@ -33,13 +33,13 @@ struct TrackSetView {
   }
 };
 
-// Throws std::invalid_argument naming `what` (e.g. "metrics::BestOfK(): pred") if `set` has a
+// Throws ft::InputError naming `what` (e.g. "metrics::BestOfK(): pred") if `set` has a
 // null pointer, a non-positive dimension, or fewer than `min_frames` frames / `min_samples`
 // samples. Library contract checks; input files are validated by their loaders.
 void CheckTrackSet(const TrackSetView& set, const char* what, std::int64_t min_samples = 1,
                    std::int64_t min_frames = 1);
 
-// Throws std::invalid_argument unless `a` and `b` have the same T, Gy and Gx (K may differ).
+// Throws ft::InputError unless `a` and `b` have the same T, Gy and Gx (K may differ).
 void CheckSameGrid(const TrackSetView& a, const TrackSetView& b, const char* what);
 
 }  // namespace ft::metrics

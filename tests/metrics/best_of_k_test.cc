@@ -3,8 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -33,9 +32,7 @@ TEST(BestOfKTest, IsTheSmallestPairwiseEntry) {
   EXPECT_GT(BestOfK(real), 0.0);
 }
 
-TEST(BestOfKTest, RejectsAnEmptyMatrix) {
-  EXPECT_THROW(BestOfK(PairwiseMse{}), std::invalid_argument);
-}
+TEST(BestOfKTest, RejectsAnEmptyMatrix) { EXPECT_THROW(BestOfK(PairwiseMse{}), ft::InputError); }
 
 }  // namespace
 }  // namespace ft::metrics

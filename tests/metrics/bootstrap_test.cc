@@ -6,7 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace ft::metrics {
 namespace {
@@ -55,7 +56,7 @@ TEST(SceneBootstrap, WeightsCountAndScenesOfWeightZeroAreLeftOut) {
       EXPECT_DOUBLE_EQ(means[r], (w0 * 1.0 + w2 * 3.0) / (w0 + w2));
     }
   }
-  EXPECT_THROW(b.Means({1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(b.Means({1.0, 2.0}), ft::InputError);
 }
 
 TEST(PercentileInterval, InterpolatesBetweenOrderStatisticsAndSkipsNaN) {
@@ -67,7 +68,7 @@ TEST(PercentileInterval, InterpolatesBetweenOrderStatisticsAndSkipsNaN) {
   EXPECT_NEAR(i.hi, 97.5, 1e-12);
   const Interval none = PercentileInterval({NAN, NAN});
   EXPECT_TRUE(std::isnan(none.lo) && std::isnan(none.hi));
-  EXPECT_THROW(PercentileInterval(v, 1.0), std::invalid_argument);
+  EXPECT_THROW(PercentileInterval(v, 1.0), ft::InputError);
 }
 
 }  // namespace

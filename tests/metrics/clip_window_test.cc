@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "metrics/metric_columns.h"
 #include "metrics/metric_suite.h"
 #include "tests/metrics/test_tracks.h"
@@ -28,8 +28,8 @@ TEST(ClipWindow, IsTheFrameExtendedByTheMarginOnEverySide) {
   const ClipWindow none = ClipWindow::Frame(100, 50, 0.0);
   EXPECT_EQ(none.x_lo, 0.0f);
   EXPECT_EQ(none.y_hi, 50.0f);
-  EXPECT_THROW(ClipWindow::Frame(0, 10), std::invalid_argument);
-  EXPECT_THROW(ClipWindow::Frame(10, 10, -1.0), std::invalid_argument);
+  EXPECT_THROW(ClipWindow::Frame(0, 10), ft::InputError);
+  EXPECT_THROW(ClipWindow::Frame(10, 10, -1.0), ft::InputError);
 }
 
 TEST(ClipWindow, ClampsEachCoordinateOnItsOwnAxis) {

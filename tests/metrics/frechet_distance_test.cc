@@ -7,8 +7,8 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
-#include <stdexcept>
 
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -131,13 +131,13 @@ TEST(FeatureMomentsTest, MergeEqualsConcatenation) {
 TEST(FrechetDistanceTest, RejectsBadSizes) {
   const FeatureMatrix a = RandomFeatures(5, 3, 13), b = RandomFeatures(5, 4, 14);
   EXPECT_THAT([&] { FrechetDistance(a, b); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("equal columns")));
+              ThrowsMessage<ft::InputError>(HasSubstr("equal columns")));
   EXPECT_THAT([&] { FrechetDistance(a.topRows(1), a); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(">= 2 rows")));
+              ThrowsMessage<ft::InputError>(HasSubstr(">= 2 rows")));
   FeatureMoments one;
   one.count = 1;
   EXPECT_THAT([&] { one.Covariance(); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("at least 2 samples")));
+              ThrowsMessage<ft::InputError>(HasSubstr("at least 2 samples")));
 }
 
 }  // namespace

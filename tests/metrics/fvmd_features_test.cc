@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -246,10 +246,10 @@ TEST(FvmdFeaturesTest, AccelNamesRoundTrip) {
 TEST(FvmdFeaturesTest, RejectsShortClipsAndTinyGrids) {
   const auto short_tracks = testing::RandomWalkTracks(2, 15, 8, 8, 6);
   EXPECT_THAT([&] { FvmdFeatures(short_tracks.View(), FvmdAccel::kReference); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("needs at least 16")));
+              ThrowsMessage<ft::InputError>(HasSubstr("needs at least 16")));
   const auto tiny = testing::RandomWalkTracks(2, 16, 3, 8, 7);
   EXPECT_THAT([&] { FvmdFeatures(tiny.View(), FvmdAccel::kReference); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("at least 4 x 4")));
+              ThrowsMessage<ft::InputError>(HasSubstr("at least 4 x 4")));
 }
 
 }  // namespace

@@ -3,8 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "metrics/frechet_distance.h"
 #include "tests/metrics/test_tracks.h"
 
@@ -112,11 +111,11 @@ TEST(FvmdTest, RejectsBadInputs) {
   const std::vector<Tracks> one_clip = {RandomWalkTracks(1, 16, 8, 8, 51)};
   const std::vector<Tracks> other_grid = {RandomWalkTracks(2, 16, 8, 4, 52)};
   EXPECT_THAT([&] { ComputeFvmd(Views(a), {}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("ground-truth scenes")));
+              ThrowsMessage<ft::InputError>(HasSubstr("ground-truth scenes")));
   EXPECT_THAT([&] { ComputeFvmd(Views(one_clip), Views(a)); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("fewer than 2 clips")));
+              ThrowsMessage<ft::InputError>(HasSubstr("fewer than 2 clips")));
   EXPECT_THAT([&] { ComputeFvmd(Views(other_grid), Views(a)); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("differ in [T, Gy, Gx]")));
+              ThrowsMessage<ft::InputError>(HasSubstr("differ in [T, Gy, Gx]")));
 }
 
 }  // namespace

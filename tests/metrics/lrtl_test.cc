@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
 
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -131,7 +131,7 @@ TEST(LrtlTest, NoScoredObjectGivesNaNAndBadIdsThrow) {
   EXPECT_TRUE(std::isnan(Lrtl(tracks.View(), ids.data())));
   ids[5] = -1;
   EXPECT_THAT([&] { LrtlValues(tracks.View(), ids.data()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("negative object id -1")));
+              ThrowsMessage<ft::InputError>(HasSubstr("negative object id -1")));
 }
 
 }  // namespace

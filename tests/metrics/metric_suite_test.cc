@@ -3,8 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "metrics/best_of_k.h"
 #include "metrics/fvmd.h"
 #include "metrics/kappa.h"
@@ -126,7 +125,7 @@ TEST(MetricSuiteTest, LrtlOnlyWithObjects) {
   std::vector<SceneTracks> mixed = split.Scenes(true);
   mixed[1].objects = nullptr;
   EXPECT_THAT([&] { ComputeMetricSuite(mixed); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("not for scene 1")));
+              ThrowsMessage<ft::InputError>(HasSubstr("not for scene 1")));
 }
 
 }  // namespace

@@ -2,8 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -27,9 +26,7 @@ TEST(MseMeanTest, MatchesDirectAverageOfMse) {
   EXPECT_NEAR(MseMean(pred.View(), gt.View()), sum / 6.0, 1e-12 * sum);
 }
 
-TEST(MseMeanTest, RejectsAnEmptyMatrix) {
-  EXPECT_THROW(MseMean(PairwiseMse{}), std::invalid_argument);
-}
+TEST(MseMeanTest, RejectsAnEmptyMatrix) { EXPECT_THROW(MseMean(PairwiseMse{}), ft::InputError); }
 
 }  // namespace
 }  // namespace ft::metrics

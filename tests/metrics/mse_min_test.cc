@@ -2,8 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "metrics/best_of_k.h"
 #include "metrics/mse_mean.h"
 #include "tests/metrics/test_tracks.h"
@@ -29,9 +28,7 @@ TEST(MseMinTest, LiesBetweenBestOfKAndMseMean) {
   EXPECT_EQ(MseMin(pred.View(), gt.View()), MseMin(m));
 }
 
-TEST(MseMinTest, RejectsAnEmptyMatrix) {
-  EXPECT_THROW(MseMin(PairwiseMse{}), std::invalid_argument);
-}
+TEST(MseMinTest, RejectsAnEmptyMatrix) { EXPECT_THROW(MseMin(PairwiseMse{}), ft::InputError); }
 
 }  // namespace
 }  // namespace ft::metrics

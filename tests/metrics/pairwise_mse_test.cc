@@ -3,8 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "tests/metrics/test_tracks.h"
 
 namespace ft::metrics {
@@ -72,10 +71,10 @@ TEST(PairwiseMseTest, RejectsMismatchedGrids) {
   const auto a = testing::RandomWalkTracks(2, 9, 6, 5, 6);
   const auto b = testing::RandomWalkTracks(2, 9, 5, 6, 7);
   EXPECT_THAT([&] { ComputePairwiseMse(a.View(), b.View()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("differ in [T, Gy, Gx]")));
+              ThrowsMessage<ft::InputError>(HasSubstr("differ in [T, Gy, Gx]")));
   const auto one_frame = testing::RandomWalkTracks(2, 1, 6, 5, 8);
   EXPECT_THAT([&] { ComputePairwiseMse(one_frame.View(), one_frame.View()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("needs at least 2")));
+              ThrowsMessage<ft::InputError>(HasSubstr("needs at least 2")));
 }
 
 }  // namespace

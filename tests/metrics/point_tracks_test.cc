@@ -2,8 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "tests/metrics/point_track_cases.h"
 
 namespace ft::metrics {
@@ -46,9 +45,9 @@ TEST(PointTracks, MovingPointsLeaveAOnePixelDiscAtSomeFrame) {
 
 TEST(PointTracks, MalformedPairsThrow) {
   PointVideo a(3, 2), b(3, 3), c(1, 2);
-  EXPECT_THROW(CheckPointTrackPair(testing::Pair(a, b)), std::invalid_argument);
-  EXPECT_THROW(CheckPointTrackPair(testing::Pair(c, c)), std::invalid_argument);
-  EXPECT_THROW(CheckPointTrackPair(PointTrackPair{}), std::invalid_argument);
+  EXPECT_THROW(CheckPointTrackPair(testing::Pair(a, b)), ft::InputError);
+  EXPECT_THROW(CheckPointTrackPair(testing::Pair(c, c)), ft::InputError);
+  EXPECT_THROW(CheckPointTrackPair(PointTrackPair{}), ft::InputError);
   EXPECT_NO_THROW(CheckPointTrackPair(testing::Pair(a, a)));
 }
 

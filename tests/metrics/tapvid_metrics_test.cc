@@ -2,8 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "metrics/jaccard.h"
 #include "metrics/points_within.h"
 #include "tests/metrics/point_track_cases.h"
@@ -57,7 +56,7 @@ TEST(TapVidMetrics, VideosWithAnEmptySubsetAreNotScored) {
   const TapVidResult r = ComputeTapVid({empty, some});
   EXPECT_EQ(r.scored, std::vector<int>{1});
   EXPECT_DOUBLE_EQ(r.mean.pts_within[2], 0.5);
-  EXPECT_THROW(ComputeTapVid({empty}), std::invalid_argument);
+  EXPECT_THROW(ComputeTapVid({empty}), ft::InputError);
 }
 
 }  // namespace

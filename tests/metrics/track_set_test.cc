@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
+#include "core/error.h"
 
 namespace ft::metrics {
 namespace {
@@ -26,20 +26,20 @@ TEST(TrackSetViewTest, ChecksNameTheCallerAndTheProblem) {
   std::vector<float> data(2 * 3 * 4 * 5 * 2);
   const TrackSetView v{data.data(), 2, 3, 4, 5};
   EXPECT_NO_THROW(CheckTrackSet(v, "x", 2, 3));
-  EXPECT_THAT([&] { CheckTrackSet(v, "metrics::Foo()", 1, 16); },
-              ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("metrics::Foo(): has 3 frames, needs at least 16")));
+  EXPECT_THAT(
+      [&] { CheckTrackSet(v, "metrics::Foo()", 1, 16); },
+      ThrowsMessage<ft::InputError>(HasSubstr("metrics::Foo(): has 3 frames, needs at least 16")));
   EXPECT_THAT([&] { CheckTrackSet(v, "f", 3); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("has 2 samples")));
+              ThrowsMessage<ft::InputError>(HasSubstr("has 2 samples")));
   EXPECT_THAT(
       [&] {
         CheckTrackSet(TrackSetView{nullptr, 1, 1, 1, 1}, "f");
       },
-      ThrowsMessage<std::invalid_argument>(HasSubstr("null track data")));
+      ThrowsMessage<ft::InputError>(HasSubstr("null track data")));
   const TrackSetView other{data.data(), 1, 3, 5, 4};
   EXPECT_NO_THROW(CheckSameGrid(v, TrackSetView{data.data(), 1, 3, 4, 5}, "f"));
   EXPECT_THAT([&] { CheckSameGrid(v, other, "f"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("[3, 4, 5] vs [3, 5, 4]")));
+              ThrowsMessage<ft::InputError>(HasSubstr("[3, 4, 5] vs [3, 5, 4]")));
 }
 
 }  // namespace
