@@ -16,6 +16,7 @@ std::string Format(const char* pattern, int value) {
 }  // namespace
 
 std::string SceneId(int index) { return Format("%05d", index); }
+std::string FutureName(int future) { return Format("f%03d", future); }
 
 fs::path ManifestPath(const fs::path& root) { return root / kManifestJson; }
 
@@ -50,7 +51,7 @@ fs::path DefaultViewerDir(const fs::path& root, const std::string& split) {
   return root / (split + ".view");
 }
 
-fs::path FutureFramesDir(int future) { return fs::path("frames") / Format("f%03d", future); }
+fs::path FutureFramesDir(int future) { return fs::path("frames") / FutureName(future); }
 
 fs::path FrameRgbPath(int future, int frame) {
   return FutureFramesDir(future) / Format("rgb_%05d.png", frame);

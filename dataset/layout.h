@@ -38,6 +38,8 @@ inline constexpr char kViewerPage[] = "index.html";
 
 // "%05d" of a scene index.
 std::string SceneId(int index);
+// "f%03d" of a future index: its folder in frames/, and the stem of its files elsewhere.
+std::string FutureName(int future);
 
 // ROOT/dataset.json.
 std::filesystem::path ManifestPath(const std::filesystem::path& root);

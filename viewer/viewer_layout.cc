@@ -1,38 +1,26 @@
 #include "viewer/viewer_layout.h"
 
-#include <cstdio>
-
 #include "dataset/layout.h"
 
 namespace ft::viewer {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string Numbered(const char* pattern, int value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
-
-}  // namespace
-
 fs::path DataDir() { return "data"; }
 fs::path DataStagingDir() { return ".data.staging"; }
 fs::path IndexScript() { return "index.js"; }
-fs::path ListPageScript(int page) { return fs::path("list") / Numbered("p%05d.js", page); }
+fs::path ListPageScript(int page) { return fs::path("list") / ("p" + dataset::SceneId(page) + ".js"); }
 fs::path SceneScript(const std::string& id) { return fs::path("scenes") / (id + ".js"); }
 
 fs::path FutureScript(const std::string& id, int future) {
-  return fs::path("scenes") / id / Numbered("f%03d.js", future);
+  return fs::path("scenes") / id / (dataset::FutureName(future) + ".js");
 }
 
 fs::path FutureDepthImage(const std::string& id, int future) {
-  return fs::path("scenes") / id / Numbered("f%03d_depth.png", future);
+  return fs::path("scenes") / id / (dataset::FutureName(future) + "_depth.png");
 }
 
 fs::path FutureFlowImage(const std::string& id, int future) {
-  return fs::path("scenes") / id / Numbered("f%03d_flow.png", future);
+  return fs::path("scenes") / id / (dataset::FutureName(future) + "_flow.png");
 }
 
 std::string UrlOf(const fs::path& relative) {

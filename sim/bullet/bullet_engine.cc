@@ -43,13 +43,19 @@ struct BulletEngine::HullCache {
   std::vector<Surface> surfaces;
   std::size_t points = 0;
 
+  // the vertices of `mesh`'s convex hull, scaled by `scale`
+  static std::vector<btVector3> HullVertices(const scenes::MeshShape& mesh, double scale) {
+    std::vector<btVector3> vertices;
+    vertices.reserve(mesh.hull.vertices.size());
+    for (const auto& v : mesh.hull.vertices) vertices.push_back(ToBt(scale * v));
+    return vertices;
+  }
+
   std::shared_ptr<btCollisionShape> Get(const scenes::ObjectSpec& o) {
     for (const Entry& e : entries) {
       if (e.mesh.get() == o.mesh.get() && e.scale == o.scale) return e.shape;
     }
-    std::vector<btVector3> vertices;
-    vertices.reserve(o.mesh->hull.vertices.size());
-    for (const auto& v : o.mesh->hull.vertices) vertices.push_back(ToBt(o.scale * v));
+    std::vector<btVector3> vertices = HullVertices(*o.mesh, o.scale);
     if (points + vertices.size() > kMaxPoints) {
       entries.clear();
       surfaces.clear();
@@ -69,9 +75,7 @@ struct BulletEngine::HullCache {
     for (const Surface& s : surfaces) {
       if (s.mesh.get() == o.mesh.get()) return s.surface;
     }
-    std::vector<btVector3> vertices;
-    vertices.reserve(o.mesh->hull.vertices.size());
-    for (const auto& v : o.mesh->hull.vertices) vertices.push_back(ToBt(v));
+    const std::vector<btVector3> vertices = HullVertices(*o.mesh, 1.0);
     std::vector<std::array<int, 3>> faces;
     faces.reserve(o.mesh->hull.triangles.size());
     for (const auto& t : o.mesh->hull.triangles) faces.push_back({t.x(), t.y(), t.z()});

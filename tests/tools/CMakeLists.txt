@@ -3,23 +3,19 @@ ft_add_test(generate_dataset_cli_test LIBS ft::core)
 add_dependencies(generate_dataset_cli_test generate-dataset)
 
 # run-benchmark score: bad inputs and the report, through the built binary
-if(TARGET run-benchmark)
-  ft_add_test(run_benchmark_score_test LIBS ft::core ft::metrics)
-  add_dependencies(run_benchmark_score_test run-benchmark)
-  ft_add_test(run_benchmark_track_score_test LIBS ft::core)
-  add_dependencies(run_benchmark_track_score_test run-benchmark)
-endif()
+ft_add_test(run_benchmark_score_test LIBS ft::core ft::metrics)
+add_dependencies(run_benchmark_score_test run-benchmark)
+ft_add_test(run_benchmark_track_score_test LIBS ft::core)
+add_dependencies(run_benchmark_track_score_test run-benchmark)
 
 # run-benchmark end to end: a tiny generated dataset, every method, the leaderboard files,
 # bad external predictions; and the HTML report rendered in headless Chromium
-if(TARGET run-benchmark)
-  ft_add_test(run_benchmark_e2e_test LIBS ft::core)
-  add_dependencies(run_benchmark_e2e_test run-benchmark generate-dataset)
-  ft_add_test(run_benchmark_tracking_test LIBS ft::core ft::benchmarks)
-  add_dependencies(run_benchmark_tracking_test run-benchmark generate-dataset)
-  ft_add_test(run_benchmark_browser_test LIBS ft::core LABELS browser)
-  add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
-endif()
+ft_add_test(run_benchmark_e2e_test LIBS ft::core)
+add_dependencies(run_benchmark_e2e_test run-benchmark generate-dataset)
+ft_add_test(run_benchmark_tracking_test LIBS ft::core ft::benchmarks)
+add_dependencies(run_benchmark_tracking_test run-benchmark generate-dataset)
+ft_add_test(run_benchmark_browser_test LIBS ft::core LABELS browser)
+add_dependencies(run_benchmark_browser_test run-benchmark generate-dataset)
 
 # generate-dataset view: the page driven in headless Chromium (slider, futures, layers), the drawn
 # tracks against tracks.npy, and a 1,000-scene split that loads only the scene shown
@@ -34,7 +30,7 @@ if(TARGET train-forecaster)
 endif()
 
 # a learned method trained on other data than the split's: its rows marked in every file
-if(TARGET run-benchmark AND FT_WITH_TORCH)
+if(FT_WITH_TORCH)
   ft_add_test(run_benchmark_provenance_test LIBS ft::core)
   add_dependencies(run_benchmark_provenance_test run-benchmark generate-dataset)
 endif()
@@ -48,32 +44,24 @@ ft_add_test(run_benchmark_shard_test LIBS ft::core)
 add_dependencies(run_benchmark_shard_test run-benchmark generate-dataset)
 
 # run-benchmark killed while it makes predictions and rerun: finished ones are reused
-if(TARGET run-benchmark)
-  ft_add_test(run_benchmark_resume_test LIBS ft::core LABELS slow)
-  add_dependencies(run_benchmark_resume_test run-benchmark generate-dataset)
-endif()
+ft_add_test(run_benchmark_resume_test LIBS ft::core LABELS slow)
+add_dependencies(run_benchmark_resume_test run-benchmark generate-dataset)
 
 # a real full (tmpfs), read-only or wrong output location: exit 2 with the reason, reruns
 # identical once the fault is gone (needs root to mount; skipped otherwise)
-if(TARGET run-benchmark)
-  add_test(NAME disk_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_faults_test.sh
-                                    ${CMAKE_BINARY_DIR}/bin)
-  set_tests_properties(disk_faults PROPERTIES LABELS "fast" SKIP_RETURN_CODE 77 TIMEOUT 300)
-endif()
+add_test(NAME disk_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_faults_test.sh
+                                  ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(disk_faults PROPERTIES LABELS "fast" SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # hostile files (npy, JSON, meshes, FIFOs, devices, symlink loops) given to the real tools:
 # exit 2 within a second, naming the file
-if(TARGET run-benchmark)
-  ft_add_test(hostile_files_test LIBS ft::core)
-  add_dependencies(hostile_files_test run-benchmark generate-dataset)
-endif()
+ft_add_test(hostile_files_test LIBS ft::core)
+add_dependencies(hostile_files_test run-benchmark generate-dataset)
 
 # what the tools load at start-up, and the libraries they load on demand
-if(TARGET run-benchmark)
-  add_test(NAME tools_startup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_test.sh
-                                      ${CMAKE_BINARY_DIR}/bin)
-  set_tests_properties(tools_startup PROPERTIES LABELS "fast" TIMEOUT 300)
-endif()
+add_test(NAME tools_startup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_test.sh
+                                    ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(tools_startup PROPERTIES LABELS "fast" TIMEOUT 300)
 
 # one writer per part: a held folder or shard refuses generate-dataset, merge, run-benchmark
 # and train-forecaster before they write; another shard runs beside it
