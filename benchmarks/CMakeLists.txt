@@ -24,6 +24,7 @@ ft_add_library(benchmarks
     tracker_registry.cc
     point_tracking.cc
     forecaster_registry.cc
+    method_availability.cc
     method_scoring.cc
     split_statistics.cc
     run_versions.cc

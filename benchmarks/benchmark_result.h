@@ -69,6 +69,9 @@ struct SplitScore {
   int grid_y = 0;
   int grid_x = 0;
   std::vector<MethodScore> methods;
+  // "name: reason" for the methods that cannot run on this split (a method that reads frame 1
+  // on a split that did not keep it: method_availability.h); they have no row
+  std::vector<std::string> methods_not_run;
   // the point-tracking table: the trackers run, and "name: reason" for those that could not
   // run on this split (a built-in tracker that needs frames the split did not keep)
   std::vector<TrackerScore> trackers;

@@ -7,6 +7,7 @@
 
 #include "benchmarks/eval_data.h"
 #include "benchmarks/forecaster_registry.h"
+#include "benchmarks/method_availability.h"
 #include "benchmarks/method_scoring.h"
 #include "benchmarks/point_tracking.h"
 #include "benchmarks/prediction_cache.h"
@@ -32,8 +33,11 @@ double SecondsSince(Clock::time_point t0) {
 
 std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
 
-// The run's predictions: [split][method][scene].
+// The run's predictions: [split][method][scene]; none for a method not run on the split.
 using Plan = std::vector<std::vector<std::vector<ScenePrediction>>>;
+
+// Per split and method, why the method cannot run there ("" when it can: NotRunReason).
+using NotRun = std::vector<std::vector<std::string>>;
 
 // One prediction still to make.
 struct Todo {
@@ -141,14 +145,33 @@ ForecastInput MakeInput(const EvalSplit& split, const EvalScene& scene, const Ru
   return in;
 }
 
+// Which method runs on which split, decided from what each reads and each split kept; an
+// InputError when no method can run on any split.
+NotRun DecideNotRun(const std::vector<EvalSplit>& splits,
+                    const std::vector<ResolvedMethod>& methods) {
+  NotRun not_run(splits.size(), std::vector<std::string>(methods.size()));
+  bool any = false;
+  std::string reasons;
+  for (std::size_t s = 0; s < splits.size(); ++s) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      not_run[s][m] = NotRunReason(methods[m], splits[s]);
+      any = any || not_run[s][m].empty();
+      if (!not_run[s][m].empty()) reasons += (reasons.empty() ? "" : "; ") + not_run[s][m];
+    }
+  }
+  if (!any) throw InputError("--methods: no method can run on the splits asked: " + reasons);
+  return not_run;
+}
+
 // Every (split, method, scene) with its cache slot, and which of them are already done.
 Plan PlanPredictions(const RunConfig& config, const std::vector<EvalSplit>& splits,
-                     const std::vector<ResolvedMethod>& methods, std::vector<Todo>* todo,
-                     int* other_shards) {
+                     const std::vector<ResolvedMethod>& methods, const NotRun& not_run,
+                     std::vector<Todo>* todo, int* other_shards) {
   long long g = 0;  // the prediction's place in (split, method, scene) order
   Plan plan(splits.size(), std::vector<std::vector<ScenePrediction>>(methods.size()));
   for (std::size_t s = 0; s < splits.size(); ++s) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (!not_run[s][m].empty()) continue;
       for (std::size_t i = 0; i < splits[s].scenes.size(); ++i) {
         const EvalScene& scene = splits[s].scenes[i];
         const ForecastInput input = MakeInput(splits[s], scene, config, methods[m].inputs);
@@ -204,6 +227,7 @@ void Predict(const RunConfig& config, const std::vector<EvalSplit>& splits,
 
 SplitScore ScoreSplit(const EvalSplit& split, const dataset::DataIdentity& identity,
                       const std::vector<ResolvedMethod>& methods,
+                      const std::vector<std::string>& not_run,
                       const std::vector<std::vector<ScenePrediction>>& predictions,
                       const metrics::MetricSuiteOptions& suite) {
   const EvalScene& first = split.scenes.front();
@@ -217,6 +241,10 @@ SplitScore ScoreSplit(const EvalSplit& split, const dataset::DataIdentity& ident
   out.grid_y = first.grid_y();
   out.grid_x = first.grid_x();
   for (std::size_t m = 0; m < methods.size(); ++m) {
+    if (!not_run[m].empty()) {
+      out.methods_not_run.push_back(not_run[m]);
+      continue;
+    }
     out.methods.push_back(ScoreMethod(split, methods[m], predictions[m], suite));
     if (methods[m].trained_on) {
       out.methods.back().trained_on = methods[m].trained_on;
@@ -261,21 +289,23 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
     }
   }
 
-  // what each method reads is checked in full before any work starts
-  for (const EvalSplit& split : splits) {
-    for (const ResolvedMethod& m : methods) {
-      for (const EvalScene& scene : split.scenes) {
-        m.check_input(MakeInput(split, scene, config, m.inputs));
+  // which method runs on which split, and what each reads, checked in full before any work
+  const NotRun not_run = DecideNotRun(splits, methods);
+  std::size_t total = 0;  // predictions of the run
+  for (std::size_t s = 0; s < splits.size(); ++s) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (!not_run[s][m].empty()) continue;
+      for (const EvalScene& scene : splits[s].scenes) {
+        methods[m].check_input(MakeInput(splits[s], scene, config, methods[m].inputs));
       }
+      total += splits[s].scenes.size();
     }
-    CheckTrackerInputs(split, trackers);
+    CheckTrackerInputs(splits[s], trackers);
   }
 
   // the predictions not in the cache yet
   std::vector<Todo> todo;
-  Plan plan = PlanPredictions(config, splits, methods, &todo, &result.other_shards);
-  std::size_t total = 0;
-  for (const EvalSplit& split : splits) total += split.scenes.size() * methods.size();
+  Plan plan = PlanPredictions(config, splits, methods, not_run, &todo, &result.other_shards);
   result.computed = static_cast<int>(todo.size());
   result.reused = static_cast<int>(total - todo.size()) - result.other_shards;
   Predict(config, splits, methods, todo, &plan);
@@ -296,7 +326,7 @@ BenchmarkResult RunBenchmark(const RunConfig& config_in) {
     }
     result.splits.push_back(ScoreSplit(splits[s],
                                        dataset::DataIdentity::OfSplit(manifest, splits[s].name),
-                                       methods, plan[s], suite));
+                                       methods, not_run[s], plan[s], suite));
     for (const MethodScore& m : result.splits.back().methods) {
       if (m.data_differences.empty()) continue;
       result.warnings.push_back(m.name + " on " + splits[s].name + ": trained on other data (" +

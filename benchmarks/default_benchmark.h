@@ -1,8 +1,9 @@
 #pragma once
 // The embedded default: `run-benchmark` with no arguments. It generates (once) two small
 // evaluation splits (eval-id on movi-a, eval-ood on movi-a-ood) and a small training split
-// into a cache folder, then runs every built-in method that needs nothing the default data
-// lacks. The result goes back to the caller (run-benchmark writes its leaderboard).
+// into a cache folder, then runs every built-in method that needs no argument (those that
+// cannot be resolved, or read frames the data did not keep, are listed as not run). The result
+// goes back to the caller (run-benchmark writes its leaderboard).
 #include <filesystem>
 #include <string>
 

@@ -49,7 +49,7 @@ EvalScene LoadScene(const dataset::SceneFiles& files, int frames, bool with_fram
                      std::to_string(s.spec.camera.width) + " x " +
                      std::to_string(s.spec.camera.height) + " px (scene.json's camera)");
   }
-  if (with_frame1 && files.HasFrame(0, 1)) s.frame1 = files.ReadFrameRgb(0, 1);
+  if (with_frame1) s.frame1 = files.ReadFrameRgb(0, 1);
 
   // the true futures, and the object ids under the query grid
   s.tracks = files.ReadTracks();
@@ -74,8 +74,10 @@ EvalSplit LoadEvalSplit(const dataset::Manifest& manifest, const std::string& sp
   out.engine = entry.engine;
   out.engine_version = entry.engine_version;
   out.preset = entry.preset;
+  out.frames_kept = entry.frames_kept;
+  out.keeps_frame1 = entry.has_frames() && entry.has_output("rgb");
   for (const dataset::SceneFiles& files : dataset::SplitScenes(manifest, split)) {
-    out.scenes.push_back(LoadScene(files, entry.frames, with_frame1));
+    out.scenes.push_back(LoadScene(files, entry.frames, with_frame1 && out.keeps_frame1));
   }
   return out;
 }

@@ -37,7 +37,11 @@ struct EvalSplit {
   std::string name;    // "eval-id"
   std::string engine;  // the engine the data was simulated with ("bullet")
   std::string engine_version;
-  std::string preset;             // "movi-a"
+  std::string preset;       // "movi-a"
+  std::string frames_kept;  // the manifest's config.frames: "all" | "first" | "none"
+  // whether every scene has frame 1 of future 0 (frames/f000/rgb_00001.png): frames kept "all"
+  // with the rgb output
+  bool keeps_frame1 = false;
   std::vector<EvalScene> scenes;  // in index order
 };
 
@@ -45,8 +49,8 @@ struct EvalSplit {
 // checked by ft::dataset against the manifest (one T and grid per split); the benchmark adds
 // T >= 16, a grid of at least 4 x 4, at least two FVMD clips per scene (F * (T - 15) >= 2),
 // a scene.json whose timing and camera agree with the arrays, and at least one scene.
-// `with_frame1`: also load frame 1 of future 0 where it was kept. Throws ft::InputError naming
-// the file and what was expected.
+// `with_frame1`: also load frame 1 of future 0 when the split keeps it (keeps_frame1; a scene
+// missing it is an error). Throws ft::InputError naming the file and what was expected.
 EvalSplit LoadEvalSplit(const dataset::Manifest& manifest, const std::string& split,
                         bool with_frame1);
 

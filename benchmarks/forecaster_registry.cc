@@ -59,6 +59,8 @@ const Registry<MethodFactory>& Methods() {
     {"static", "every point stays at its query position", StaticMethod()},
 #if FT_WITH_TORCH
     {"forecaster", "the built-in latent flow-matching forecaster", ModelMethod("forecaster")},
+    {"forecaster-2f", "the built-in forecaster conditioned on frames 0 and 1 (data kept with "
+     "--frames all)", ModelMethod("forecaster-2f")},
     {"raw-flow", "flow matching on raw track coordinates, no VAE", ModelMethod("raw-flow")},
     {"regression", "deterministic network trained with MSE (the mean)", ModelMethod("regression")},
 #endif

@@ -3,7 +3,7 @@
 // (forecaster_registry.cc). A method is named on the command line by a spec:
 //   static | nearest-neighbour | oracle-resim:bullet | oracle-resim:ode
 //   | external:<name>=<dir>
-//   | forecaster | regression | raw-flow                  (builds with LibTorch)
+//   | forecaster | forecaster-2f | regression | raw-flow  (builds with LibTorch)
 // Resolving a spec does the one-time work (load a training index, check a folder or a
 // checkpoint) and returns a ResolvedMethod: what the leaderboard reports of the method and the
 // hooks the runner calls, each filled in by the method's own file. The runner treats every
@@ -26,13 +26,14 @@ namespace ft::benchmarks {
 struct MethodContext {
   std::filesystem::path data;         // dataset root (holds dataset.json)
   std::string train_split = "train";  // for methods that learn or retrieve from data
-  std::filesystem::path checkpoints;  // LibTorch methods: <checkpoints>/<variant>; empty:
+  std::filesystem::path checkpoints;  // LibTorch methods: <checkpoints>/<method>; empty:
                                       // the shipped checkpoints (model::ShippedCheckpoint)
 };
 
-// What a method reads of a scene besides frame 0, the camera and the query grid.
+// What a method reads of a scene besides frame 0, the camera and the query grid. A method is
+// not run on a split that lacks one of them (method_availability.h).
 struct MethodInputs {
-  bool frame1 = false;  // frame 1 of the first true future (data kept with --frames first|all)
+  bool frame1 = false;  // frame 1 of the first true future (data kept with --frames all)
   bool scene = false;   // the true scene description: a privileged method (an oracle)
 };
 
@@ -72,7 +73,8 @@ struct ResolvedMethod {
 struct MethodFactory {
   // true for entries whose spec carries an argument (external:<name>=<dir>)
   bool takes_argument = false;
-  // run by the embedded default when it resolves (needs nothing the default data lacks)
+  // tried by the embedded default (needs no argument): it runs where it resolves, on the
+  // splits that have what it reads (method_availability.h), and is listed as not run elsewhere
   bool in_default = false;
   std::function<ResolvedMethod(const std::string& argument, const MethodContext& context)> resolve;
 };

@@ -14,16 +14,16 @@ const TorchMethodsApi& TorchMethods() {
   return api;
 }
 
-MethodFactory ModelMethod(const std::string& variant) {
+MethodFactory ModelMethod(const std::string& name) {
   MethodFactory f;
   f.in_default = true;  // runs when its checkpoint exists
-  f.resolve = [variant](const std::string&, const MethodContext& context) {
+  f.resolve = [name](const std::string&, const MethodContext& context) {
     const TorchMethodsApi& torch = TorchMethods();  // loads LibTorch on first use
-    const fs::path checkpoint = context.checkpoints.empty() ? torch.shipped_checkpoint(variant)
-                                                            : context.checkpoints / variant;
-    ResolvedMethod m = NamedMethod(variant);
-    // a missing or broken checkpoint fails here
-    m.inputs.frame1 = torch.cond_frames(checkpoint) >= 2;
+    const fs::path checkpoint =
+        context.checkpoints.empty() ? torch.shipped_checkpoint(name) : context.checkpoints / name;
+    ResolvedMethod m = NamedMethod(name);
+    // a missing or broken checkpoint, or another model than the name's, fails here
+    m.inputs.frame1 = torch.checked_cond_frames(name, checkpoint) >= 2;
     m.make = [checkpoint, &torch] { return torch.make_forecaster(checkpoint); };
     m.trained_on = dataset::DataIdentity::OfCheckpoint(checkpoint);
     m.cache_key_fields = [checkpoint](const ForecastInput&) {

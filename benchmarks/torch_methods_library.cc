@@ -38,19 +38,19 @@ class ModelForecaster final : public Forecaster {
   fs::path checkpoint_;
 };
 
-fs::path ShippedCheckpoint(const std::string& variant) {
-  return model::ShippedCheckpoint(model::VariantFromName(variant));
-}
+fs::path ShippedCheckpoint(const std::string& name) { return model::ShippedCheckpoint(name); }
 
-int CondFrames(const fs::path& checkpoint) {
-  return model::TrackModel::Load(checkpoint).cond_frames();
+int CheckedCondFrames(const std::string& name, const fs::path& checkpoint) {
+  const model::TrackModel m = model::TrackModel::Load(checkpoint);
+  model::CheckShippedModel(model::FindShippedModel(name), m.config(), checkpoint);
+  return m.cond_frames();
 }
 
 std::unique_ptr<Forecaster> MakeForecaster(const fs::path& checkpoint) {
   return std::make_unique<ModelForecaster>(checkpoint);
 }
 
-const TorchMethodsApi kApi{&ShippedCheckpoint, &CondFrames, &MakeForecaster};
+const TorchMethodsApi kApi{&ShippedCheckpoint, &CheckedCondFrames, &MakeForecaster};
 
 }  // namespace
 

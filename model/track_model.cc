@@ -4,7 +4,6 @@
 
 #include <sstream>
 
-#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "model/network.h"
@@ -12,10 +11,6 @@
 namespace ft::model {
 
 namespace fs = std::filesystem;
-
-fs::path ShippedCheckpoint(Variant variant) {
-  return SharedDataDir() / "checkpoints" / VariantName(variant);
-}
 
 void SetNumThreads(int threads) {
   if (threads > 0) torch::set_num_threads(threads);

@@ -3,7 +3,7 @@
 // futures of a scene from its frame 0. No LibTorch type appears here, so callers (the
 // benchmark registry) need not include or link it directly.
 //
-//   auto f = ft::model::TrackModel::Load(ShippedCheckpoint(Variant::kLatentFlow));
+//   auto f = ft::model::TrackModel::Load(ShippedCheckpoint("forecaster"));
 //   f.CheckCompatible(/*frames=*/24, /*grid_y=*/32, /*grid_x=*/32, /*resolution=*/256);
 //   std::vector<float> tracks = f.Sample(frame0, /*k=*/64, /*seed=*/7);  // [K, T, Gy, Gx, 2]
 #include <cstdint>
@@ -15,12 +15,9 @@
 #include "core/png.h"
 #include "dataset/data_identity.h"
 #include "model/model_config.h"
+#include "model/shipped_models.h"  // ShippedCheckpoint(name), the folders to Load()
 
 namespace ft::model {
-
-// The folder of the shipped checkpoint of `variant`: SharedDataDir() / "checkpoints" /
-// VariantName(variant) (core/data_dir.h). ft::IoError when no shared data folder exists.
-std::filesystem::path ShippedCheckpoint(Variant variant);
 
 // Sets LibTorch's intra-op thread count (0: leave LibTorch's default).
 void SetNumThreads(int threads);

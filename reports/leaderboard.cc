@@ -187,6 +187,10 @@ std::string LeaderboardMarkdown(const Report& report) {
     for (const MethodScore& m : s.methods) {
       if (!m.data_differences.empty()) md << "\n‡ " << m.name << ": " << DataNote(m) << "\n";
     }
+    if (!s.methods_not_run.empty()) {
+      md << "\nNot run on this split:\n";
+      for (const std::string& n : s.methods_not_run) md << "- " << n << "\n";
+    }
     md << PointTrackingMarkdown(s);
   }
   md << "\n† privileged: reads the true scene (scene.json), so it is a reference, not a "
@@ -290,6 +294,8 @@ OrderedJson LeaderboardJson(const Report& report) {
                          {"scenes", scenes}});
     }
     sj["methods"] = methods;
+    // only when a method could not run here, so that other leaderboards keep their bytes
+    if (!s.methods_not_run.empty()) sj["methods_not_run"] = s.methods_not_run;
     sj["point_tracking"] = PointTrackingJson(s);
     splits.push_back(sj);
   }

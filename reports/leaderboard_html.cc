@@ -315,6 +315,9 @@ std::string LeaderboardHtml(const Report& report) {
       << Escape(split.engine) << ".</p>\n";
     const std::vector<std::size_t> order = DisplayOrder(split);
     Table(split, order, h);
+    for (const std::string& n : split.methods_not_run) {
+      h << "<p class=\"note not-run\">Not run on this split: " << Escape(n) << "</p>\n";
+    }
     h << "<div class=\"charts\">\n";
     for (const MetricColumn* col : metrics::TableColumns()) h << MetricChart(split, *col, order);
     h << "</div>\n" << PointTrackingHtml(split);

@@ -96,7 +96,10 @@ int main(int argc, char** argv) {
   bool list = false;
   app.add_option("--data", data,
                  "dataset root (holds dataset.json); without it: the embedded default");
-  app.add_option("--methods", run.methods, "comma-separated methods (see --list)")->delimiter(',');
+  app.add_option("--methods", run.methods,
+                 "comma-separated methods of: " + ft::benchmarks::Methods().NamesJoined() +
+                     " (--list describes them)")
+      ->delimiter(',');
   std::string trackers;
   app.add_option("--trackers", trackers,
                  "comma-separated built-in point trackers of the point-tracking table, or none "

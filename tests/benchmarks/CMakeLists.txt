@@ -14,3 +14,13 @@ ft_add_test(benchmarks_video_mapping_test SOURCES video_mapping_test.cc LIBS ft:
 ft_add_test(benchmarks_external_files_test SOURCES external_files_test.cc LIBS ft::benchmarks)
 # per-scene bootstrap intervals and the paired comparisons with the best method
 ft_add_test(benchmarks_split_statistics_test SOURCES split_statistics_test.cc LIBS ft::benchmarks)
+# the LibTorch methods resolved from a --checkpoints folder: tiny checkpoints trained with
+# train-forecaster on a split made with generate-dataset, 1 and 2 conditioning frames
+if(FT_WITH_TORCH AND TARGET train-forecaster)
+  ft_add_test(benchmarks_model_forecaster_test SOURCES model_forecaster_test.cc
+              LIBS ft::benchmarks ft::model)
+  add_dependencies(benchmarks_model_forecaster_test train-forecaster generate-dataset)
+endif()
+# which method runs on which split: what it reads against what the split kept
+ft_add_test(benchmarks_method_availability_test SOURCES method_availability_test.cc
+            LIBS ft::benchmarks)

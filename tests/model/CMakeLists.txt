@@ -4,3 +4,5 @@ ft_add_test(trainer_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES} THREADED)
 ft_add_test(trainer_slow_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES} LABELS slow)
 # the checkpoints shipped in model/checkpoints load, fit the defaults and sample
 ft_add_test(shipped_checkpoint_test LIBS ft::model ${TORCH_LIBRARIES})
+# the list of shipped checkpoints: names, the model each must hold, the refusals
+ft_add_test(shipped_models_test LIBS ft::model)

@@ -16,7 +16,7 @@ namespace {
 class ShippedCheckpointTest : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(ShippedCheckpointTest, LoadsFitsTheDefaultsAndSamples) {
-  const auto dir = ShippedCheckpoint(GetParam());
+  const auto dir = ShippedCheckpoint(VariantName(GetParam()));
   ASSERT_TRUE(std::filesystem::is_regular_file(dir / "config.json")) << dir;
   const Json j = ReadJsonFile(dir / "config.json");
   ASSERT_TRUE(j.contains("training"));

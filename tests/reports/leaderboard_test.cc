@@ -168,6 +168,41 @@ TEST(Leaderboard, HtmlRowsAreSortedByTheHeadlineMetricWithPrivilegedRowsApart) {
   EXPECT_LT(refs, c);
 }
 
+// Methods that could not run on a split are listed under its table in the markdown, the JSON
+// and the HTML, and only then: a leaderboard without any has the bytes it had before the list
+// existed. The CSV holds the rows of the methods that ran.
+TEST(Leaderboard, MethodsNotRunAreListedOnlyWhenThereAreAny) {
+  const Report plain = SmallReport();
+  const std::string md = LeaderboardMarkdown(plain);
+  EXPECT_THAT(md, Not(HasSubstr("Not run")));
+  EXPECT_FALSE(LeaderboardJson(plain).at("splits")[0].contains("methods_not_run"));
+  EXPECT_THAT(LeaderboardHtml(plain), Not(HasSubstr("not-run")));
+
+  Report r = SmallReport();
+  const std::string why =
+      "forecaster-2f: needs frame 1 of the true futures (frames/f000/rgb_00001.png); split "
+      "'eval-id' was kept with --frames first (generate it with --frames all)";
+  r.result.splits[0].methods_not_run = {why};
+  // the list is the markdown's only difference, placed after the split's table
+  std::string listed = LeaderboardMarkdown(r);
+  const std::string entry = "\nNot run on this split:\n- " + why + "\n";
+  const std::size_t at = listed.find(entry);
+  ASSERT_NE(at, std::string::npos) << listed;
+  EXPECT_GT(at, listed.find("| oracle-resim:bullet † (floor) | 1.25 |"));
+  EXPECT_EQ(listed.erase(at, entry.size()), md);
+  const OrderedJson split = LeaderboardJson(r).at("splits")[0];
+  EXPECT_EQ(split.at("methods_not_run"), OrderedJson::array({why}));
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : split.items()) keys.push_back(key);
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"name", "engine", "preset", "scenes", "futures", "frames",
+                                      "grid", "methods", "methods_not_run", "point_tracking"}));
+  EXPECT_THAT(LeaderboardHtml(r),
+              HasSubstr("<p class=\"note not-run\">Not run on this split: forecaster-2f: needs "
+                        "frame 1 of the true futures"));
+  EXPECT_EQ(LeaderboardCsv(r), LeaderboardCsv(plain));
+}
+
 TEST(Leaderboard, WritesAllFourFilesAndRemovesThem) {
   const fs::path out = benchmarks::testing::FreshTempDir("ft_reports_write");
   WriteLeaderboard(SmallReport(), out);

@@ -39,6 +39,13 @@ if(TARGET run-benchmark AND FT_WITH_TORCH)
   add_dependencies(run_benchmark_provenance_test run-benchmark generate-dataset)
 endif()
 
+# forecaster-2f: a tiny 2-frame checkpoint scored where the split kept frame 1, listed as not
+# run where it did not, the other rows unchanged
+if(TARGET run-benchmark AND TARGET train-forecaster)
+  ft_add_test(run_benchmark_two_frames_test LIBS ft::model ft::dataset ft::core ${TORCH_LIBRARIES})
+  add_dependencies(run_benchmark_two_frames_test run-benchmark generate-dataset train-forecaster)
+endif()
+
 # generate-dataset killed at 20 moments and rerun: byte-identical results (resume)
 ft_add_test(generate_dataset_resume_test LIBS ft::core LABELS slow)
 add_dependencies(generate_dataset_resume_test generate-dataset)
