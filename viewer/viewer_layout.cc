@@ -8,7 +8,9 @@ namespace fs = std::filesystem;
 fs::path DataDir() { return "data"; }
 fs::path DataStagingDir() { return ".data.staging"; }
 fs::path IndexScript() { return "index.js"; }
-fs::path ListPageScript(int page) { return fs::path("list") / ("p" + dataset::SceneId(page) + ".js"); }
+fs::path ListPageScript(int page) {
+  return fs::path("list") / ("p" + dataset::SceneId(page) + ".js");
+}
 fs::path SceneScript(const std::string& id) { return fs::path("scenes") / (id + ".js"); }
 
 fs::path FutureScript(const std::string& id, int future) {

@@ -27,6 +27,7 @@ struct ToolResult {
 // Runs a shell command line and collects its stdout (add 2>&1 for stderr).
 inline ToolResult RunShell(const std::string& cmd) {
   std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {-1, "cannot run: " + cmd};
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);

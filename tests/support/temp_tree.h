@@ -1,8 +1,10 @@
 #pragma once
-// Helpers shared by the tests that write dataset trees: temporary roots and whole-tree byte
+// Helpers shared by the tests that write files: temporary folders and whole-tree byte
 // comparison.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -26,6 +28,19 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// A fresh folder under the system temp dir named after `prefix`, the process and the running
+// test (removed first; left in place afterwards for a look at what a failed test wrote).
+inline std::filesystem::path FreshTempDir(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = prefix + "_" + std::to_string(::getpid());
+  if (info != nullptr) name += std::string("_") + info->test_suite_name() + "_" + info->name();
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 // Every regular file under `root`, by relative path, with its bytes.
 inline std::map<std::string, std::string> ReadTree(const std::filesystem::path& root) {

@@ -64,7 +64,7 @@ grep -q '"dis-flow"' lb-flow/leaderboard.json
 # --list names the LibTorch methods without loading them
 if [ "$torch" = 1 ]; then
   list=$("$bin/run-benchmark" --list)
-  for m in forecaster regression raw-flow; do
+  for m in forecaster forecaster-2f regression raw-flow; do
     grep -q "^$m	" <<<"$list" || fail "--list does not name $m"
   done
   # a LibTorch method loads its library (and LibTorch) on demand
