@@ -12,6 +12,7 @@
 #include "benchmarks/point_tracking.h"
 #include "benchmarks/prediction_cache.h"
 #include "benchmarks/run_versions.h"
+#include "benchmarks/score_arrays.h"
 #include "benchmarks/tracker_registry.h"
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -64,15 +65,8 @@ metrics::FvmdAccel Validate(const RunConfig& config) {
     throw InputError("--samples: expected 1..65536 samples per scene, got " +
                      std::to_string(config.samples));
   }
-  if (config.threads < 0) {
-    throw InputError("--threads: expected 0 (all cores) or a positive count, got " +
-                     std::to_string(config.threads));
-  }
-  metrics::FvmdAccel accel = metrics::FvmdAccel::kReference;
-  if (!metrics::ParseFvmdAccel(config.fvmd_accel, &accel)) {
-    throw InputError("--fvmd-accel: unknown variant '" + config.fvmd_accel +
-                     "', expected one of: reference, second-difference");
-  }
+  // --fvmd-accel and --threads as `run-benchmark score` checks them
+  const metrics::FvmdAccel accel = CheckScoreOptions(config.fvmd_accel, config.threads);
   if (config.out.empty()) throw InputError("--out: a report folder is required");
   return accel;
 }
@@ -139,8 +133,7 @@ ForecastInput MakeInput(const EvalSplit& split, const EvalScene& scene, const Ru
   in.grid_x = scene.grid_x();
   in.query = QueryGrid(in.camera.width, in.camera.height, in.grid_y, in.grid_x);
   in.samples = config.samples;
-  in.seed = DeriveSeed(DeriveSeed(config.seed, HashString(split.name)),
-                       static_cast<std::uint64_t>(scene.index));
+  in.seed = SceneSeed(config.seed, split.name, static_cast<std::uint64_t>(scene.index));
   in.scene = needs.scene ? &scene.spec : nullptr;
   return in;
 }

@@ -9,7 +9,6 @@
 // first K true futures of each scene (latent-flow checkpoints only): how much of the futures'
 // detail and spread the decoder keeps.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -18,81 +17,18 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
-#include "core/npy.h"
-#include "core/rng.h"
 #include "core/stop_signal.h"
 #include "core/tool_main.h"
 #include "core/version.h"
 #include "core/writer_lock.h"
 #include "dataset/manifest.h"
-#include "dataset/scene_files.h"
-#include "model/track_model.h"
+#include "model/sample_split.h"
 #include "model/train_stages.h"
 #include "model/trainer.h"
 
 namespace {
 
 constexpr char kTool[] = "train-forecaster";
-
-struct SampleConfig {
-  std::filesystem::path checkpoint, data, pred, gt, objects;
-  std::string split = "eval-id";
-  int k = 64;
-  std::uint64_t seed = 0;
-  int threads = 2;
-  int max_scenes = 0;
-  bool reconstruct = false;
-};
-
-int RunSample(const SampleConfig& c) {
-  ft::model::SetNumThreads(c.threads);
-  const ft::model::TrackModel f = ft::model::TrackModel::Load(c.checkpoint);
-  const ft::dataset::Manifest manifest = ft::dataset::Manifest::Read(c.data);
-  const ft::dataset::SplitEntry& split = manifest.Split(c.split);
-  std::vector<ft::dataset::SceneFiles> scenes = ft::dataset::SplitScenes(manifest, c.split);
-  if (c.max_scenes > 0 && static_cast<int>(scenes.size()) > c.max_scenes)
-    scenes.erase(scenes.begin() + c.max_scenes, scenes.end());
-  if (scenes.empty()) throw ft::InputError("split '" + c.split + "' is empty");
-  f.CheckCompatible(split.frames, split.grid, split.grid, split.width);
-  if (c.reconstruct && split.futures < c.k)
-    throw ft::InputError("--reconstruct: split '" + c.split + "' has " +
-                         std::to_string(split.futures) + " futures per scene, fewer than --k " +
-                         std::to_string(c.k));
-  const int t = f.frames(), g = f.grid();
-  const std::int64_t per = static_cast<std::int64_t>(t) * g * g * 2;
-  std::vector<float> pred, gt;
-  std::vector<std::uint8_t> objects;
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    const ft::dataset::SceneFiles& scene = scenes[i];
-    const ft::Image8 frame = scene.ReadImage();
-    const auto t0 = std::chrono::steady_clock::now();
-    ft::NpyArray a;
-    if (!c.gt.empty() || c.reconstruct) a = scene.ReadTracks();
-    std::vector<float> s;
-    if (c.reconstruct) {
-      const std::vector<float> truth(a.Data<float>(), a.Data<float>() + c.k * per);
-      s = f.Reconstruct({frame}, truth, c.k);
-    } else {
-      s = f.Sample(frame, c.k, ft::DeriveSeed(c.seed, i));
-    }
-    std::printf("scene %s: %d %s in %.1f s\n", scene.id().c_str(), c.k,
-                c.reconstruct ? "reconstructions" : "samples",
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    pred.insert(pred.end(), s.begin(), s.end());
-    if (!c.gt.empty()) gt.insert(gt.end(), a.Data<float>(), a.Data<float>() + a.NumElements());
-    if (!c.objects.empty()) {
-      const ft::NpyArray o = scene.ReadQueryObjects();
-      objects.insert(objects.end(), o.Data<std::uint8_t>(), o.Data<std::uint8_t>() + g * g);
-    }
-  }
-  const std::int64_t n = static_cast<std::int64_t>(scenes.size());
-  ft::WriteNpy(c.pred, {n, c.k, t, g, g, 2}, pred);
-  if (!c.gt.empty()) ft::WriteNpy(c.gt, {n, split.futures, t, g, g, 2}, gt);
-  if (!c.objects.empty()) ft::WriteNpy(c.objects, {n, g, g}, objects);
-  std::printf("wrote %s [%lld, %d, %d, %d, %d, 2]\n", c.pred.string().c_str(),
-              static_cast<long long>(n), c.k, t, g, g);
-  return ft::kExitSuccess;
-}
 
 // "vae,forecaster,..." into stage names (empty items skipped).
 std::vector<std::string> SplitList(const std::string& list) {
@@ -154,14 +90,16 @@ int main(int argc, char** argv) {
   app.add_option("--stop-after-steps", cfg.stop_after_steps,
                  "stop, checkpointed, after this many steps of this run (0: run to the end)")
       ->capture_default_str();
-  SampleConfig sc;
+  model::SampleSplitConfig sc;
   CLI::App* sample = app.add_subcommand("sample", "write a checkpoint's samples for a split");
   sample->footer(ft::ExitCodeHelp());
   sample->add_option("--checkpoint", sc.checkpoint, "checkpoint folder")->required();
   sample->add_option("--data", sc.data, "dataset root")->required();
   sample->add_option("--split", sc.split, "split")->capture_default_str();
   sample->add_option("--k", sc.k, "samples per scene")->capture_default_str();
-  sample->add_option("--seed", sc.seed, "seed (scene i uses DeriveSeed(seed, i))")
+  sample
+      ->add_option("--seed", sc.seed,
+                   "seed (scene s samples with SceneSeed(seed, split, s), as in run-benchmark)")
       ->capture_default_str();
   sample->add_option("--threads", sc.threads, "LibTorch threads")->capture_default_str();
   sample->add_option("--max-scenes", sc.max_scenes, "at most this many scenes (0: all)");
@@ -177,7 +115,10 @@ int main(int argc, char** argv) {
     return ft::ReportFailure(kTool, ft::kExitBadInput, std::string(e.what()) + " (see --help)");
   }
   if (sample->parsed())
-    return ft::RunToolBody(std::string(kTool) + " sample", [&] { return RunSample(sc); });
+    return ft::RunToolBody(std::string(kTool) + " sample", [&] {
+      model::SampleSplit(sc, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+      return ft::kExitSuccess;
+    });
   // SIGINT, SIGTERM: the stage saves its state and the run stops cleanly (core/stop_signal.h)
   ft::InstallStopHandlers();
   return ft::RunToolBody(kTool, [&] {

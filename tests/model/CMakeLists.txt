@@ -6,3 +6,6 @@ ft_add_test(trainer_slow_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES} LABE
 ft_add_test(shipped_checkpoint_test LIBS ft::model ${TORCH_LIBRARIES})
 # the list of shipped checkpoints: names, the model each must hold, the refusals
 ft_add_test(shipped_models_test LIBS ft::model)
+# train-forecaster sample's library side: the scene seeds, frame 1 of 2-frame checkpoints
+ft_add_test(sample_split_test LIBS ft::model ft::dataset ft::core)
+add_dependencies(sample_split_test train-forecaster generate-dataset)
