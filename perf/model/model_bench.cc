@@ -1,5 +1,5 @@
 // Speed of the track model on this machine (docs/forecaster.md: 64 futures of one scene in
-// <= 30 s, the training recipe in <= 2 h on 2 cores).
+// <= 15 s, the training recipe in <= 2 h on 2 cores, a shipped checkpoint loaded in < 1 s).
 //   build/perf/model_bench                        the shipped architecture (the recipe.json of
 //                                                 core/data_dir.h's SharedDataDir()), 2 threads
 //   FT_MODEL_BENCH_CONFIG=cfg.json model_bench    another architecture (a train-forecaster
@@ -15,6 +15,8 @@
 #include "core/data_dir.h"
 #include "core/json_io.h"
 #include "model/network.h"
+#include "model/shipped_models.h"
+#include "model/track_model.h"
 #include "model/train_config.h"
 
 namespace ft::model {
@@ -84,6 +86,17 @@ void BM_Sample64(benchmark::State& state) {
   state.SetLabel(VariantName(v));
 }
 BENCHMARK(BM_Sample64)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Loading a shipped checkpoint (config.json, the weights' checksum, the tensors), as every
+// run of a LibTorch method does once per worker thread; arg: its place in ShippedModels().
+void BM_LoadShipped(benchmark::State& state) {
+  SetThreads();
+  const ShippedModel& m = ShippedModels().at(static_cast<std::size_t>(state.range(0)));
+  const std::filesystem::path dir = ShippedCheckpoint(m.name);
+  for (auto _ : state) benchmark::DoNotOptimize(TrackModel::Load(dir));
+  state.SetLabel(m.name);
+}
+BENCHMARK(BM_LoadShipped)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // One training step (forward, backward, AdamW) at batch 16 for the VAE (arg 3) or a
 // denoiser variant (args 0..2).
