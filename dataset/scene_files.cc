@@ -80,6 +80,19 @@ Image8 SceneFiles::ReadFrameMask(int future, int frame) const {
   return ReadImageFile(FrameMaskPath(future, frame), 1);
 }
 
+std::vector<Image8> SceneFiles::ReadConditioningFrames(int count) const {
+  std::vector<Image8> frames{ReadImage()};
+  if (count >= 2) {
+    if (!HasFrame(0, 1)) {
+      throw InputError(Quote(Path(FrameRgbPath(0, 1))) +
+                       ": conditioning on frames 0 and 1 needs frame 1 of future 0, which the "
+                       "split did not keep (generate it with --frames all)");
+    }
+    frames.push_back(ReadFrameRgb(0, 1));
+  }
+  return frames;
+}
+
 void SceneFiles::CheckArray(const std::string& name, const std::string& dtype,
                             const std::vector<std::int64_t>& shape) const {
   const std::int64_t f = split_.futures, t = split_.frames, g = split_.grid, n = scene_.objects;

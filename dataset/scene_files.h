@@ -4,6 +4,7 @@
 // naming the file and what was expected; a file that cannot be read is ft::IoError.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/json_io.h"
 #include "core/npy.h"
@@ -58,6 +59,9 @@ class SceneFiles {
   // frames/fFFF/rgb_TTTTT.png (RGB) and mask_TTTTT.png (ids), width x height.
   Image8 ReadFrameRgb(int future, int frame) const;
   Image8 ReadFrameMask(int future, int frame) const;
+  // The frames a forecaster conditions on: frame 0 (image.png), and with `count` 2 also frame 1
+  // of future 0; ft::InputError naming frames/f000/rgb_00001.png when the split did not keep it.
+  std::vector<Image8> ReadConditioningFrames(int count) const;
 
   // The optional outputs of future `future` (split().has_output("depth"), ...):
   // frames/fFFF/depth.npy, float32 [T, H, W] (m, +inf where nothing is hit);

@@ -7,30 +7,11 @@
 #include "core/error.h"
 #include "core/npy.h"
 #include "core/rng.h"
-#include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "dataset/scene_files.h"
 #include "model/track_model.h"
 
 namespace ft::model {
-
-namespace {
-
-// The frames the checkpoint conditions on: frame 0, and frame 1 of the first future.
-std::vector<Image8> ConditioningFrames(const TrackModel& model, const dataset::SceneFiles& scene) {
-  std::vector<Image8> frames{scene.ReadImage()};
-  if (model.cond_frames() >= 2) {
-    if (!scene.HasFrame(0, 1)) {
-      throw InputError("the checkpoint conditions on frames 0 and 1; " +
-                       scene.Path(dataset::FrameRgbPath(0, 1)).string() +
-                       " is missing (generate the split with --frames all)");
-    }
-    frames.push_back(scene.ReadFrameRgb(0, 1));
-  }
-  return frames;
-}
-
-}  // namespace
 
 void SampleSplit(const SampleSplitConfig& c, const std::function<void(const std::string&)>& log) {
   SetNumThreads(c.threads);
@@ -50,7 +31,7 @@ void SampleSplit(const SampleSplitConfig& c, const std::function<void(const std:
   std::vector<float> pred, gt;
   std::vector<std::uint8_t> objects;
   for (const dataset::SceneFiles& scene : scenes) {
-    const std::vector<Image8> frames = ConditioningFrames(model, scene);
+    const std::vector<Image8> frames = scene.ReadConditioningFrames(model.cond_frames());
     const auto t0 = std::chrono::steady_clock::now();
     NpyArray a;
     if (!c.gt.empty() || c.reconstruct) a = scene.ReadTracks();

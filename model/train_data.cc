@@ -75,14 +75,9 @@ TrainData LoadTrainData(const fs::path& root, const std::string& split, const Mo
   std::vector<torch::Tensor> images(n), tracks(n);
   ParallelFor(n, std::max(1, threads), [&](int64_t i) {
     const dataset::SceneFiles& scene = scenes[i];
-    std::vector<torch::Tensor> frames{ImageToUint8(scene.ReadImage(), c)};
-    if (c.cond_frames == 2) {
-      if (!scene.HasFrame(0, 1))
-        throw InputError(kWhere + std::string("2-frame conditioning needs ") +
-                         scene.Path(dataset::FrameRgbPath(0, 1)).string() +
-                         " (generate the split with --frames all)");
-      frames.push_back(ImageToUint8(scene.ReadFrameRgb(0, 1), c));
-    }
+    std::vector<torch::Tensor> frames;
+    for (const Image8& im : scene.ReadConditioningFrames(c.cond_frames))
+      frames.push_back(ImageToUint8(im, c));
     images[i] = torch::stack(frames);
     const NpyArray a = scene.ReadTracks();
     const float* p = a.Data<float>();
