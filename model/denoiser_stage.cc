@@ -96,7 +96,7 @@ StageResult TrainDenoiser(const TrainStage& stage, StageContext& context, Object
   run.params = net->denoiser->parameters();
   run.state_module = net->denoiser.get();
   run.loss = [&](int, std::uint64_t seed) {
-    Batch b = MakeBatch(context.data, settings.batch_size, seed, device);
+    Batch b = MakeBatch(context.data, settings.batch_size, seed, device, settings.flip);
     torch::Tensor x1;
     {
       torch::NoGradGuard no_grad;

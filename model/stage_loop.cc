@@ -29,7 +29,7 @@ namespace {
 // Removes the weights and optimizer files of `dir` (named by step, and their temporaries)
 // other than `keep`, and those of a state saved before files were named by step.
 void RemoveOtherStateFiles(const fs::path& dir, const std::vector<std::string>& keep) {
-  static const std::regex kStateFile(R"((weights|optimizer)(-[0-9]+)?\.pt(\.tmp\..*)?)");
+  static const std::regex kStateFile(R"((weights|optimizer|average)(-[0-9]+)?\.pt(\.tmp\..*)?)");
   std::error_code ec;
   std::vector<fs::path> old;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
@@ -49,6 +49,58 @@ double LearningRate(const StageConfig& s, int step) {
   const double f = s.lr_final_fraction + (1 - s.lr_final_fraction) * 0.5 * (1 + std::cos(M_PI * p));
   return s.lr * f;
 }
+
+// The exponential moving average of a stage's parameters (StageConfig::ema_decay).
+class WeightAverage {
+ public:
+  WeightAverage(const std::vector<torch::Tensor>& params, double decay)
+      : params_(params), decay_(decay) {
+    torch::NoGradGuard no_grad;
+    for (const auto& p : params_) average_.push_back(p.detach().clone());
+  }
+  bool on() const { return decay_ > 0; }
+  // after optimiser step `step` (0-based)
+  void Update(int step) {
+    torch::NoGradGuard no_grad;
+    const double d = std::min(decay_, (1.0 + step) / (10.0 + step));
+    for (std::size_t i = 0; i < params_.size(); ++i)
+      average_[i].mul_(d).add_(params_[i].detach(), 1 - d);
+  }
+  // Swaps the parameters' values with the average's (twice restores them).
+  void Swap() {
+    torch::NoGradGuard no_grad;
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      torch::Tensor weights = params_[i].detach().clone();
+      params_[i].detach().copy_(average_[i]);
+      average_[i].copy_(weights);
+    }
+  }
+  void Save(const fs::path& file) const {
+    torch::serialize::OutputArchive archive;
+    for (std::size_t i = 0; i < average_.size(); ++i)
+      archive.write("average." + std::to_string(i), average_[i]);
+    WriteFileAtomic(file, SerializeArchive(archive, "cannot write " + file.string()));
+  }
+  void Load(const fs::path& file) {
+    try {
+      torch::serialize::InputArchive archive;
+      archive.load_from(file.string());
+      for (std::size_t i = 0; i < average_.size(); ++i) {
+        torch::Tensor t;
+        archive.read("average." + std::to_string(i), t);
+        if (t.sizes() != average_[i].sizes()) throw InputError("");
+        average_[i].copy_(t);
+      }
+    } catch (const std::exception&) {
+      throw InputError("cannot read " + file.string() + " (the weights' moving average)");
+    }
+  }
+
+ private:
+  std::vector<torch::Tensor> params_;
+  double decay_;
+  std::vector<torch::Tensor> average_;
+};
 
 }  // namespace
 
@@ -101,6 +153,7 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
   int step = 0;
   std::deque<double> recent;
   OrderedJson history = OrderedJson::array();
+  WeightAverage average(run.params, run.stage.ema_decay);
 
   // resume from the last checkpoint of this stage
   if (cfg.resume && fs::is_regular_file(state_file)) {
@@ -118,6 +171,7 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     } catch (const c10::Error&) {
       throw InputError("cannot read " + optimizer.string());
     }
+    if (average.on()) average.Load(state_dir / st.value("average", std::string()));
     step = st.value("step", 0);
     result.seconds = st.value("seconds", 0.0);
     result.first_loss = st.value("first_loss", 0.0);
@@ -142,13 +196,20 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     st["identity"] = identity;
     st["weights"] = weights;
     st["optimizer"] = optimizer;
+    std::vector<std::string> files = {weights, optimizer};
+    if (average.on()) {
+      const std::string file = "average-" + std::to_string(step) + ".pt";
+      average.Save(state_dir / file);
+      st["average"] = file;
+      files.push_back(file);
+    }
     st["step"] = step;
     st["seconds"] = result.seconds;
     st["first_loss"] = result.first_loss;
     st["recent"] = std::vector<double>(recent.begin(), recent.end());
     st["history"] = history;
     WriteJsonFile(state_file, st);
-    RemoveOtherStateFiles(state_dir, {weights, optimizer});
+    RemoveOtherStateFiles(state_dir, files);
   };
   auto mean_recent = [&]() {
     double s = 0;
@@ -160,7 +221,11 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     result.steps = step;
     result.final_loss = mean_recent();
     save_state();
-    if (run.save) run.save(result);
+    if (run.save) {
+      if (average.on()) average.Swap();
+      run.save(result);
+      if (average.on()) average.Swap();
+    }
   };
 
   const std::uint64_t stage_seed = DeriveSeed(cfg.seed, HashString(run.name));
@@ -196,6 +261,7 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     loss.backward();
     torch::nn::utils::clip_grad_norm_(run.params, cfg.clip_grad_norm);
     optim.step();
+    if (average.on()) average.Update(step);
     ++step;
 
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -225,6 +291,7 @@ StageResult RunStage(const TrainConfig& cfg, const StageRun& run, const OrderedJ
     if (step % cfg.checkpoint_every == 0 || step == run.stage.steps) checkpoint();
   }
   bar.Finish();
+  if (average.on()) average.Swap();  // the caller goes on with the weights it saved
   result.steps = step;
   result.complete = step >= run.stage.steps;
   result.final_loss = mean_recent();

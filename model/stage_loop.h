@@ -55,7 +55,8 @@ struct StageRun {
 
 // Runs (or resumes, when config.resume and <out>/state/<name>/state.json exist) the steps of
 // `run`. The state of a resumed stage must have been made with the same `identity`
-// (StageIdentity), else ft::InputError.
+// (StageIdentity), else ft::InputError. With run.stage.ema_decay > 0, run.save sees the
+// parameters replaced by their moving average, and on return they hold the average.
 StageResult RunStage(const TrainConfig& config, const StageRun& run, const OrderedJson& identity,
                      Logger& log);
 

@@ -16,6 +16,20 @@ const auto kStageFields = [](auto& s, auto&& f) {
   f("warmup_steps", s.warmup_steps);
   f("lr_final_fraction", s.lr_final_fraction);
 };
+// Settings written only when they differ from their default ("off"), so that the records and
+// resumable states of recipes without them read as before.
+const auto kStageOptionalFields = [](auto& s, auto&& f) {
+  f("ema_decay", s.ema_decay);
+  f("flip", s.flip);
+};
+
+OrderedJson StageToJson(const StageConfig& s) {
+  OrderedJson j = FieldsToJson(s, kStageFields);
+  const StageConfig off;
+  if (s.ema_decay != off.ema_decay) j["ema_decay"] = s.ema_decay;
+  if (s.flip != off.flip) j["flip"] = s.flip;
+  return j;
+}
 const auto kRecipeFields = [](auto& c, auto&& f) {
   f("beta", c.beta);
   f("huber_delta_px", c.huber_delta_px);
@@ -32,6 +46,7 @@ void ValidateStage(const StageConfig& s, const char* name) {
   if (s.batch_size < 1) throw InputError(w + "batch_size must be >= 1");
   if (!(s.lr > 0)) throw InputError(w + "lr must be positive");
   if (s.warmup_steps < 0) throw InputError(w + "warmup_steps must be >= 0");
+  if (!(s.ema_decay >= 0 && s.ema_decay < 1)) throw InputError(w + "ema_decay must be in [0, 1)");
 }
 
 }  // namespace
@@ -49,7 +64,7 @@ OrderedJson ToJson(const TrainConfig& c) {
   OrderedJson m = ToJson(c.model);
   for (const char* k : {"variant", "displacement_scale", "latent_mean", "latent_std"}) m.erase(k);
   j["model"] = m;
-  for (const TrainStage& s : TrainStages()) j[s.key] = FieldsToJson(c.*s.settings, kStageFields);
+  for (const TrainStage& s : TrainStages()) j[s.key] = StageToJson(c.*s.settings);
   FieldsToJson(c, kRecipeFields, &j);
   j["resume"] = c.resume;
   j["stop_after_steps"] = c.stop_after_steps;
@@ -70,6 +85,7 @@ void ReadTrainConfigJson(const Json& json, const std::string& where, TrainConfig
     if (!r.Has(s.key)) continue;
     JsonObjectReader child = r.Child(s.key);
     ReadFields(child, &(c->*s.settings), kStageFields);
+    ReadFields(child, &(c->*s.settings), kStageOptionalFields);
     child.Finish();
   }
   ReadFields(r, c, kRecipeFields);

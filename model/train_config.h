@@ -19,6 +19,13 @@ struct StageConfig {
   double lr = 1e-3;        // peak AdamW learning rate
   int warmup_steps = 100;  // linear warm-up, then cosine decay to lr_final_fraction * lr
   double lr_final_fraction = 0.1;
+  // Exponential moving average of the weights: 0 = off; d in (0, 1): after each step the
+  // average moves by (1 - d') towards the weights, d' = min(d, (1 + step) / (10 + step)), and
+  // the inference checkpoint holds the average (the resumable state keeps both).
+  double ema_decay = 0;
+  // Horizontal flip augmentation: each drawn row is mirrored with probability 1/2 (its images
+  // and tracks together, x -> W - x with the query grid's columns reversed).
+  bool flip = false;
 };
 
 // The names of the training stages in the order of a full run (model/train_stages.h):

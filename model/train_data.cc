@@ -127,14 +127,33 @@ torch::Tensor RowImages(const TrainData& data, const std::vector<int64_t>& rows,
       .to(device);
 }
 
-Batch MakeBatch(const TrainData& data, int batch, std::uint64_t seed, torch::Device device) {
+Batch MakeBatch(const TrainData& data, int batch, std::uint64_t seed, torch::Device device,
+                bool flip) {
   Rng rng(seed);
   std::vector<int64_t> rows(batch);
   for (int i = 0; i < batch; ++i) rows[i] = rng.UniformInt(0, data.Rows() - 1);
   Batch b;
   b.u = data.tracks.index_select(0, torch::tensor(rows)).to(device);
   b.images = RowImages(data, rows, device);
+  if (flip) {
+    std::vector<bool> mirrored(batch);
+    for (int i = 0; i < batch; ++i) mirrored[i] = rng.UniformInt(0, 1) == 1;
+    FlipRows(&b, mirrored);
+  }
   return b;
+}
+
+void FlipRows(Batch* b, const std::vector<bool>& flip) {
+  std::vector<int64_t> rows;
+  for (std::size_t i = 0; i < flip.size(); ++i)
+    if (flip[i]) rows.push_back(static_cast<int64_t>(i));
+  if (rows.empty()) return;
+  const torch::Tensor index = torch::tensor(rows).to(b->u.device());
+  torch::Tensor images = b->images.index_select(0, index).flip({4});
+  torch::Tensor u = b->u.index_select(0, index).flip({3});
+  u.select(-1, 0).neg_();
+  b->images.index_copy_(0, index, images);
+  b->u.index_copy_(0, index, u);
 }
 
 }  // namespace ft::model

@@ -44,7 +44,14 @@ torch::Tensor RowImages(const TrainData& data, const std::vector<std::int64_t>& 
 struct Batch {
   torch::Tensor u, images;
 };
-// `batch` rows drawn uniformly (with replacement) by Rng(seed).
-Batch MakeBatch(const TrainData& data, int batch, std::uint64_t seed, torch::Device device);
+// `batch` rows drawn uniformly (with replacement) by Rng(seed). With `flip`, each row is
+// mirrored left to right with probability 1/2, drawn by the same generator (FlipRows).
+Batch MakeBatch(const TrainData& data, int batch, std::uint64_t seed, torch::Device device,
+                bool flip = false);
+// Mirrors rows b of `batch` where flip[b] is true: images [B, F, 3, S, S] along their width,
+// tracks [B, T, G, G, 2] by u_x -> -u_x (x -> W - x about the frame's centre, pixel centres at
+// i + 0.5) with the grid's columns reversed, so that the mirrored frame 0 is again the query
+// grid (its columns sit symmetrically about the centre: offset + stride (G - 1) = W - offset).
+void FlipRows(Batch* batch, const std::vector<bool>& flip);
 
 }  // namespace ft::model

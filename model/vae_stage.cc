@@ -89,7 +89,7 @@ StageResult TrainVaeStage(const TrainStage& stage, StageContext& context) {
   run.params = vae->parameters();
   run.state_module = vae.get();
   run.loss = [&](int, std::uint64_t seed) {
-    Batch b = MakeBatch(context.data, settings.batch_size, seed, device);
+    Batch b = MakeBatch(context.data, settings.batch_size, seed, device, settings.flip);
     auto ctx = vae->ImageContext(b.images);
     auto [mean, logvar] = vae->Encode(b.u, qgrid, ctx);
     torch::Tensor z = mean + torch::exp(0.5 * logvar) * Randn(mean.sizes(), seed ^ 1, device);

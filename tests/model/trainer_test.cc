@@ -108,5 +108,37 @@ TEST_F(TrainerTest, FixedSeedIsReproducibleAndResumeMatchesAnUninterruptedRun) {
             TrackModel::Load(b.out / "regression").Sample(frame, 2, 5));
 }
 
+// The weights' moving average and flip augmentation: both are part of the resumable state
+// (a resumed run ends as an uninterrupted one), and the checkpoint holds the average.
+TEST_F(TrainerTest, MovingAverageAndFlipResumeLikeAnUninterruptedRun) {
+  testing::WriteSyntheticDataset(cfg_.data, "train", 6, cfg_.model);
+  cfg_.stages = {"regression"};
+  cfg_.regression.steps = 20;
+  cfg_.regression.flip = true;
+  TrainConfig plain = cfg_;
+  plain.out = root_ / "out_plain";
+  Train(plain);
+  cfg_.regression.ema_decay = 0.9;
+  ASSERT_TRUE(Train(cfg_)[0].complete);
+  TrainConfig b = cfg_;
+  b.out = root_ / "out_b";
+  b.stop_after_steps = 7;
+  ASSERT_FALSE(Train(b)[0].complete);
+  EXPECT_TRUE(fs::is_regular_file(b.out / "state" / "regression" / "average-7.pt"));
+  b.stop_after_steps = 0;
+  ASSERT_TRUE(Train(b)[0].complete);
+  Image8 frame{32, 32, 3, std::vector<std::uint8_t>(32 * 32 * 3, 90)};
+  const auto averaged = TrackModel::Load(cfg_.out / "regression").Sample(frame, 2, 5);
+  EXPECT_EQ(averaged, TrackModel::Load(b.out / "regression").Sample(frame, 2, 5));
+  EXPECT_NE(averaged, TrackModel::Load(plain.out / "regression").Sample(frame, 2, 5));
+  // the record names both settings; a recipe without them records neither
+  EXPECT_THAT(TrackModel::Load(cfg_.out / "regression").TrainingRecord(),
+              HasSubstr("\"ema_decay\": 0.9"));
+  EXPECT_THAT(TrackModel::Load(plain.out / "regression").TrainingRecord(),
+              ::testing::Not(HasSubstr("ema_decay")));
+  EXPECT_THAT(TrackModel::Load(plain.out / "regression").TrainingRecord(),
+              HasSubstr("\"flip\": true"));
+}
+
 }  // namespace
 }  // namespace ft::model
