@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
+#include "core/query_grid.h"
 #include "core/rng.h"
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
@@ -131,7 +132,7 @@ ForecastInput MakeInput(const EvalSplit& split, const EvalScene& scene, const Ru
   in.frames = scene.frames();
   in.grid_y = scene.grid_y();
   in.grid_x = scene.grid_x();
-  in.query = QueryGrid(in.camera.width, in.camera.height, in.grid_y, in.grid_x);
+  in.query = QueryGrid{in.camera.width, in.camera.height, in.grid_x, in.grid_y}.Points();
   in.samples = config.samples;
   in.seed = SceneSeed(config.seed, split.name, static_cast<std::uint64_t>(scene.index));
   in.scene = needs.scene ? &scene.spec : nullptr;

@@ -15,20 +15,6 @@ std::string ForecastInput::OutputShapeString() const {
          std::to_string(grid_y) + ", " + std::to_string(grid_x) + ", 2]";
 }
 
-std::vector<float> QueryGrid(int width, int height, int grid_y, int grid_x) {
-  FT_CHECK(grid_x > 0 && grid_y > 0);
-  std::vector<float> q(static_cast<std::size_t>(grid_y) * grid_x * 2);
-  const double sx = static_cast<double>(width) / grid_x, sy = static_cast<double>(height) / grid_y;
-  for (int gy = 0; gy < grid_y; ++gy) {
-    for (int gx = 0; gx < grid_x; ++gx) {
-      float* p = &q[(static_cast<std::size_t>(gy) * grid_x + gx) * 2];
-      p[0] = static_cast<float>((gx + 0.5) * sx);
-      p[1] = static_cast<float>((gy + 0.5) * sy);
-    }
-  }
-  return q;
-}
-
 std::vector<float> Forecaster::Predict(const ForecastInput& input) {
   // the input contract
   FT_CHECK_MSG(input.frame0 != nullptr && input.frame0->channels == 3,

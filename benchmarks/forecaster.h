@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/png.h"
+#include "core/query_grid.h"
 #include "scenes/scene_spec.h"
 
 namespace ft::benchmarks {
@@ -31,7 +32,7 @@ struct ForecastInput {
   int frames = 0;                            // T (frame 0 included)
   int grid_y = 0;                            // Gy
   int grid_x = 0;                            // Gx
-  std::vector<float> query;                  // [Gy, Gx, 2] query positions, px
+  std::vector<float> query;                  // [Gy, Gx, 2] query positions, px (QueryGrid)
   int samples = 0;                           // K
   std::uint64_t seed = 0;                    // per (benchmark seed, split, scene)
   const scenes::SceneSpec* scene = nullptr;  // the true scene: privileged forecasters only
@@ -41,10 +42,6 @@ struct ForecastInput {
   // "[K, T, Gy, Gx, 2]" with the numbers filled in.
   std::string OutputShapeString() const;
 };
-
-// The patch-centre query grid of docs/format.md: point (gx, gy) at ((gx + 0.5) W / Gx,
-// (gy + 0.5) H / Gy), as [Gy, Gx, 2] floats.
-std::vector<float> QueryGrid(int width, int height, int grid_y, int grid_x);
 
 class Forecaster {
  public:

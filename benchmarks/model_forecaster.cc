@@ -3,6 +3,7 @@
 #include "benchmarks/prediction_cache.h"
 #include "benchmarks/torch_methods.h"
 #include "core/shared_library.h"
+#include "dataset/checkpoint_layout.h"
 
 namespace ft::benchmarks {
 namespace fs = std::filesystem;
@@ -29,8 +30,8 @@ MethodFactory ModelMethod(const std::string& name) {
     m.cache_key_fields = [checkpoint](const ForecastInput&) {
       return OrderedJson{{"checkpoint",
                           {{"dir", checkpoint.string()},
-                           {"config", FileStamp(checkpoint / "config.json")},
-                           {"weights", FileStamp(checkpoint / "weights.pt")}}}};
+                           {"config", FileStamp(dataset::CheckpointConfigFile(checkpoint))},
+                           {"weights", FileStamp(dataset::CheckpointWeightsFile(checkpoint))}}}};
     };
     return m;
   };

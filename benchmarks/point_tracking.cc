@@ -7,6 +7,7 @@
 
 #include "benchmarks/forecaster.h"
 #include "core/parallel_for.h"
+#include "core/query_grid.h"
 #include "dataset/scene_files.h"
 #include "metrics/point_tracks.h"
 
@@ -56,7 +57,7 @@ std::vector<TrackInput> SplitVideos(const EvalSplit& split) {
       v.frames = scene.frames();
       v.grid_y = scene.grid_y();
       v.grid_x = scene.grid_x();
-      v.query = QueryGrid(v.width, v.height, v.grid_y, v.grid_x);
+      v.query = QueryGrid{v.width, v.height, v.grid_x, v.grid_y}.Points();
       videos.push_back(std::move(v));
     }
   }

@@ -14,7 +14,7 @@ ft_add_library(core
   SOURCES error.cc atomic_file.cc npy.cc json_io.cc json_reader.cc png.cc rng.cc progress.cc
           checksum.cc parallel_for.cc tool_main.cc data_dir.cc shard.cc regular_file.cc
           shared_library.cc malloc_policy.cc writer_lock.cc stop_signal.cc byte_size.cc
-          system_resources.cc base64.cc
+          system_resources.cc base64.cc query_grid.cc
   PUBLIC_LIBS nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto PNG::PNG ${CMAKE_DL_LIBS})
 # core/shared_library.h: the folder of the libraries loaded on demand (ft_add_module), from bin/

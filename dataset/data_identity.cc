@@ -18,7 +18,7 @@ DataIdentity DataIdentity::OfSplit(const Manifest& manifest, const std::string& 
 }
 
 Json ReadCheckpointConfig(const std::filesystem::path& checkpoint_dir) {
-  const std::filesystem::path path = checkpoint_dir / "config.json";
+  const std::filesystem::path path = CheckpointConfigFile(checkpoint_dir);
   if (!std::filesystem::is_regular_file(path))
     throw InputError("'" + checkpoint_dir.string() +
                      "': no config.json (not a forecaster checkpoint folder)");
@@ -37,7 +37,7 @@ Json ReadCheckpointConfig(const std::filesystem::path& checkpoint_dir) {
 DataIdentity DataIdentity::OfCheckpoint(const std::filesystem::path& checkpoint_dir) {
   const Json j = ReadCheckpointConfig(checkpoint_dir);
   return FromTrainingRecord(j.contains("training") ? j["training"] : Json::object(),
-                            "'" + (checkpoint_dir / "config.json").string() + "'");
+                            "'" + CheckpointConfigFile(checkpoint_dir).string() + "'");
 }
 
 DataIdentity DataIdentity::FromTrainingRecord(const Json& training, const std::string& where) {

@@ -10,14 +10,10 @@
 #include <vector>
 
 #include "core/json_io.h"
+#include "dataset/checkpoint_layout.h"
 #include "dataset/manifest.h"
 
 namespace ft::dataset {
-
-// The format name and version in a forecaster checkpoint's config.json (docs/forecaster.md,
-// "The checkpoint folder"), here so that its training record reads without LibTorch.
-inline constexpr const char* kCheckpointFormat = "futuretracks-forecaster";
-inline constexpr int kCheckpointFormatVersion = 1;
 
 // The config.json of the checkpoint folder `checkpoint_dir`, its format and format_version
 // checked. Throws ft::InputError naming the folder when there is no config.json and naming

@@ -9,6 +9,9 @@
 namespace ft::model {
 namespace {
 
+double GridOffset(const ModelConfig& c) { return c.Grid().X(0); }
+double GridStride(const ModelConfig& c) { return static_cast<double>(c.Grid().CellX()); }
+
 [[noreturn]] void Bad(const std::string& where, const char* field, const std::string& what) {
   throw InputError(where + ": " + field + ": " + what);
 }
@@ -27,13 +30,15 @@ const auto kTransformerFields = [](auto& t, auto&& f) {
   f("blocks", t.blocks);
   f("mlp_ratio", t.mlp_ratio);
 };
-// ModelConfig's plain fields (variant, transformers and statistics are handled apart)
-const auto kModelFields = [](auto& c, auto&& f) {
+// ModelConfig's plain fields (variant, transformers and statistics are handled apart): the
+// data's, then, after the query grid's offset and stride (derived from them, written for the
+// reader of the file), the network's
+const auto kDataFields = [](auto& c, auto&& f) {
   f("frames", c.frames);
   f("grid", c.grid);
   f("resolution", c.resolution);
-  f("grid_offset", c.grid_offset);
-  f("grid_stride", c.grid_stride);
+};
+const auto kModelFields = [](auto& c, auto&& f) {
   f("image_size", c.image_size);
   f("image_tokens", c.image_tokens);
   f("cnn_width", c.cnn_width);
@@ -105,7 +110,10 @@ void Validate(const ModelConfig& c, const std::string& where) {
   if (c.frames < 2 || c.frames > 512) Bad(where, "frames", "must be in [2, 512]");
   if (c.grid < 1 || c.grid > 512) Bad(where, "grid", "must be in [1, 512]");
   if (c.resolution < 8 || c.resolution > 4096) Bad(where, "resolution", "must be in [8, 4096]");
-  if (!(c.grid_stride > 0)) Bad(where, "grid_stride", "must be positive");
+  if (!c.Grid().Divides())
+    Bad(where, "grid",
+        "must divide the resolution (each query point sits at the centre of a "
+        "whole cell)");
   if (c.image_size < 8 || c.resolution % c.image_size != 0)
     Bad(where, "image_size", "must divide the resolution (" + std::to_string(c.resolution) + ")");
   if (c.torchscript_encoder.empty()) {
@@ -148,6 +156,9 @@ void Validate(const ModelConfig& c, const std::string& where) {
 OrderedJson ToJson(const ModelConfig& c) {
   OrderedJson j;
   j["variant"] = VariantName(c.variant);
+  FieldsToJson(c, kDataFields, &j);
+  j["grid_offset"] = GridOffset(c);
+  j["grid_stride"] = GridStride(c);
   FieldsToJson(c, kModelFields, &j);
   for (int i = 0; i < 3; ++i)
     j[kTransformers[i]] = FieldsToJson(TransformerOf(c, i), kTransformerFields);
@@ -163,7 +174,12 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   std::string variant = VariantName(c.variant);
   r.Read("variant", &variant);
   c.variant = VariantFromName(variant);
+  ReadFields(r, &c, kDataFields);
   ReadFields(r, &c, kModelFields);
+  // the query grid's offset and stride, optional, must be the ones the data fields give
+  double offset = -1, stride = -1;
+  r.Read("grid_offset", &offset);
+  r.Read("grid_stride", &stride);
   for (int i = 0; i < 3; ++i) {
     if (!r.Has(kTransformers[i])) continue;
     JsonObjectReader t = r.Child(kTransformers[i]);
@@ -174,6 +190,12 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   c.latent_std = ReadDoubles(r, "latent_std");
   r.Finish();
   Validate(c, where);
+  if (offset != -1 && offset != GridOffset(c))
+    Bad(where, "grid_offset",
+        "must be half a grid cell, " + std::to_string(GridOffset(c)) + " px (the query grid)");
+  if (stride != -1 && stride != GridStride(c))
+    Bad(where, "grid_stride",
+        "must be resolution / grid, " + std::to_string(GridStride(c)) + " px (the query grid)");
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/json_io.h"
+#include "core/query_grid.h"
 
 namespace ft::model {
 
@@ -36,11 +37,11 @@ struct ModelConfig {
   Variant variant = Variant::kLatentFlow;
 
   // the data the model is made for (a checkpoint only accepts exactly these)
-  int frames = 24;           // T, frames per future, frame 0 included
-  int grid = 32;             // Gy = Gx, query grid points per side
-  int resolution = 256;      // input frame width = height in pixels
-  double grid_offset = 4.0;  // query point i sits at pixel grid_offset + i * grid_stride
-  double grid_stride = 8.0;
+  int frames = 24;       // T, frames per future, frame 0 included
+  int grid = 32;         // Gy = Gx, query grid points per side
+  int resolution = 256;  // input frame width = height in pixels
+  // the query grid of these (core/query_grid.h): point i at pixel (i + 0.5) * resolution / grid
+  QueryGrid Grid() const { return SquareQueryGrid(resolution, grid); }
 
   // image encoder: the frame is area-downsampled to image_size and a CNN trained from
   // scratch maps it to image_tokens x image_tokens tokens

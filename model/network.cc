@@ -6,6 +6,8 @@
 #include "core/atomic_file.h"
 #include "core/checksum.h"
 #include "core/error.h"
+#include "dataset/checkpoint_layout.h"
+#include "dataset/data_identity.h"
 
 namespace ft::model {
 
@@ -41,9 +43,9 @@ void TrackNetImpl::SetStatistics(double displacement_scale, std::vector<double> 
 
 torch::Tensor QueryGrid(const ModelConfig& config, torch::Device device) {
   const int g = config.grid;
+  const ft::QueryGrid q = config.Grid();
   torch::Tensor i = torch::arange(g, torch::kFloat32);
-  torch::Tensor px =
-      (config.grid_offset + config.grid_stride * i) * (2.0 / config.resolution) - 1.0;
+  torch::Tensor px = (q.X(0) + q.CellX() * i) * (2.0 / config.resolution) - 1.0;
   // point [iy, ix] = (x_ix, y_iy)
   torch::Tensor x = px.view({1, g}).expand({g, g});
   torch::Tensor y = px.view({g, 1}).expand({g, g});
@@ -164,26 +166,26 @@ void SaveCheckpoint(const fs::path& dir, TrackNet& net, const OrderedJson& train
   const fs::path staged = TemporarySibling(dir);
   fs::create_directories(staged, ec);
   if (ec) throw IoError("model::SaveCheckpoint(): cannot create " + staged.string());
-  SaveModule(*net, staged / "weights.pt");
+  SaveModule(*net, dataset::CheckpointWeightsFile(staged));
   const ModelConfig& c = net->config();
   if (!c.torchscript_encoder.empty())
     throw InputError("model::SaveCheckpoint(): copy the TorchScript encoder " +
                      c.torchscript_encoder + " into the checkpoint folder yourself");
   OrderedJson j;
-  j["format"] = kCheckpointFormat;
-  j["format_version"] = kCheckpointFormatVersion;
+  j["format"] = dataset::kCheckpointFormat;
+  j["format_version"] = dataset::kCheckpointFormatVersion;
   j["model"] = ToJson(c);
-  j["weights"] = {{"file", "weights.pt"},
-                  {"sha256", Sha256File(staged / "weights.pt")},
+  j["weights"] = {{"file", dataset::kCheckpointWeights},
+                  {"sha256", Sha256File(dataset::CheckpointWeightsFile(staged))},
                   {"parameters", CountParameters(*net)}};
   j["training"] = training;
-  WriteJsonFile(staged / "config.json", j);
+  WriteJsonFile(dataset::CheckpointConfigFile(staged), j);
   CommitDirectory(staged, dir);
 }
 
 TrackNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
   const std::string where = "model::LoadCheckpoint(" + dir.string() + ")";
-  const fs::path cfg_path = dir / "config.json";
+  const fs::path cfg_path = dataset::CheckpointConfigFile(dir);
   Json j;
   try {
     j = dataset::ReadCheckpointConfig(dir);
@@ -193,7 +195,7 @@ TrackNet LoadCheckpoint(const fs::path& dir, OrderedJson* training) {
   if (!j.contains("model") || !j.contains("weights") || !j["weights"].is_object())
     throw InputError(where + ": config.json lacks 'model' or 'weights'");
   const ModelConfig config = ModelConfigFromJson(j["model"], cfg_path.string() + ": model");
-  const fs::path weights = dir / j["weights"].value("file", "weights.pt");
+  const fs::path weights = dir / j["weights"].value("file", dataset::kCheckpointWeights);
   if (!fs::is_regular_file(weights)) throw InputError(where + ": missing " + weights.string());
   const std::string expected = j["weights"].value("sha256", "");
   if (Sha256File(weights) != expected)

@@ -13,18 +13,14 @@
 #include <string>
 
 #include "core/json_io.h"
-#include "dataset/data_identity.h"
 #include "model/denoiser.h"
 #include "model/model_config.h"
 #include "model/trajectory_vae.h"
 
 namespace ft::model {
 
-using dataset::kCheckpointFormat;  // the checkpoint's format name and version
-using dataset::kCheckpointFormatVersion;
-
-// The normalised query grid [G, G, 2] (x, y) of `config` on `device` (docs/format.md: point
-// [iy, ix] sits at pixel grid_offset + grid_stride * (ix, iy)).
+// The normalised query grid [G, G, 2] (x, y) of `config` on `device` (config.Grid(),
+// u = 2 x / resolution - 1).
 torch::Tensor QueryGrid(const ModelConfig& config, torch::Device device);
 
 class TrackNetImpl : public torch::nn::Module {

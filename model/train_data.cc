@@ -44,13 +44,12 @@ torch::Tensor ImageToUint8(const Image8& im, const ModelConfig& c) {
 // Frame 0 of tracks [F, T, G, G, 2] (pixels) must be the configured query grid.
 void CheckQueryGrid(const float* p, const ModelConfig& c, const fs::path& file) {
   const int64_t g = c.grid;
-  const float offset = static_cast<float>(c.grid_offset),
-              stride = static_cast<float>(c.grid_stride);
+  const ft::QueryGrid grid = c.Grid();
   for (int64_t iy = 0; iy < g; ++iy)
     for (int64_t ix = 0; ix < g; ++ix) {
       const float* q = p + (iy * g + ix) * 2;
-      if (std::abs(q[0] - (offset + stride * ix)) > 0.01f ||
-          std::abs(q[1] - (offset + stride * iy)) > 0.01f)
+      if (std::abs(q[0] - static_cast<float>(grid.X(ix))) > 0.01f ||
+          std::abs(q[1] - static_cast<float>(grid.Y(iy))) > 0.01f)
         throw InputError(kWhere + file.string() +
                          ": frame 0 is not the query grid the model is configured for");
     }

@@ -14,16 +14,7 @@ void ValidateTracks(const TrackOptions& options, int width, int height, int fram
     throw InputError(fn + "resolution " + std::to_string(width) + "x" + std::to_string(height) +
                      " is outside 1.." + std::to_string(kMaxResolution) + " px");
   }
-  if (options.grid_x < 1 || options.grid_y < 1) {
-    throw InputError(fn + "grid " + std::to_string(options.grid_x) + "x" +
-                     std::to_string(options.grid_y) + " must be positive");
-  }
-  if (width % options.grid_x != 0 || height % options.grid_y != 0) {
-    throw InputError(fn + "grid " + std::to_string(options.grid_x) + "x" +
-                     std::to_string(options.grid_y) + " does not divide the resolution " +
-                     std::to_string(width) + "x" + std::to_string(height) +
-                     " (each query point sits at the centre of a whole cell)");
-  }
+  GridOf(options, width, height).Check(fn);
   if (!(options.depth_tolerance > 0 && options.depth_tolerance < 1)) {
     throw InputError(fn + "depth tolerance must be in (0, 1), got " +
                      std::to_string(options.depth_tolerance));
@@ -33,10 +24,13 @@ void ValidateTracks(const TrackOptions& options, int width, int height, int fram
   }
 }
 
+QueryGrid GridOf(const TrackOptions& options, int width, int height) {
+  return {width, height, options.grid_x, options.grid_y};
+}
+
 Eigen::Vector2d QueryPosition(const TrackOptions& options, int width, int height, int gx, int gy) {
-  const double sx = static_cast<double>(width / options.grid_x);
-  const double sy = static_cast<double>(height / options.grid_y);
-  return {(gx + 0.5) * sx, (gy + 0.5) * sy};
+  const QueryGrid grid = GridOf(options, width, height);
+  return {grid.X(gx), grid.Y(gy)};
 }
 
 std::vector<std::uint8_t> QueryPoints::QueryObjects() const {

@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/query_grid.h"
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/pose.h"
@@ -47,7 +48,9 @@ struct TrackOptions {
 // the depth tolerance is in (0, 1) and frames >= 2.
 void ValidateTracks(const TrackOptions& options, int width, int height, int frames);
 
-// The continuous image position (px) of query point (gx, gy).
+// The query grid of `options` on a width x height px frame (core/query_grid.h).
+QueryGrid GridOf(const TrackOptions& options, int width, int height);
+// The continuous image position (px) of query point (gx, gy) of that grid.
 Eigen::Vector2d QueryPosition(const TrackOptions& options, int width, int height, int gx, int gy);
 
 // The frame-0 surface points of the grid, row-major [gy][gx].

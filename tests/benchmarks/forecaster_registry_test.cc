@@ -27,7 +27,7 @@ ForecastInput SmallInput(const Image8& frame0) {
   in.camera.width = in.camera.height = 32;
   in.frames = 3;
   in.grid_y = in.grid_x = 4;
-  in.query = QueryGrid(32, 32, 4, 4);
+  in.query = QueryGrid{32, 32, 4, 4}.Points();
   in.samples = 2;
   return in;
 }
@@ -118,7 +118,7 @@ TEST(MethodSlug, KeepsFileNameSafeCharacters) {
 }
 
 TEST(QueryGrid, IsThePatchCentreGrid) {
-  const std::vector<float> q = QueryGrid(256, 256, 32, 32);
+  const std::vector<float> q = QueryGrid{256, 256, 32, 32}.Points();
   ASSERT_EQ(q.size(), 32u * 32 * 2);
   EXPECT_EQ(q[0], 4.0f);
   EXPECT_EQ(q[1], 4.0f);

@@ -94,7 +94,7 @@ TEST_F(ModelForecaster, TwoFramesResolvesFromTheCheckpointsFolderAndReadsFrameOn
   in.camera.width = in.camera.height = 32;
   in.frames = testing::kTinyFrames;
   in.grid_y = in.grid_x = 8;
-  in.query = QueryGrid(32, 32, 8, 8);
+  in.query = QueryGrid{32, 32, 8, 8}.Points();
   in.samples = 2;
   in.seed = 7;
   const std::vector<float> tracks = m.make()->Predict(in);

@@ -1,4 +1,5 @@
 ft_add_test(npy_test LIBS ft::core)
+ft_add_test(query_grid_test LIBS ft::core)
 ft_add_test(malloc_policy_test LIBS ft::core)
 ft_add_test(rng_test LIBS ft::core)
 ft_add_test(atomic_file_test LIBS ft::core)

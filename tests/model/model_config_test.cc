@@ -25,6 +25,31 @@ TEST(ModelConfigTest, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.TokenChannels(), 4 * 4 * 2);
 }
 
+// The query grid's offset and stride follow from resolution and grid; a file may state them
+// (every checkpoint's does) but only as those values.
+TEST(ModelConfigTest, QueryGridIsDerivedAndAStatedOtherOneIsAnError) {
+  ModelConfig c;
+  c.resolution = 128;
+  c.grid = 16;
+  c.image_size = 64;
+  Json j = Json::parse(ToJson(c).dump());
+  EXPECT_EQ(j["grid_offset"], 4.0);
+  EXPECT_EQ(j["grid_stride"], 8.0);
+  EXPECT_EQ(ModelConfigFromJson(j, "test").Grid().X(15), 124.0);
+  j.erase("grid_offset");
+  j.erase("grid_stride");
+  EXPECT_EQ(ToJson(ModelConfigFromJson(j, "test")).dump(), ToJson(c).dump());
+  j["grid_stride"] = 4.0;
+  EXPECT_THAT(
+      [&] { ModelConfigFromJson(j, "cfg.json"); },
+      ThrowsMessage<InputError>(HasSubstr("cfg.json: grid_stride: must be resolution / grid")));
+  j.erase("grid_stride");
+  j["grid"] = 24;
+  j["patch"] = 8;
+  EXPECT_THAT([&] { ModelConfigFromJson(j, "cfg.json"); },
+              ThrowsMessage<InputError>(HasSubstr("grid: must divide the resolution")));
+}
+
 TEST(ModelConfigTest, UnknownKeyIsAnError) {
   Json j = Json::parse(ToJson(ModelConfig{}).dump());
   j["widht"] = 3;

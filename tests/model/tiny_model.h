@@ -26,8 +26,6 @@ inline ModelConfig TinyConfig(Variant variant = Variant::kLatentFlow) {
   c.frames = 4;
   c.grid = 8;
   c.resolution = 32;
-  c.grid_offset = 2;
-  c.grid_stride = 4;
   c.image_size = 16;
   c.image_tokens = 4;
   c.cnn_width = 8;
@@ -82,8 +80,7 @@ inline void WriteSyntheticDataset(const std::filesystem::path& root, const std::
     for (int f = 0; f < t; ++f)
       for (int iy = 0; iy < g; ++iy)
         for (int ix = 0; ix < g; ++ix) {
-          const double px = c.grid_offset + c.grid_stride * ix,
-                       py = c.grid_offset + c.grid_stride * iy;
+          const double px = c.Grid().X(ix), py = c.Grid().Y(iy);
           const bool inside = px >= x0 && px < x0 + side && py >= y0 && py < y0 + side;
           float* p = &tracks[((static_cast<std::size_t>(f) * g + iy) * g + ix) * 2];
           p[0] = static_cast<float>(px + (inside ? vx * f : 0.0));

@@ -259,6 +259,8 @@ TEST_P(TrackModelTest, ConfigOfAnotherGridDoesNotFitTheWeights) {
   // a config.json edited to another grid (checksum still matching) must not load silently
   Json j = Json::parse(ReadFile(dir_ / "ckpt" / "config.json"));
   j["model"]["grid"] = 16;
+  j["model"]["grid_offset"] = 1.0;  // the query grid of 16 points on 32 px
+  j["model"]["grid_stride"] = 2.0;
   WriteJsonFile(dir_ / "ckpt" / "config.json", j);
   EXPECT_THAT([&] { TrackModel::Load(dir_ / "ckpt"); },
               ThrowsMessage<InputError>(HasSubstr("another shape")));

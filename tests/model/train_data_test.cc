@@ -16,8 +16,8 @@ torch::Tensor GridTracks(const ModelConfig& c, double dx, double dy) {
   for (int t = 0; t < c.frames; ++t)
     for (int iy = 0; iy < c.grid; ++iy)
       for (int ix = 0; ix < c.grid; ++ix) {
-        const double x = c.grid_offset + c.grid_stride * ix + dx * t * (ix + 1);
-        const double y = c.grid_offset + c.grid_stride * iy + dy * t;
+        const double x = c.Grid().X(ix) + dx * t * (ix + 1);
+        const double y = c.Grid().Y(iy) + dy * t;
         a[0][t][iy][ix][0] = static_cast<float>(2 * x / c.resolution - 1);
         a[0][t][iy][ix][1] = static_cast<float>(2 * y / c.resolution - 1);
       }
