@@ -95,11 +95,6 @@ RunConfig DefaultRunConfig(const DefaultBenchmarkConfig& config) {
   run.data = config.cache;
   // the baselines, the learned methods, then the privileged references
   run.methods = DefaultMethodNames();
-  const auto rank = [](const std::string& m) {
-    return m == "static" ? 0 : m == "nearest-neighbour" ? 1 : m.rfind("oracle-", 0) == 0 ? 3 : 2;
-  };
-  std::stable_sort(run.methods.begin(), run.methods.end(),
-                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   run.samples = config.futures;
   run.splits = {"eval-id", "eval-ood"};
   run.out = config.out;

@@ -73,7 +73,8 @@ std::vector<float> ExternalForecaster::DoPredict(const ForecastInput& input) {
 
 MethodFactory ExternalMethod() {
   MethodFactory f;
-  f.takes_argument = true;
+  f.prefix = kExternalPrefix;
+  f.rank = 2;
   f.resolve = [](const std::string& argument, const MethodContext&) {
     const NamedFolder named = ParseNamedFolder(kExternalPrefix, argument, "mine=preds/");
     const std::string name = named.name;

@@ -115,7 +115,9 @@ std::vector<ResolvedTracker> ExternalTrackers(const std::vector<std::string>& me
 
 MethodFactory ExternalTrackerMethod() {
   MethodFactory f;
-  f.takes_argument = true;
+  f.prefix = kExternalTrackerPrefix;
+  f.role = MethodRole::kTracker;
+  f.rank = 2;
   f.resolve = [](const std::string& argument, const MethodContext& context) {
     const NamedFolder named =
         ParseNamedFolder(kExternalTrackerPrefix, argument, "cotracker3=tracks/");

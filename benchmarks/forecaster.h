@@ -49,21 +49,16 @@ class Forecaster {
   Forecaster(const Forecaster&) = delete;
   Forecaster& operator=(const Forecaster&) = delete;
 
-  // Draws input.samples futures: float32 [K, T, Gy, Gx, 2] pixels. Checks the input (a
-  // privileged forecaster must get input.scene, others never do) and the output's size and
-  // finiteness; throws ft::InputError for bad inputs (e.g. a prediction file that does not
-  // fit) and ft::InternalError when the method breaks the contract.
+  // Draws input.samples futures: float32 [K, T, Gy, Gx, 2] pixels. Checks the input and the
+  // output's size and finiteness; throws ft::InputError for bad inputs (e.g. a prediction file that
+  // does not fit) and ft::InternalError when the method breaks the contract.
   std::vector<float> Predict(const ForecastInput& input);
-
-  // Whether this method reads the true scene (an oracle, not a real forecaster).
-  bool privileged() const { return DoPrivileged(); }
 
  protected:
   Forecaster() = default;
 
  private:
   virtual std::vector<float> DoPredict(const ForecastInput& input) = 0;
-  virtual bool DoPrivileged() const { return false; }
 };
 
 }  // namespace ft::benchmarks

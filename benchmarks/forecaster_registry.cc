@@ -1,5 +1,6 @@
 #include "benchmarks/forecaster_registry.h"
 
+#include <algorithm>
 #include <cctype>
 
 #include "benchmarks/external_predictions.h"
@@ -71,27 +72,34 @@ const Registry<MethodFactory>& Methods() {
 
 ResolvedMethod ResolveMethod(const std::string& spec, const MethodContext& context) {
   const Registry<MethodFactory>& methods = Methods();
-  // the specs with an argument: <prefix><argument>
-  for (const auto& [prefix, name] :
-       {std::pair<std::string, const char*>{kExternalPrefix, kExternalName},
-        {kExternalTrackerPrefix, kExternalTrackerName}}) {
-    if (spec.rfind(prefix, 0) != 0) continue;
-    const auto& entry = methods.Find(name);
-    ResolvedMethod m = entry.factory.resolve(spec.substr(prefix.size()), context);
-    m.description = entry.description;
-    return m;
+  // the entry: the one whose prefix starts the spec (<prefix><argument>), else by name
+  const auto* entry = &methods.entries().front();
+  std::string argument;
+  const auto with_prefix =
+      std::find_if(methods.entries().begin(), methods.entries().end(), [&](const auto& e) {
+        return e.factory.prefix != nullptr && spec.rfind(e.factory.prefix, 0) == 0;
+      });
+  if (with_prefix != methods.entries().end()) {
+    entry = &*with_prefix;
+    argument = spec.substr(std::string(entry->factory.prefix).size());
+  } else {
+    entry = &methods.Find(spec);
   }
-  const auto& entry = methods.Find(spec);
-  ResolvedMethod m = entry.factory.resolve("", context);
-  m.description = entry.description;
+  ResolvedMethod m = entry->factory.resolve(argument, context);
+  m.description = entry->description;
+  m.inputs.scene = entry->factory.role == MethodRole::kPrivileged;
   return m;
 }
 
 std::vector<std::string> DefaultMethodNames() {
-  std::vector<std::string> names;
+  std::vector<const Registry<MethodFactory>::Entry*> entries;
   for (const auto& e : Methods().entries()) {
-    if (e.factory.in_default) names.push_back(e.name);
+    if (e.factory.in_default) entries.push_back(&e);
   }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const auto* a, const auto* b) { return a->factory.rank < b->factory.rank; });
+  std::vector<std::string> names;
+  for (const auto* e : entries) names.push_back(e->name);
   return names;
 }
 

@@ -30,11 +30,20 @@ struct MethodContext {
                                       // the shipped checkpoints (model::ShippedCheckpoint)
 };
 
+// What a method is: where its rows go in the embedded default's order, and whether it may read
+// the true scene.
+enum class MethodRole {
+  kBaseline,    // a reference any forecaster should beat (static, nearest-neighbour)
+  kForecaster,  // a forecaster: learned, or a user's predictions
+  kTracker,     // a point tracker's tracks of the true futures (tracked-gt), not a forecast
+  kPrivileged,  // reads the true scene (an oracle): the floor, not a real forecaster
+};
+
 // What a method reads of a scene besides frame 0, the camera and the query grid. A method is
 // not run on a split that lacks one of them (method_availability.h).
 struct MethodInputs {
   bool frame1 = false;  // frame 1 of the first true future (data kept with --frames all)
-  bool scene = false;   // the true scene description: a privileged method (an oracle)
+  bool scene = false;   // the true scene description: set for MethodRole::kPrivileged alone
 };
 
 // A method ready to run.
@@ -71,8 +80,13 @@ struct ResolvedMethod {
 
 // One registry entry: how to resolve a spec of this kind.
 struct MethodFactory {
-  // true for entries whose spec carries an argument (external:<name>=<dir>)
-  bool takes_argument = false;
+  // the spec's prefix of an entry whose spec carries an argument ("external:" of
+  // external:<name>=<dir>: the spec is prefix + argument); nullptr: the spec is the name
+  const char* prefix = nullptr;
+  MethodRole role = MethodRole::kForecaster;  // ResolveMethod sets inputs.scene from it
+  // the place of its rows in the embedded default's list (lower first; ties in registry order):
+  // the baselines, the learned methods, then the privileged references
+  int rank = 0;
   // tried by the embedded default (needs no argument): it runs where it resolves, on the
   // splits that have what it reads (method_availability.h), and is listed as not run elsewhere
   bool in_default = false;
@@ -83,11 +97,12 @@ struct MethodFactory {
 // "external:<name>=<dir>".
 const Registry<MethodFactory>& Methods();
 
-// Resolves a spec; throws ft::InputError listing the valid names for an unknown one, and
-// for a malformed argument or a missing resource (training split, folder, checkpoint).
+// Resolves a spec (an entry's name, or its prefix and an argument); throws ft::InputError
+// listing the valid names for an unknown one, and for a malformed argument or a missing
+// resource (training split, folder, checkpoint).
 ResolvedMethod ResolveMethod(const std::string& spec, const MethodContext& context);
 
-// The names the embedded default tries, in registry order.
+// The names the embedded default tries, by rank (MethodFactory::rank), ties in registry order.
 std::vector<std::string> DefaultMethodNames();
 
 // "oracle-resim:bullet" -> "oracle-resim_bullet": letters, digits, '.', '-', '_' kept.

@@ -17,6 +17,7 @@ const TorchMethodsApi& TorchMethods() {
 
 MethodFactory ModelMethod(const std::string& name) {
   MethodFactory f;
+  f.rank = 2;
   f.in_default = true;  // runs when its checkpoint exists
   f.resolve = [name](const std::string&, const MethodContext& context) {
     const TorchMethodsApi& torch = TorchMethods();  // loads LibTorch on first use

@@ -116,6 +116,8 @@ std::vector<float> NearestNeighbourForecaster::DoPredict(const ForecastInput& in
 
 MethodFactory NearestNeighbourMethod() {
   MethodFactory f;
+  f.role = MethodRole::kBaseline;
+  f.rank = 1;
   f.in_default = true;
   f.resolve = [](const std::string&, const MethodContext& context) {
     ResolvedMethod m = NamedMethod("nearest-neighbour");

@@ -33,6 +33,8 @@ OracleResimForecaster::OracleResimForecaster(const std::string& engine)
 OracleResimForecaster::~OracleResimForecaster() = default;
 
 std::vector<float> OracleResimForecaster::DoPredict(const ForecastInput& input) {
+  FT_CHECK_MSG(input.scene != nullptr,
+               "oracle-resim: the runner gives privileged methods the true scene");
   const scenes::SceneSpec& scene = *input.scene;
   if (scene.timing.frames != input.frames) {
     throw InputError("oracle-resim: scene " + input.split + "/" + input.scene_id +
@@ -59,10 +61,11 @@ std::vector<float> OracleResimForecaster::DoPredict(const ForecastInput& input) 
 
 MethodFactory OracleMethod(const std::string& engine) {
   MethodFactory f;
+  f.role = MethodRole::kPrivileged;  // reads the true scene
+  f.rank = 3;
   f.in_default = true;
   f.resolve = [engine](const std::string&, const MethodContext&) {
     ResolvedMethod m = NamedMethod("oracle-resim:" + engine);
-    m.inputs.scene = true;
     sim::MakeEngine(engine);  // fails here, not on a worker, if it is not compiled in
     m.make = [engine] { return std::make_unique<OracleResimForecaster>(engine); };
     m.is_floor = [engine](const std::string& data_engine) { return data_engine == engine; };

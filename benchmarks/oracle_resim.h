@@ -31,7 +31,6 @@ class OracleResimForecaster final : public Forecaster {
 
  private:
   std::vector<float> DoPredict(const ForecastInput& input) override;
-  bool DoPrivileged() const override { return true; }
 
   std::unique_ptr<sim::Engine> engine_;
 };

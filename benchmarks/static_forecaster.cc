@@ -14,6 +14,8 @@ std::vector<float> StaticForecaster::DoPredict(const ForecastInput& input) {
 
 MethodFactory StaticMethod() {
   MethodFactory f;
+  f.role = MethodRole::kBaseline;
+  f.rank = 0;
   f.in_default = true;
   f.resolve = [](const std::string&, const MethodContext&) {
     ResolvedMethod m = NamedMethod("static");

@@ -89,7 +89,6 @@ TEST(ForecasterRegistry, ResolvesExternalAndStatic) {
   EXPECT_THAT([&] { ext.check_input(in); }, ThrowsMessage<InputError>(HasSubstr("missing")));
   const ResolvedMethod st = ResolveMethod("static", {});
   EXPECT_EQ(st.name, "static");
-  EXPECT_FALSE(st.make()->privileged());
   EXPECT_FALSE(st.privileged());
   EXPECT_FALSE(st.inputs.frame1);
   EXPECT_EQ(st.cache_key_fields(in).dump(), "{}");
@@ -101,14 +100,31 @@ TEST(ForecasterRegistry, TheOracleIsPrivilegedAndTheFloorOnItsOwnEngine) {
   EXPECT_EQ(m.slug, "oracle-resim_bullet");
   EXPECT_TRUE(m.privileged());
   EXPECT_TRUE(m.inputs.scene);
-  EXPECT_TRUE(m.make()->privileged());
   EXPECT_TRUE(m.is_floor("bullet"));
   EXPECT_FALSE(m.is_floor("ode"));
 }
 
+// The embedded default's rows: the baselines, the learned methods, then the privileged ones,
+// by each entry's rank; only the privileged role reads the true scene.
+TEST(ForecasterRegistry, DefaultOrderComesFromTheEntriesRanksAndRoles) {
+  const std::vector<std::string> names = DefaultMethodNames();
+  ASSERT_GE(names.size(), 2u);
+  EXPECT_EQ(names[0], "static");
+  EXPECT_EQ(names[1], "nearest-neighbour");
+  int last_rank = -1;
+  for (const std::string& name : names) {
+    const MethodFactory& f = Methods().Find(name).factory;
+    EXPECT_GE(f.rank, last_rank) << name;
+    last_rank = f.rank;
+    EXPECT_EQ(f.role == MethodRole::kPrivileged, name.rfind("oracle-resim:", 0) == 0) << name;
+  }
+  EXPECT_EQ(Methods().Find("external-tracker:<name>=<dir>").factory.role, MethodRole::kTracker);
+  EXPECT_STREQ(Methods().Find("external:<name>=<dir>").factory.prefix, "external:");
+}
+
 TEST(ForecasterRegistry, DefaultMethodsNeedNoArgument) {
   for (const std::string& name : DefaultMethodNames()) {
-    EXPECT_FALSE(Methods().Find(name).factory.takes_argument) << name;
+    EXPECT_EQ(Methods().Find(name).factory.prefix, nullptr) << name;
   }
 }
 
