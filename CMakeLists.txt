@@ -29,9 +29,9 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model/recipe.json ${FT_SHARE_DIR}/recipe.
 enable_testing()
 
 # libraries in data-flow order: scenes -> sim -> render -> dataset (the format) -> generator ->
-# viewer; dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
-ft_add_subdirectories(core scenes sim render metrics dataset model generator viewer benchmarks
-                      reports tools)
+# viewer, preview; dataset -> benchmarks -> metrics -> reports; tools/ holds the thin mains
+ft_add_subdirectories(core scenes sim render metrics dataset model generator viewer preview
+                      benchmarks reports tools)
 if(FT_WITH_PYTHON)
   add_subdirectory(python)  # the Python package futuretracks (docs/python.md)
 endif()

@@ -9,11 +9,10 @@ function(ft_add_tool name)
   target_link_options(${name} PRIVATE -Wl,--as-needed)
 endfunction()
 
-# `generate-dataset preview` loads the previews (OpenCV's video writer) from libft_preview.so
-# (preview_library.h)
-ft_add_module(ft_preview SOURCES preview_library.cc LIBS ft::generator)
+# `generate-dataset preview` loads the previews (OpenCV's video writer) from
+# libft_preview_writer.so (preview/preview_library.h): the tool does not link ft::preview
 ft_add_tool(generate-dataset SOURCES generate_dataset.cc LIBS ft::generator ft::viewer)
-add_dependencies(generate-dataset ft_preview)
+add_dependencies(generate-dataset ft_preview_writer)
 ft_add_tool(run-benchmark SOURCES run_benchmark.cc LIBS ft::benchmarks ft::reports)
 if(FT_WITH_TORCH)
   ft_add_tool(train-forecaster SOURCES train_forecaster.cc LIBS ft::model ft::dataset)

@@ -17,12 +17,12 @@
 #include "dataset/layout.h"
 #include "dataset/manifest.h"
 #include "generator/generator.h"
-#include "generator/preview.h"
 #include "generator/run_size.h"
 #include "generator/tapvid_export.h"
+#include "preview/preview.h"
+#include "preview/preview_library.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
-#include "tools/preview_library.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -100,7 +100,7 @@ int Run(int argc, char** argv) {
   CLI::App* preview =
       app.add_subcommand("preview", "write an MP4 and a trajectory PNG of a generated scene");
   std::string preview_scene, preview_out;
-  ft::generator::PreviewOptions preview_options;
+  ft::preview::PreviewOptions preview_options;
   preview->add_option("scene_dir", preview_scene, "a generated scene directory")->required();
   preview->add_option("--future", preview_options.future, "which future")->capture_default_str();
   preview->add_option("--stride", preview_options.stride, "draw every n-th grid point")
@@ -179,9 +179,9 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (preview->parsed()) {
-    // OpenCV's video writer is loaded only here (tools/preview_library.h)
-    const auto& api = ft::LoadProgramLibraryApi<ft::tools::PreviewApi>(
-        ft::tools::kPreviewLibrary, ft::tools::kPreviewEntry, "the preview writer");
+    // OpenCV's video writer is loaded only here (preview/preview_library.h)
+    const auto& api = ft::LoadProgramLibraryApi<ft::preview::PreviewApi>(
+        ft::preview::kPreviewLibrary, ft::preview::kPreviewEntry, "the preview writer");
     const auto files = api.write_preview(
         preview_scene, preview_out.empty() ? preview_scene : preview_out, preview_options);
     std::printf("wrote %s\nwrote %s\n", files.video.c_str(), files.trajectories.c_str());

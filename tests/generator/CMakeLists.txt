@@ -1,7 +1,6 @@
 ft_add_test(generator_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(velocity_law_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(mesh_dir_test LIBS ft::generator ft::engines ft::scenes THREADED)
-ft_add_test(preview_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(write_faults_test LIBS ft::generator ft::engines THREADED)
 ft_add_test(run_size_test LIBS ft::generator)
 add_dependencies(run_size_test generate-dataset)
@@ -17,9 +16,6 @@ if(_ft_export_python)
                        LABELS python SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 ft_add_test(outputs_test LIBS ft::generator ft::engines ft::dataset THREADED)
-# the preview helpers take OpenCV images
-find_package(OpenCV REQUIRED COMPONENTS core)
-ft_add_test(preview_overlays_test LIBS ft::generator ft::engines opencv_core THREADED)
 # separate runs of the tool: llvmpipe's rasteriser threads are fixed once per process
 ft_add_test(rasterizer_threads_test LIBS ft::core)
 add_dependencies(rasterizer_threads_test generate-dataset)

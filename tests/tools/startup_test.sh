@@ -77,7 +77,7 @@ fi
 
 # the preview loads the video writer on demand
 loaded "$bin/generate-dataset" preview data/eval-id/00000 --preview-out prev >opened.txt
-grep -q "libft_preview.so" opened.txt || fail "preview did not load libft_preview.so"
+grep -q "libft_preview_writer.so" opened.txt || fail "preview did not load libft_preview_writer.so"
 grep -q "libopencv_videoio" opened.txt || fail "preview did not load OpenCV's video writer"
 test -s prev/preview_f000.mp4
 
@@ -89,7 +89,7 @@ lone/bin/generate-dataset preview data/eval-id/00000 --preview-out prev2 2>err.t
 rc=$?
 set -e
 [ "$rc" = 2 ] || fail "preview without its library: exit $rc, expected 2"
-grep -q "lone/$libdir/libft_preview.so.*cannot open shared object file" err.txt ||
+grep -q "lone/$libdir/libft_preview_writer.so.*cannot open shared object file" err.txt ||
   fail "unexpected message: $(cat err.txt)"
 if [ "$torch" = 1 ]; then
   set +e

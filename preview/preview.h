@@ -4,7 +4,7 @@
 // colour runs blue -> purple -> pink with time, as in the paper's figures.
 #include <filesystem>
 
-namespace ft::generator {
+namespace ft::preview {
 
 struct PreviewOptions {
   int future = 0;     // which future to draw
@@ -29,4 +29,4 @@ struct PreviewFiles {
 PreviewFiles WritePreview(const std::filesystem::path& scene_dir,
                           const std::filesystem::path& out_dir, const PreviewOptions& options);
 
-}  // namespace ft::generator
+}  // namespace ft::preview

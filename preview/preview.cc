@@ -1,4 +1,4 @@
-#include "generator/preview.h"
+#include "preview/preview.h"
 
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -11,9 +11,9 @@
 #include "core/npy.h"
 #include "dataset/layout.h"
 #include "dataset/scene_files.h"
-#include "generator/preview_overlays.h"
+#include "preview/preview_overlays.h"
 
-namespace ft::generator {
+namespace ft::preview {
 namespace fs = std::filesystem;
 
 namespace {
@@ -57,7 +57,7 @@ dataset::SceneFiles OpenScene(const fs::path& scene_dir) {
   const fs::path root = dir.parent_path().parent_path();
   const std::string split = dir.parent_path().filename().string(), id = dir.filename().string();
   if (!fs::is_regular_file(dataset::ManifestPath(root))) {
-    throw InputError("generator::WritePreview(): '" + scene_dir.string() +
+    throw InputError("preview::WritePreview(): '" + scene_dir.string() +
                      "' is not a scene folder of a dataset (expected ROOT/<split>/<scene> with "
                      "ROOT/" +
                      dataset::kManifestJson + ")");
@@ -67,7 +67,7 @@ dataset::SceneFiles OpenScene(const fs::path& scene_dir) {
   for (const dataset::SceneEntry& s : entry.scenes) {
     if (s.id == id) return dataset::SceneFiles(root, entry, s);
   }
-  throw InputError("generator::WritePreview(): " + manifest.path().string() + " lists no scene '" +
+  throw InputError("preview::WritePreview(): " + manifest.path().string() + " lists no scene '" +
                    id + "' in split '" + split + "'");
 }
 
@@ -78,7 +78,7 @@ class Mp4 {
       : path_(path), tmp_(TemporarySibling(path).replace_extension(".mp4")) {
     writer_.open(tmp_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
     if (!writer_.isOpened()) {
-      throw IoError("generator::WritePreview(): OpenCV cannot write MP4 video '" + path_.string() +
+      throw IoError("preview::WritePreview(): OpenCV cannot write MP4 video '" + path_.string() +
                     "'");
     }
   }
@@ -94,7 +94,7 @@ class Mp4 {
     writer_.release();
     std::error_code ec;
     fs::rename(tmp_, path_, ec);
-    if (ec) throw IoError("generator::WritePreview(): cannot rename into '" + path_.string() + "'");
+    if (ec) throw IoError("preview::WritePreview(): cannot rename into '" + path_.string() + "'");
     committed_ = true;
   }
 
@@ -124,15 +124,15 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   scene.CheckExists();
   const TrackArrays tracks = LoadTracks(scene);
   if (o.future < 0 || o.future >= tracks.futures) {
-    throw InputError("generator::WritePreview(): future " + std::to_string(o.future) +
+    throw InputError("preview::WritePreview(): future " + std::to_string(o.future) +
                      " does not exist in '" + scene_dir.string() + "' (it has " +
                      std::to_string(tracks.futures) + ")");
   }
   if (o.stride < 1 || o.scale < 1)
-    throw InputError("generator::WritePreview(): stride and scale must be >= 1");
+    throw InputError("preview::WritePreview(): stride and scale must be >= 1");
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) throw IoError("generator::WritePreview(): cannot create '" + out_dir.string() + "'");
+  if (ec) throw IoError("preview::WritePreview(): cannot create '" + out_dir.string() + "'");
 
   const cv::Mat image = ToBgr(scene.ReadImage());
   cv::Mat frame0 = image.clone();
@@ -192,7 +192,7 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
     const NpyArray flow = scene.ReadForwardFlow(f);
     const int w = image.cols, h = image.rows;
     const std::size_t per_frame = static_cast<std::size_t>(w) * h * 2;
-    const double max = MaxFlowMagnitude(flow.Data<float>(), flow.NumElements() / 2);
+    const double max = generator::MaxFlowMagnitude(flow.Data<float>(), flow.NumElements() / 2);
     std::snprintf(name, sizeof name, "flow_f%03d.mp4", f);
     files.flow = out_dir / name;
     Mp4 flow_video(files.flow, o.fps, frame0.size());
@@ -207,4 +207,4 @@ PreviewFiles WritePreview(const fs::path& scene_dir, const fs::path& out_dir,
   return files;
 }
 
-}  // namespace ft::generator
+}  // namespace ft::preview

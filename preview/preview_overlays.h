@@ -1,12 +1,12 @@
 #pragma once
-// Drawing helpers of the previews (generator/preview.h) for the optional outputs: optical flow
+// Drawing helpers of the previews (preview/preview.h) for the optional outputs: optical flow
 // as colour, and collision events as marks.
 #include <opencv2/core.hpp>
 
 #include "core/json_io.h"
 #include "generator/flow_colours.h"
 
-namespace ft::generator {
+namespace ft::preview {
 
 // One frame of flow (float32 [H, W, 2], (dx, dy) px) as a BGR image: hue is the direction,
 // saturation the magnitude relative to `max_magnitude` (px; saturated above), white where the
@@ -17,4 +17,4 @@ cv::Mat FlowToBgr(const float* flow, int width, int height, double max_magnitude
 // frames before it: a ring at each event's image position (times `scale`), fading with age.
 void MarkCollisions(const OrderedJson& events, int frame, double scale, cv::Mat* image);
 
-}  // namespace ft::generator
+}  // namespace ft::preview

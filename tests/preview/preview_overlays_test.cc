@@ -1,6 +1,6 @@
 // The previews of the optional outputs: flow as colour, collision marks, and the flow video
 // of a dataset made with --outputs all.
-#include "generator/preview_overlays.h"
+#include "preview/preview_overlays.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "generator/generator.h"
-#include "generator/preview.h"
+#include "preview/preview.h"
 #include "tests/support/temp_tree.h"
 
-namespace ft::generator {
+namespace ft::preview {
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 TEST(PreviewOverlaysTest, FlowColourIsWhiteWhenStillSaturatedWhenFastBlackWhenUndefined) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> flow = {0, 0, 8, 0, -8, 0, nan, 0};  // 4 x 1 px
-  EXPECT_EQ(MaxFlowMagnitude(flow.data(), 4), 8.0);
+  EXPECT_EQ(generator::MaxFlowMagnitude(flow.data(), 4), 8.0);
   const cv::Mat bgr = FlowToBgr(flow.data(), 4, 1, 8.0);
   EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
   EXPECT_EQ(bgr.at<cv::Vec3b>(0, 3), cv::Vec3b(0, 0, 0));
@@ -32,7 +32,7 @@ TEST(PreviewOverlaysTest, FlowColourIsWhiteWhenStillSaturatedWhenFastBlackWhenUn
     EXPECT_EQ(std::min({c[0], c[1], c[2]}), 0) << i;
   }
   // the same colours in RGB order, for the viewer's pictures
-  const Image8 rgb = FlowToRgb(flow.data(), 4, 1, 8.0);
+  const Image8 rgb = generator::FlowToRgb(flow.data(), 4, 1, 8.0);
   ASSERT_EQ(rgb.channels, 3);
   ASSERT_EQ(rgb.pixels.size(), 12u);
   for (int i = 0; i < 4; ++i) {
@@ -57,18 +57,18 @@ TEST(PreviewOverlaysTest, CollisionsAreMarkedForThreeFrames) {
 
 TEST(PreviewOverlaysTest, ADatasetWithEveryOutputGetsAFlowVideo) {
   test_support::TempDir dir("preview_outputs");
-  GenerateConfig c;
+  generator::GenerateConfig c;
   c.out = dir.path();
   c.split = "eval-id";
   c.scenes = 1;
   c.futures = 1;
   c.seed = 4;
-  c.frames = FramesKept::kAll;
+  c.frames = generator::FramesKept::kAll;
   c.resolution = 64;
   c.grid = 8;
   c.frames_per_future = 12;
-  c.outputs = ParseOutputs("all");
-  GenerateDataset(c);
+  c.outputs = generator::ParseOutputs("all");
+  generator::GenerateDataset(c);
   const PreviewFiles files = WritePreview(dir.path() / "eval-id" / "00000", dir.path() / "p", {});
   EXPECT_EQ(files.flow, dir.path() / "p" / "flow_f000.mp4");
   EXPECT_GT(fs::file_size(files.flow), 0u);
@@ -76,4 +76,4 @@ TEST(PreviewOverlaysTest, ADatasetWithEveryOutputGetsAFlowVideo) {
 }
 
 }  // namespace
-}  // namespace ft::generator
+}  // namespace ft::preview

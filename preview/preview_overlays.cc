@@ -1,13 +1,13 @@
-#include "generator/preview_overlays.h"
+#include "preview/preview_overlays.h"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-namespace ft::generator {
+namespace ft::preview {
 
 cv::Mat FlowToBgr(const float* flow, int width, int height, double max_magnitude) {
-  const Image8 rgb = FlowToRgb(flow, width, height, max_magnitude);
+  const Image8 rgb = generator::FlowToRgb(flow, width, height, max_magnitude);
   cv::Mat bgr;
   cv::cvtColor(cv::Mat(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.pixels.data())), bgr,
                cv::COLOR_RGB2BGR);
@@ -26,4 +26,4 @@ void MarkCollisions(const OrderedJson& events, int frame, double scale, cv::Mat*
   }
 }
 
-}  // namespace ft::generator
+}  // namespace ft::preview

@@ -1,6 +1,6 @@
 // generate-dataset preview: the trajectory picture and the video of one future, read through
 // the dataset's manifest.
-#include "generator/preview.h"
+#include "preview/preview.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include "generator/generator.h"
 #include "tests/support/temp_tree.h"
 
-namespace ft::generator {
+namespace ft::preview {
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,17 +21,17 @@ using ::testing::ThrowsMessage;
 
 TEST(PreviewTest, WritesThePictureAndTheVideoOfAFuture) {
   test_support::TempDir dir("preview");
-  GenerateConfig c;
+  generator::GenerateConfig c;
   c.out = dir.path();
   c.split = "eval-id";
   c.scenes = 1;
   c.futures = 2;
   c.seed = 4;
-  c.frames = FramesKept::kAll;
+  c.frames = generator::FramesKept::kAll;
   c.resolution = 64;
   c.grid = 8;
   c.frames_per_future = 6;
-  GenerateDataset(c);
+  generator::GenerateDataset(c);
 
   PreviewOptions o;
   o.future = 1;
@@ -55,4 +55,4 @@ TEST(PreviewTest, WritesThePictureAndTheVideoOfAFuture) {
 }
 
 }  // namespace
-}  // namespace ft::generator
+}  // namespace ft::preview
