@@ -140,6 +140,8 @@ void Validate(const ModelConfig& c, const std::string& where) {
   ValidateTransformer(c.denoiser, where, "denoiser");
   if (!(c.motion_gate_threshold > 0.0 && c.motion_gate_threshold < 1.0))
     Bad(where, "motion_gate_threshold", "must be a probability in (0, 1)");
+  if (c.sampler != "euler" && c.sampler != "heun")
+    Bad(where, "sampler", "must be \"euler\" or \"heun\"");
   if (c.sampling_steps < 1 || c.sampling_steps > 1000)
     Bad(where, "sampling_steps", "must be in [1, 1000]");
   if (c.sample_chunk < 1) Bad(where, "sample_chunk", "must be >= 1");
@@ -160,6 +162,7 @@ OrderedJson ToJson(const ModelConfig& c) {
   j["grid_offset"] = GridOffset(c);
   j["grid_stride"] = GridStride(c);
   FieldsToJson(c, kModelFields, &j);
+  if (c.sampler != ModelConfig().sampler) j["sampler"] = c.sampler;
   for (int i = 0; i < 3; ++i)
     j[kTransformers[i]] = FieldsToJson(TransformerOf(c, i), kTransformerFields);
   j["latent_mean"] = c.latent_mean;
@@ -176,6 +179,7 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   c.variant = VariantFromName(variant);
   ReadFields(r, &c, kDataFields);
   ReadFields(r, &c, kModelFields);
+  r.Read("sampler", &c.sampler);
   // the query grid's offset and stride, optional, must be the ones the data fields give
   double offset = -1, stride = -1;
   r.Read("grid_offset", &offset);

@@ -75,8 +75,12 @@ struct ModelConfig {
   TransformerConfig denoiser{64, 4, 4, 4};
 
   // sampling
-  int sampling_steps = 10;  // Euler steps from t = 0 (noise) to t = 1 (data)
-  int sample_chunk = 64;    // samples per forward pass (bounds memory)
+  int sampling_steps = 10;  // integration steps from t = 0 (noise) to t = 1 (data)
+  // the integrator: "euler" (one velocity per step), or "heun" (Heun's second-order method: a
+  // second velocity at the step's end, averaged with the first, on every step but the last,
+  // so 2 steps - 1 network evaluations); written to config.json only when not "euler"
+  std::string sampler = "euler";
+  int sample_chunk = 64;  // samples per forward pass (bounds memory)
   // motion mask: a point moves in the samples when its predicted probability of moving
   // exceeds this (0.5: the most likely label; lower keeps more of the objects' edge points
   // moving with them, at the price of floor points near the objects)

@@ -93,19 +93,33 @@ torch::Tensor TrackNetImpl::Sample(const torch::Tensor& images, const torch::Ten
     torch::Tensor zero = torch::zeros({1, noise.size(1), noise.size(2), noise.size(3)}, opts);
     x = denoiser->forward(zero, torch::zeros({1}, opts), kv).expand({k, -1, -1, -1});
   } else {
-    // Euler integration of the learnt velocity from t = 0 (noise) to t = 1 (data)
-    x = noise;
-    const int steps = config_.sampling_steps;
-    const double dt = 1.0 / steps;
-    for (int i = 0; i < steps; ++i) {
-      torch::Tensor t = torch::full({k}, i * dt, opts);
-      x = x + dt * denoiser->forward(x, t, kv);
-    }
+    // the learnt velocity from t = 0 (noise) to t = 1 (data)
+    const auto velocity = [&](const torch::Tensor& at, double t) {
+      return denoiser->forward(at, torch::full({k}, t, opts), kv);
+    };
+    x = IntegrateVelocity(velocity, noise, config_.sampling_steps, config_.sampler == "heun");
   }
   const torch::Tensor gate = MotionGate(images);
   if (config_.variant != Variant::kLatentFlow) return TokensToTracks(x, nullptr, gate);
   const auto ctx = vae->ImageContext(images);
   return TokensToTracks(x, &ctx, gate);
+}
+
+torch::Tensor IntegrateVelocity(
+    const std::function<torch::Tensor(const torch::Tensor&, double)>& velocity, torch::Tensor x,
+    int steps, bool heun) {
+  const double dt = 1.0 / steps;
+  for (int i = 0; i < steps; ++i) {
+    const torch::Tensor v = velocity(x, i * dt);
+    if (!heun || i + 1 == steps) {
+      x = x + dt * v;
+      continue;
+    }
+    // Heun: the velocity at the Euler step's end averaged in (not on the last step, whose end
+    // is the data)
+    x = x + 0.5 * dt * (v + velocity(x + dt * v, (i + 1) * dt));
+  }
+  return x;
 }
 
 std::int64_t CountParameters(const torch::nn::Module& module) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/json_io.h"
@@ -22,6 +23,12 @@ namespace ft::model {
 // The normalised query grid [G, G, 2] (x, y) of `config` on `device` (config.Grid(),
 // u = 2 x / resolution - 1).
 torch::Tensor QueryGrid(const ModelConfig& config, torch::Device device);
+
+// Integrates dx/dt = velocity(x, t) from t = 0 to t = 1 in `steps` equal steps: Euler, or with
+// `heun` Heun's method on every step but the last (ModelConfig::sampler).
+torch::Tensor IntegrateVelocity(
+    const std::function<torch::Tensor(const torch::Tensor&, double)>& velocity, torch::Tensor x,
+    int steps, bool heun);
 
 class TrackNetImpl : public torch::nn::Module {
  public:

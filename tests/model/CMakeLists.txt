@@ -2,6 +2,8 @@ ft_add_test(model_config_test LIBS ft::model)
 ft_add_test(track_model_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES})
 # the training batches (flip augmentation)
 ft_add_test(train_data_test LIBS ft::model ${TORCH_LIBRARIES})
+# the network's building blocks (the sampler's integrator)
+ft_add_test(network_test LIBS ft::model ${TORCH_LIBRARIES})
 ft_add_test(trainer_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES} THREADED)
 ft_add_test(trainer_slow_test LIBS ft::model ft::dataset ${TORCH_LIBRARIES} LABELS slow)
 # the checkpoints shipped in model/checkpoints load, fit the defaults and sample

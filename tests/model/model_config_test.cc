@@ -50,6 +50,19 @@ TEST(ModelConfigTest, QueryGridIsDerivedAndAStatedOtherOneIsAnError) {
               ThrowsMessage<InputError>(HasSubstr("grid: must divide the resolution")));
 }
 
+TEST(ModelConfigTest, SamplerIsEulerOrHeunAndWrittenOnlyWhenNotEuler) {
+  ModelConfig c;
+  EXPECT_FALSE(Json::parse(ToJson(c).dump()).contains("sampler"));
+  c.sampler = "heun";
+  Json j = Json::parse(ToJson(c).dump());
+  EXPECT_EQ(j["sampler"], "heun");
+  EXPECT_EQ(ModelConfigFromJson(j, "test").sampler, "heun");
+  j["sampler"] = "rk4";
+  EXPECT_THAT(
+      [&] { ModelConfigFromJson(j, "cfg.json"); },
+      ThrowsMessage<InputError>(HasSubstr("cfg.json: sampler: must be \"euler\" or \"heun\"")));
+}
+
 TEST(ModelConfigTest, UnknownKeyIsAnError) {
   Json j = Json::parse(ToJson(ModelConfig{}).dump());
   j["widht"] = 3;
