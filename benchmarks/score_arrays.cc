@@ -137,6 +137,22 @@ std::optional<double> ParseClipMargin(const std::string& text) {
   return m;
 }
 
+std::optional<ClipSpec> ClipFromFlags(const std::string& clip_frame,
+                                      const std::string& clip_margin) {
+  if (clip_frame.empty()) {
+    if (!clip_margin.empty())
+      throw InputError("--clip-margin needs --clip-frame W,H (the arrays' frame size)");
+    return std::nullopt;
+  }
+  ClipSpec clip = ParseClipFrame(clip_frame);
+  if (!clip_margin.empty()) {
+    const std::optional<double> m = ParseClipMargin(clip_margin);
+    if (!m) throw InputError("--clip-margin none: leave out --clip-frame instead");
+    clip.margin = *m;
+  }
+  return clip;
+}
+
 std::optional<metrics::ClipWindow> ScoreClipWindow(const std::optional<ClipSpec>& clip) {
   if (!clip) return std::nullopt;
   if (clip->width < 1 || clip->height < 1 || !std::isfinite(clip->margin) || clip->margin < 0) {

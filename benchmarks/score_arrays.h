@@ -30,6 +30,10 @@ struct ClipSpec {
 // naming the flag. ParseClipMargin gives nullopt for "none".
 ClipSpec ParseClipFrame(const std::string& text);
 std::optional<double> ParseClipMargin(const std::string& text);
+// The clip of `run-benchmark score` from its two flags (empty: not given): none without
+// --clip-frame; --clip-margin alone, or "none" with --clip-frame, is an ft::InputError.
+std::optional<ClipSpec> ClipFromFlags(const std::string& clip_frame,
+                                      const std::string& clip_margin);
 
 // The resolved flags of `run-benchmark score`.
 struct ScoreConfig {

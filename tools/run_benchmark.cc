@@ -74,6 +74,170 @@ void RunAndReport(const fs::path& out, const ft::reports::ReportOptions& options
             << r.computed << " predictions computed, " << r.reused << " reused)\n";
 }
 
+// The benchmark itself: its flags, straight into the config structs.
+struct RunFlags {
+  ft::benchmarks::RunConfig run;
+  ft::benchmarks::DefaultBenchmarkConfig def;
+  ft::reports::ReportOptions report;
+  std::string data, out, cache, shard, trackers, clip_margin;
+  bool list = false;
+};
+
+void AddRunFlags(CLI::App& app, RunFlags& f) {
+  app.add_option("--data", f.data,
+                 "dataset root (holds dataset.json); without it: the embedded default");
+  app.add_option("--methods", f.run.methods,
+                 "comma-separated methods of: " + ft::benchmarks::Methods().NamesJoined() +
+                     " (--list describes them)")
+      ->delimiter(',');
+  app.add_option("--trackers", f.trackers,
+                 "comma-separated built-in point trackers of the point-tracking table, or none "
+                 "(default: static,dis-flow; external ones: external-tracker:NAME=DIR in "
+                 "--methods)");
+  app.add_option("--samples", f.run.samples, "samples K per scene")->capture_default_str();
+  app.add_option("--splits", f.run.splits,
+                 "comma-separated splits (default: all but the train split)")
+      ->delimiter(',');
+  app.add_option("--out", f.out, "report folder (default: leaderboard)");
+  app.add_option("--threads", f.run.threads, "worker threads, 0 = all cores")
+      ->capture_default_str();
+  app.add_option("--train-split", f.run.train_split, "nearest-neighbour's retrieval split")
+      ->capture_default_str();
+  app.add_option("--checkpoints", f.run.checkpoints,
+                 "folder of LibTorch checkpoints <dir>/<method> (default: the shipped ones)");
+  app.add_option("--fvmd-accel", f.run.fvmd_accel,
+                 "FVMD acceleration: reference | second-difference")
+      ->capture_default_str();
+  app.add_option("--seed", f.run.seed, "benchmark seed")->capture_default_str();
+  app.add_option("--clip-margin", f.clip_margin,
+                 "out-of-frame convention: clamp every coordinate to the frame extended by M "
+                 "frame sizes on every side before scoring (default 1: [-W, 2W] x [-H, 2H]), "
+                 "or none");
+  app.add_option("--pictures", f.report.pictures, "scenes per split drawn in the HTML report")
+      ->capture_default_str();
+  app.add_option("--cache", f.cache,
+                 "embedded default only: where its data is generated (default: "
+                 ".cache/futuretracks/default-eval)");
+  app.add_option("--shard", f.shard,
+                 "i/N: make only this share of the predictions into --out's cache and write no "
+                 "leaderboard; a final run without --shard scores them all");
+  app.add_flag("--list", f.list, "list the methods compiled into this build, then exit");
+}
+
+// No --data: the embedded default, to which only the output, cache and thread flags apply.
+void RunDefault(const CLI::App& app, RunFlags& f) {
+  for (const char* flag :
+       {"--methods", "--samples", "--splits", "--train-split", "--shard", "--checkpoints",
+        "--fvmd-accel", "--seed", "--pictures", "--trackers", "--clip-margin"}) {
+    if (app.count(flag) > 0) {
+      throw ft::InputError(std::string(flag) +
+                           " needs --data (without --data run-benchmark runs "
+                           "the embedded default)");
+    }
+  }
+  if (!f.out.empty()) f.def.out = f.out;
+  if (!f.cache.empty()) f.def.cache = f.cache;
+  f.def.threads = f.run.threads;
+  f.report.title = kDefaultTitle;
+  std::cout << "run-benchmark: embedded default; data cached in "
+            << fs::absolute(f.def.cache).lexically_normal().string()
+            << " (generated on the first run, reused after)\n"
+            << std::flush;
+  RunAndReport(f.def.out, f.report, [&] { return ft::benchmarks::RunDefaultBenchmark(f.def); });
+}
+
+// --data: the methods on that dataset, or with --shard one share of their predictions.
+void RunOnData(const CLI::App& app, RunFlags& f) {
+  if (!f.cache.empty()) {
+    throw ft::InputError("--cache applies only to the embedded default (no --data)");
+  }
+  const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
+  ft::benchmarks::RunConfig& run = f.run;
+  run.data = f.data;
+  if (!f.out.empty()) run.out = f.out;
+  if (!f.clip_margin.empty()) run.clip_margin = ft::benchmarks::ParseClipMargin(f.clip_margin);
+  if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(f.trackers);
+  if (f.shard.empty()) {
+    RunAndReport(run.out, f.report, [&] { return ft::benchmarks::RunBenchmark(run); });
+    return;
+  }
+  run.shard = ft::ParseShard(f.shard);
+  const ft::WriterLock lock(run.out, run.shard);  // the shard's part of the shared --out
+  const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
+  std::cout << "shard " << f.shard << ": " << r.computed << " predictions computed, " << r.reused
+            << " reused, " << r.other_shards << " left to other shards, in "
+            << ft::FormatDuration(r.seconds) << "; cache in "
+            << fs::absolute(run.out).lexically_normal().string()
+            << " (run without --shard to write the leaderboard)\n";
+}
+
+// `run-benchmark score`: arrays of forecasts (docs/metrics.md).
+struct ScoreFlags {
+  CLI::App* command = nullptr;
+  ft::benchmarks::ScoreConfig config;
+  std::string gt, pred, objects, json, clip_frame, clip_margin;
+};
+
+void AddScoreCommand(CLI::App& app, ScoreFlags& f) {
+  CLI::App* score = app.add_subcommand(
+      "score",
+      "Score predicted track grids against ground-truth futures (.npy arrays) and "
+      "write the metrics as JSON");
+  f.command = score;
+  score->footer(ft::ExitCodeHelp());
+  score->add_option("--gt", f.gt, "ground-truth futures, float32 [S, K, T, Gy, Gx, 2]")->required();
+  score->add_option("--pred", f.pred, "predicted samples, float32 [S, K, T, Gy, Gx, 2]")
+      ->required();
+  score->add_option("--objects", f.objects,
+                    "frame-0 object ids, integer [S, Gy, Gx]; enables lrtl");
+  score
+      ->add_option("--fvmd-accel", f.config.fvmd_accel,
+                   "FVMD acceleration: reference (the public code) or second-difference "
+                   "(the paper's text)")
+      ->capture_default_str();
+  score->add_option("--clip-frame", f.clip_frame,
+                    "W,H: clamp every coordinate to this frame (pixels) extended by --clip-margin "
+                    "frame sizes on every side before scoring (default: the arrays as given)");
+  score->add_option(
+      "--clip-margin", f.clip_margin,
+      "with --clip-frame: the margin in frame sizes (default 1: [-W, 2W] x [-H, 2H])");
+  score->add_option("--json", f.json, "output report (written atomically)")->required();
+  score->add_option("--threads", f.config.threads, "worker threads, 0 = all cores")
+      ->capture_default_str();
+}
+
+void RunScoreCommand(ScoreFlags& f) {
+  f.config.gt = f.gt;
+  f.config.pred = f.pred;
+  f.config.objects = f.objects;
+  f.config.json = f.json;
+  f.config.clip = ft::benchmarks::ClipFromFlags(f.clip_frame, f.clip_margin);
+  ft::benchmarks::RunScore(f.config);
+}
+
+// `run-benchmark track-score`: arrays of point tracks, the TAP-Vid metrics (docs/tapvid.md).
+CLI::App* AddTrackScoreCommand(CLI::App& app, ft::benchmarks::TrackScoreConfig& track) {
+  CLI::App* c =
+      app.add_subcommand("track-score",
+                         "Score a point tracker's tracks against true ones (.npy arrays) with the "
+                         "TAP-Vid metrics and write them as JSON");
+  c->footer(ft::ExitCodeHelp());
+  c->add_option("--gt-tracks", track.gt_tracks, "true tracks, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  c->add_option("--gt-visible", track.gt_visible, "true visibility, uint8 [V, T, Gy, Gx]")
+      ->required();
+  c->add_option("--pred-tracks", track.pred_tracks, "tracked, float32 [V, T, Gy, Gx, 2]")
+      ->required();
+  c->add_option("--pred-visible", track.pred_visible, "tracked, uint8 [V, T, Gy, Gx]")->required();
+  c->add_option("--json", track.json, "output report (written atomically)")->required();
+  c->add_option("--size", track.size,
+                "W,H: the frame size of the pixels (default 256,256; thresholds are in "
+                "pixels of a 256 x 256 frame)");
+  c->add_option("--subset", track.subset, "all | moving (points that truly move)")
+      ->capture_default_str();
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,99 +251,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", std::string("futuretracks run-benchmark ") + ft::kVersion);
   app.footer(ft::ExitCodeHelp());
-
-  // the runner: flags straight into the config structs
-  ft::benchmarks::RunConfig run;
-  ft::benchmarks::DefaultBenchmarkConfig def;
-  ft::reports::ReportOptions report;
-  std::string data, out, cache, shard;
-  bool list = false;
-  app.add_option("--data", data,
-                 "dataset root (holds dataset.json); without it: the embedded default");
-  app.add_option("--methods", run.methods,
-                 "comma-separated methods of: " + ft::benchmarks::Methods().NamesJoined() +
-                     " (--list describes them)")
-      ->delimiter(',');
-  std::string trackers;
-  app.add_option("--trackers", trackers,
-                 "comma-separated built-in point trackers of the point-tracking table, or none "
-                 "(default: static,dis-flow; external ones: external-tracker:NAME=DIR in "
-                 "--methods)");
-  app.add_option("--samples", run.samples, "samples K per scene")->capture_default_str();
-  app.add_option("--splits", run.splits,
-                 "comma-separated splits (default: all but the train split)")
-      ->delimiter(',');
-  app.add_option("--out", out, "report folder (default: leaderboard)");
-  app.add_option("--threads", run.threads, "worker threads, 0 = all cores")->capture_default_str();
-  app.add_option("--train-split", run.train_split, "nearest-neighbour's retrieval split")
-      ->capture_default_str();
-  app.add_option("--checkpoints", run.checkpoints,
-                 "folder of LibTorch checkpoints <dir>/<method> (default: the shipped ones)");
-  app.add_option("--fvmd-accel", run.fvmd_accel, "FVMD acceleration: reference | second-difference")
-      ->capture_default_str();
-  app.add_option("--seed", run.seed, "benchmark seed")->capture_default_str();
-  std::string clip_margin;
-  app.add_option("--clip-margin", clip_margin,
-                 "out-of-frame convention: clamp every coordinate to the frame extended by M "
-                 "frame sizes on every side before scoring (default 1: [-W, 2W] x [-H, 2H]), "
-                 "or none");
-  app.add_option("--pictures", report.pictures, "scenes per split drawn in the HTML report")
-      ->capture_default_str();
-  app.add_option("--cache", cache,
-                 "embedded default only: where its data is generated (default: "
-                 ".cache/futuretracks/default-eval)");
-  app.add_option("--shard", shard,
-                 "i/N: make only this share of the predictions into --out's cache and write no "
-                 "leaderboard; a final run without --shard scores them all");
-  app.add_flag("--list", list, "list the methods compiled into this build, then exit");
-
-  // score: arrays of forecasts
-  ft::benchmarks::ScoreConfig config;
-  std::string gt, pred, objects, json, clip_frame, score_clip_margin;
-  CLI::App* score = app.add_subcommand(
-      "score",
-      "Score predicted track grids against ground-truth futures (.npy arrays) and "
-      "write the metrics as JSON");
-  score->footer(ft::ExitCodeHelp());
-  score->add_option("--gt", gt, "ground-truth futures, float32 [S, K, T, Gy, Gx, 2]")->required();
-  score->add_option("--pred", pred, "predicted samples, float32 [S, K, T, Gy, Gx, 2]")->required();
-  score->add_option("--objects", objects, "frame-0 object ids, integer [S, Gy, Gx]; enables lrtl");
-  score
-      ->add_option("--fvmd-accel", config.fvmd_accel,
-                   "FVMD acceleration: reference (the public code) or second-difference "
-                   "(the paper's text)")
-      ->capture_default_str();
-  score->add_option("--clip-frame", clip_frame,
-                    "W,H: clamp every coordinate to this frame (pixels) extended by --clip-margin "
-                    "frame sizes on every side before scoring (default: the arrays as given)");
-  score->add_option(
-      "--clip-margin", score_clip_margin,
-      "with --clip-frame: the margin in frame sizes (default 1: [-W, 2W] x [-H, 2H])");
-  score->add_option("--json", json, "output report (written atomically)")->required();
-  score->add_option("--threads", config.threads, "worker threads, 0 = all cores")
-      ->capture_default_str();
-
-  // track-score: arrays of point tracks, the TAP-Vid metrics (docs/tapvid.md)
+  RunFlags run;
+  AddRunFlags(app, run);
+  ScoreFlags score;
+  AddScoreCommand(app, score);
   ft::benchmarks::TrackScoreConfig track;
-  CLI::App* track_score =
-      app.add_subcommand("track-score",
-                         "Score a point tracker's tracks against true ones (.npy arrays) with the "
-                         "TAP-Vid metrics and write them as JSON");
-  track_score->footer(ft::ExitCodeHelp());
-  track_score->add_option("--gt-tracks", track.gt_tracks, "true tracks, float32 [V, T, Gy, Gx, 2]")
-      ->required();
-  track_score->add_option("--gt-visible", track.gt_visible, "true visibility, uint8 [V, T, Gy, Gx]")
-      ->required();
-  track_score->add_option("--pred-tracks", track.pred_tracks, "tracked, float32 [V, T, Gy, Gx, 2]")
-      ->required();
-  track_score->add_option("--pred-visible", track.pred_visible, "tracked, uint8 [V, T, Gy, Gx]")
-      ->required();
-  track_score->add_option("--json", track.json, "output report (written atomically)")->required();
-  track_score->add_option("--size", track.size,
-                          "W,H: the frame size of the pixels (default 256,256; thresholds are in "
-                          "pixels of a 256 x 256 frame)");
-  track_score->add_option("--subset", track.subset, "all | moving (points that truly move)")
-      ->capture_default_str();
+  CLI::App* track_score = AddTrackScoreCommand(app, track);
 
   try {
     app.parse(argc, argv);
@@ -189,74 +266,17 @@ int main(int argc, char** argv) {
   }
 
   return ft::RunToolBody(kName, [&] {
-    if (*score) {
-      config.gt = gt;
-      config.pred = pred;
-      config.objects = objects;
-      config.json = json;
-      if (!clip_frame.empty()) {
-        config.clip = ft::benchmarks::ParseClipFrame(clip_frame);
-        if (!score_clip_margin.empty()) {
-          const std::optional<double> m = ft::benchmarks::ParseClipMargin(score_clip_margin);
-          if (!m) throw ft::InputError("--clip-margin none: leave out --clip-frame instead");
-          config.clip->margin = *m;
-        }
-      } else if (!score_clip_margin.empty()) {
-        throw ft::InputError("--clip-margin needs --clip-frame W,H (the arrays' frame size)");
-      }
-      ft::benchmarks::RunScore(config);
-      return ft::kExitSuccess;
-    }
-    if (*track_score) {
+    if (*score.command) {
+      RunScoreCommand(score);
+    } else if (*track_score) {
       ft::benchmarks::RunTrackScore(track);
-      return ft::kExitSuccess;
-    }
-    if (list) {
+    } else if (run.list) {
       PrintMethods();
-      return ft::kExitSuccess;
+    } else if (run.data.empty()) {
+      RunDefault(app, run);
+    } else {
+      RunOnData(app, run);
     }
-    if (data.empty()) {
-      // the embedded default: only the output, cache and thread flags apply
-      for (const char* flag :
-           {"--methods", "--samples", "--splits", "--train-split", "--shard", "--checkpoints",
-            "--fvmd-accel", "--seed", "--pictures", "--trackers", "--clip-margin"}) {
-        if (app.count(flag) > 0) {
-          throw ft::InputError(std::string(flag) +
-                               " needs --data (without --data run-benchmark runs "
-                               "the embedded default)");
-        }
-      }
-      if (!out.empty()) def.out = out;
-      if (!cache.empty()) def.cache = cache;
-      def.threads = run.threads;
-      report.title = kDefaultTitle;
-      std::cout << "run-benchmark: embedded default; data cached in "
-                << fs::absolute(def.cache).lexically_normal().string()
-                << " (generated on the first run, reused after)\n"
-                << std::flush;
-      RunAndReport(def.out, report, [&] { return ft::benchmarks::RunDefaultBenchmark(def); });
-      return ft::kExitSuccess;
-    }
-    if (!cache.empty()) {
-      throw ft::InputError("--cache applies only to the embedded default (no --data)");
-    }
-    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
-    run.data = data;
-    if (!out.empty()) run.out = out;
-    if (!clip_margin.empty()) run.clip_margin = ft::benchmarks::ParseClipMargin(clip_margin);
-    if (app.count("--trackers") > 0) run.trackers = ft::benchmarks::ParseTrackerList(trackers);
-    if (!shard.empty()) {
-      run.shard = ft::ParseShard(shard);
-      const ft::WriterLock lock(run.out, run.shard);  // the shard's part of the shared --out
-      const ft::benchmarks::BenchmarkResult r = ft::benchmarks::RunBenchmark(run);
-      std::cout << "shard " << shard << ": " << r.computed << " predictions computed, " << r.reused
-                << " reused, " << r.other_shards << " left to other shards, in "
-                << ft::FormatDuration(r.seconds) << "; cache in "
-                << fs::absolute(run.out).lexically_normal().string()
-                << " (run without --shard to write the leaderboard)\n";
-      return ft::kExitSuccess;
-    }
-    RunAndReport(run.out, report, [&] { return ft::benchmarks::RunBenchmark(run); });
     return ft::kExitSuccess;
   });
 }
