@@ -45,6 +45,52 @@ void CreateOutputDirectory(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
+// Generates the scenes todo[j] (indices[todo[j]]) on config.threads workers, each entry into
+// entries[todo[j]] and recorded by `resume` as it is committed; returns the renderer's
+// description.
+std::string GenerateScenes(const GenerateConfig& config, const scenes::PresetConfig& preset,
+                           const std::vector<scenes::ShapeOption>& shapes,
+                           const std::vector<int>& indices, const std::vector<std::size_t>& todo,
+                           const ResumeState& resume, std::vector<OrderedJson>& entries) {
+  // one SceneWorker (engine, renderer, OSMesa context) per worker thread, each made before any
+  // scene is generated, so a missing OSMesa fails before any work. The work is handed out
+  // future by future, scene after scene, so that the workers stay busy to the end of a run
+  // with few scenes; a scene is sampled by the first worker to take one of its futures, and
+  // written by the worker that finishes its last one: its entry lands in its slot, and its
+  // record beside the scene once the scene is in place
+  struct Slot {
+    std::once_flag sampled;
+    std::unique_ptr<SceneWrite> scene;
+  };
+  std::vector<Slot> slots(todo.size());
+  const int futures = config.futures;
+  std::string renderer_info;
+  Progress progress("generate " + config.split, static_cast<std::int64_t>(todo.size()) * futures);
+  ParallelForEach(
+      static_cast<std::int64_t>(todo.size()) * futures, ParallelOptions{config.threads, true},
+      [&](int w) {
+        auto worker = std::make_unique<SceneWorker>(config, preset, shapes);
+        if (w == 0) renderer_info = worker->renderer_info();
+        return worker;
+      },
+      [&](std::unique_ptr<SceneWorker>& worker, std::int64_t i) {
+        Slot& slot = slots[i / futures];
+        const std::size_t k = todo[i / futures];
+        std::call_once(slot.sampled, [&] {
+          slot.scene = std::make_unique<SceneWrite>(config, preset, shapes, indices[k]);
+        });
+        worker->WriteFuture(*slot.scene, static_cast<int>(i % futures));
+        progress.Advance();
+        if (slot.scene->FutureDone()) {
+          entries[k] = SceneEntry(slot.scene->Commit());
+          slot.scene.reset();
+          resume.RecordScene(entries[k]);
+        }
+      });
+  progress.Finish();
+  return renderer_info;
+}
+
 }  // namespace
 
 GenerateSummary GenerateDataset(const GenerateConfig& config) {
@@ -101,42 +147,8 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
     }
   }
 
-  // one SceneWorker (engine, renderer, OSMesa context) per worker thread, each made before any
-  // scene is generated, so a missing OSMesa fails before any work. The work is handed out
-  // future by future, scene after scene, so that the workers stay busy to the end of a run
-  // with few scenes; a scene is sampled by the first worker to take one of its futures, and
-  // written by the worker that finishes its last one: its entry lands in its slot, and its
-  // record beside the scene once the scene is in place
-  struct Slot {
-    std::once_flag sampled;
-    std::unique_ptr<SceneWrite> scene;
-  };
-  std::vector<Slot> slots(todo.size());
-  const int futures = config.futures;
-  std::string renderer_info;
-  Progress progress("generate " + config.split, static_cast<std::int64_t>(todo.size()) * futures);
-  ParallelForEach(
-      static_cast<std::int64_t>(todo.size()) * futures, ParallelOptions{config.threads, true},
-      [&](int w) {
-        auto worker = std::make_unique<SceneWorker>(config, preset, shapes);
-        if (w == 0) renderer_info = worker->renderer_info();
-        return worker;
-      },
-      [&](std::unique_ptr<SceneWorker>& worker, std::int64_t i) {
-        Slot& slot = slots[i / futures];
-        const std::size_t k = todo[i / futures];
-        std::call_once(slot.sampled, [&] {
-          slot.scene = std::make_unique<SceneWrite>(config, preset, shapes, indices[k]);
-        });
-        worker->WriteFuture(*slot.scene, static_cast<int>(i % futures));
-        progress.Advance();
-        if (slot.scene->FutureDone()) {
-          entries[k] = SceneEntry(slot.scene->Commit());
-          slot.scene.reset();
-          resume.RecordScene(entries[k]);
-        }
-      });
-  progress.Finish();
+  std::string renderer_info =
+      GenerateScenes(config, preset, shapes, indices, todo, resume, entries);
   if (todo.empty()) renderer_info = SceneWorker(config, preset, shapes).renderer_info();
 
   // the manifest (one per shard when sharded; `merge` joins them), then the records go

@@ -231,19 +231,7 @@ void Renderer::ResizeTargets(int width, int height) {
   g.height = height;
 }
 
-void Renderer::BeginScene(const scenes::SceneSpec& scene) {
-  const std::string fn = "render::Renderer::BeginScene(): ";
-  if (scene.objects.size() > 255) {
-    throw InputError(fn + std::to_string(scene.objects.size()) +
-                     " objects; instance ids are 8-bit, at most 255 objects are supported");
-  }
-  // re-upload when this scene's mesh shapes differ from the buffers' (primitives never change)
-  if (uploaded_scene_meshes_ != 0 || !meshes_.scene_meshes().empty()) UploadGeometry();
-  has_scene_ = false;
-  camera_ = std::make_unique<Camera>(scene.camera);
-  ResizeTargets(camera_->width(), camera_->height());
-  view_projection_ = (camera_->ProjectionMatrix() * camera_->ViewMatrix()).cast<float>();
-
+void Renderer::SetUpDraws(const scenes::SceneSpec& scene) {
   // objects: mesh, material; the floor is a quad reaching the far clip distance
   objects_.clear();
   scene_triangles_ = 2;
@@ -275,6 +263,22 @@ void Renderer::BeginScene(const scenes::SceneSpec& scene) {
     floor_.albedo_linear[c] = static_cast<float>(SrgbToLinear(scene.floor.color_rgb[c]));
   }
   UploadFloorGrid(half);
+}
+
+void Renderer::BeginScene(const scenes::SceneSpec& scene) {
+  const std::string fn = "render::Renderer::BeginScene(): ";
+  if (scene.objects.size() > 255) {
+    throw InputError(fn + std::to_string(scene.objects.size()) +
+                     " objects; instance ids are 8-bit, at most 255 objects are supported");
+  }
+  // re-upload when this scene's mesh shapes differ from the buffers' (primitives never change)
+  if (uploaded_scene_meshes_ != 0 || !meshes_.scene_meshes().empty()) UploadGeometry();
+  has_scene_ = false;
+  camera_ = std::make_unique<Camera>(scene.camera);
+  ResizeTargets(camera_->width(), camera_->height());
+  view_projection_ = (camera_->ProjectionMatrix() * camera_->ViewMatrix()).cast<float>();
+
+  SetUpDraws(scene);
 
   // lights: the sun is directional (and casts the mapped shadow), up to three others are
   // point lights

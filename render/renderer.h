@@ -101,6 +101,9 @@ class Renderer {
   // Uploads the current camera's floor grid (floor points under an image-space grid) for the
   // per-vertex lit floor, or leaves it empty when the view is not all floor.
   void UploadFloorGrid(double half_extent);
+  // the draws of `scene`: each object's mesh, proxy and material, and the floor quad reaching
+  // the far clip distance
+  void SetUpDraws(const scenes::SceneSpec& scene);
   // Fits the sun's orthographic box to the objects at `poses`, sets light_view_projection_
   // and draws their depth into the shadow map.
   void RenderShadowMap(const std::vector<Pose>& poses);

@@ -244,6 +244,80 @@ std::string ViewerNote(const RunConfig& c, const std::string& split, const Scene
          "</code> writes a viewer of every scene, to which these pictures then link.";
 }
 
+// The page's style sheet.
+constexpr const char kStyle[] =
+    "body{font-family:system-ui,-apple-system,Segoe "
+    "UI,Roboto,sans-serif;margin:24px;color:#222;max-width:1400px}\n"
+    "table.leaderboard{border-collapse:collapse;margin:8px 0}\n"
+    "table.leaderboard th,table.leaderboard td{border-bottom:1px solid #ddd;padding:4px "
+    "10px;text-align:right}\n"
+    "table.leaderboard th:first-child,table.leaderboard td.name{text-align:left}\n"
+    "table.leaderboard thead th{background:#f3f3f7}\n"
+    "tr.privileged td{color:#555;font-style:italic}\n"
+    "tr.floor td{background:#e8f6f3}\n"
+    ".badge{font-size:11px;border-radius:3px;padding:1px "
+    "4px;margin-left:4px;font-style:normal}\n"
+    ".badge.priv{background:#e0e0e8}.badge.floor{background:#bfe8df}"
+    ".badge.stale{background:#f6d8b8}\n"
+    ".charts{display:flex;flex-wrap:wrap;gap:12px 28px;margin:12px 0}\n"
+    "svg.chart text{font-size:12px;fill:#333}svg.chart "
+    "text.ctitle{font-weight:600;font-size:13px}\n"
+    ".pictures{display:flex;flex-wrap:wrap;gap:6px 8px;margin:6px 0 14px}\n"
+    "table.leaderboard th[data-sort]{cursor:pointer}"
+    "table.leaderboard th.sorted{background:#e2e2ee}\n"
+    "table.leaderboard tbody.references{border-top:2px solid #999}\n"
+    "td.best{font-weight:700}td.tied{text-decoration:underline}\n"
+    "table.leaderboard td{white-space:nowrap}\n"
+    "span.ci{font-size:11px;color:#666;font-weight:400}\n"
+    "svg.chart text.axis{font-size:10px;fill:#777}\n"
+    "figure.traj{margin:0}figure.traj figcaption{font-size:11px;color:#444;text-align:center}\n"
+    "figure.traj a.view{display:block}\n"
+    ".frame{background-size:100% 100%;image-rendering:auto}\n"
+    "svg.traj path{fill:none;stroke-width:1.6;stroke-linecap:round}\n"
+    ".legend{display:inline-block;width:160px;height:10px;vertical-align:middle;"
+    "background:linear-gradient(90deg,#2850e6,#8c28c8,#ff69b4)}\n"
+    ".note{color:#555;font-size:13px}\n";
+
+// One split's section: its table, the methods not run, the charts, the point-tracking table and
+// the pictures, whose frames are the CSS classes `css`.
+void SplitSection(const Report& report, std::size_t s, const std::vector<std::string>& css,
+                  std::ostringstream& h) {
+  const RunConfig& c = report.result.config;
+  const SplitScore& split = report.result.splits[s];
+  h << "<section class=\"split\" id=\"split-" << Escape(split.name) << "\">\n<h2>"
+    << Escape(split.name) << "</h2>\n<p class=\"note\">" << split.scenes << " scenes x "
+    << split.futures << " true futures, T = " << split.frames << ", " << split.grid_y << " x "
+    << split.grid_x << " grid, preset " << Escape(split.preset) << ", simulated with "
+    << Escape(split.engine) << ".</p>\n";
+  const std::vector<std::size_t> order = DisplayOrder(split);
+  Table(split, order, h);
+  for (const std::string& n : split.methods_not_run) {
+    h << "<p class=\"note not-run\">Not run on this split: " << Escape(n) << "</p>\n";
+  }
+  h << "<div class=\"charts\">\n";
+  for (const MetricColumn* col : metrics::TableColumns()) h << MetricChart(split, *col, order);
+  h << "</div>\n" << PointTrackingHtml(split);
+
+  const std::vector<ScenePicture>& pictures = report.pictures[s];
+  if (!pictures.empty()) {
+    h << "<h3>Sampled trajectories (sample 0) over frame 0</h3>\n<p class=\"note\">Time: "
+      << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ". "
+      << ViewerNote(c, split.name, pictures.front()) << "</p>\n";
+    // one wrapping row per scene: the truth, then the methods in table order
+    for (std::size_t i = 0; i < pictures.size(); ++i) {
+      const ScenePicture& p = pictures[i];
+      h << "<div class=\"pictures\" data-scene=\"" << Escape(p.id) << "\">\n";
+      Trajectories(p, p.truth, css[i], "scene " + p.id + ": ground truth", h);
+      for (std::size_t m : order) {
+        if (m >= p.methods.size()) continue;
+        Trajectories(p, p.methods[m], css[i], "scene " + p.id + ": " + split.methods[m].name, h);
+      }
+      h << "</div>\n";
+    }
+  }
+  h << "</section>\n";
+}
+
 }  // namespace
 
 std::string LeaderboardHtml(const Report& report) {
@@ -253,37 +327,7 @@ std::string LeaderboardHtml(const Report& report) {
   const std::string& title = report.options.title;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << Escape(title)
     << "</title>\n<style>\n"
-       "body{font-family:system-ui,-apple-system,Segoe "
-       "UI,Roboto,sans-serif;margin:24px;color:#222;max-width:1400px}\n"
-       "table.leaderboard{border-collapse:collapse;margin:8px 0}\n"
-       "table.leaderboard th,table.leaderboard td{border-bottom:1px solid #ddd;padding:4px "
-       "10px;text-align:right}\n"
-       "table.leaderboard th:first-child,table.leaderboard td.name{text-align:left}\n"
-       "table.leaderboard thead th{background:#f3f3f7}\n"
-       "tr.privileged td{color:#555;font-style:italic}\n"
-       "tr.floor td{background:#e8f6f3}\n"
-       ".badge{font-size:11px;border-radius:3px;padding:1px "
-       "4px;margin-left:4px;font-style:normal}\n"
-       ".badge.priv{background:#e0e0e8}.badge.floor{background:#bfe8df}"
-       ".badge.stale{background:#f6d8b8}\n"
-       ".charts{display:flex;flex-wrap:wrap;gap:12px 28px;margin:12px 0}\n"
-       "svg.chart text{font-size:12px;fill:#333}svg.chart "
-       "text.ctitle{font-weight:600;font-size:13px}\n"
-       ".pictures{display:flex;flex-wrap:wrap;gap:6px 8px;margin:6px 0 14px}\n"
-       "table.leaderboard th[data-sort]{cursor:pointer}"
-       "table.leaderboard th.sorted{background:#e2e2ee}\n"
-       "table.leaderboard tbody.references{border-top:2px solid #999}\n"
-       "td.best{font-weight:700}td.tied{text-decoration:underline}\n"
-       "table.leaderboard td{white-space:nowrap}\n"
-       "span.ci{font-size:11px;color:#666;font-weight:400}\n"
-       "svg.chart text.axis{font-size:10px;fill:#777}\n"
-       "figure.traj{margin:0}figure.traj figcaption{font-size:11px;color:#444;text-align:center}\n"
-       "figure.traj a.view{display:block}\n"
-       ".frame{background-size:100% 100%;image-rendering:auto}\n"
-       "svg.traj path{fill:none;stroke-width:1.6;stroke-linecap:round}\n"
-       ".legend{display:inline-block;width:160px;height:10px;vertical-align:middle;"
-       "background:linear-gradient(90deg,#2850e6,#8c28c8,#ff69b4)}\n"
-       ".note{color:#555;font-size:13px}\n";
+    << kStyle;
   // frame 0 of each pictured scene, once, as a CSS background
   int css_index = 0;
   std::vector<std::vector<std::string>> css(r.splits.size());
@@ -305,43 +349,7 @@ std::string LeaderboardHtml(const Report& report) {
     << "true scene; the <span class=\"badge floor\">floor</span> row re-simulates it with the "
        "data's own engine (ground truth vs ground truth) — every method is read against it. "
     << Escape(ClipNote(c)) << "</p>\n";
-
-  for (std::size_t s = 0; s < r.splits.size(); ++s) {
-    const SplitScore& split = r.splits[s];
-    h << "<section class=\"split\" id=\"split-" << Escape(split.name) << "\">\n<h2>"
-      << Escape(split.name) << "</h2>\n<p class=\"note\">" << split.scenes << " scenes x "
-      << split.futures << " true futures, T = " << split.frames << ", " << split.grid_y << " x "
-      << split.grid_x << " grid, preset " << Escape(split.preset) << ", simulated with "
-      << Escape(split.engine) << ".</p>\n";
-    const std::vector<std::size_t> order = DisplayOrder(split);
-    Table(split, order, h);
-    for (const std::string& n : split.methods_not_run) {
-      h << "<p class=\"note not-run\">Not run on this split: " << Escape(n) << "</p>\n";
-    }
-    h << "<div class=\"charts\">\n";
-    for (const MetricColumn* col : metrics::TableColumns()) h << MetricChart(split, *col, order);
-    h << "</div>\n" << PointTrackingHtml(split);
-
-    const std::vector<ScenePicture>& pictures = report.pictures[s];
-    if (!pictures.empty()) {
-      h << "<h3>Sampled trajectories (sample 0) over frame 0</h3>\n<p class=\"note\">Time: "
-        << "<span class=\"legend\"></span> frame 0 → " << split.frames - 1 << ". "
-        << ViewerNote(c, split.name, pictures.front()) << "</p>\n";
-      // one wrapping row per scene: the truth, then the methods in table order
-      for (std::size_t i = 0; i < pictures.size(); ++i) {
-        const ScenePicture& p = pictures[i];
-        h << "<div class=\"pictures\" data-scene=\"" << Escape(p.id) << "\">\n";
-        Trajectories(p, p.truth, css[s][i], "scene " + p.id + ": ground truth", h);
-        for (std::size_t m : order) {
-          if (m >= p.methods.size()) continue;
-          Trajectories(p, p.methods[m], css[s][i], "scene " + p.id + ": " + split.methods[m].name,
-                       h);
-        }
-        h << "</div>\n";
-      }
-    }
-    h << "</section>\n";
-  }
+  for (std::size_t s = 0; s < r.splits.size(); ++s) SplitSection(report, s, css[s], h);
   if (!r.skipped.empty()) {
     h << "<h2>Not run</h2><ul>\n";
     for (const std::string& s : r.skipped) h << "<li>" << Escape(s) << "</li>\n";

@@ -8,7 +8,7 @@
 # on them (the built-in methods that need no checkpoint, with LibTorch the shipped
 # forecaster, and an external-predictions folder), then compares every file. The records of
 # the commit that made a file and the timings are the only things allowed to differ: they are
-# removed from dataset.json, leaderboard.json and leaderboard.md before comparing. Prints one
+# removed from dataset.json and the leaderboard's .json, .md and .html before comparing. Prints one
 # line per output, "identical" or the first difference, and exits 1 when any differs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -60,6 +60,8 @@ def drop(o):
     return o
 for p in list(root.rglob("dataset.json")) + list(root.rglob("leaderboard.json")):
     p.write_text(json.dumps(drop(json.loads(p.read_text())), indent=1))
+for p in root.rglob("leaderboard.html"):
+    p.write_text(re.sub(r"commit <code>[^<]*</code>; run took [^.]*\.", "", p.read_text()))
 for p in root.rglob("leaderboard.md"):
     p.write_text("\n".join(l for l in p.read_text().splitlines()
                            if not re.search(r"commit|[0-9]+(\.[0-9]+)?\s*s\b|seconds", l)))
@@ -71,7 +73,6 @@ run_side "$NEW" "$WORK/new"
 status=0
 for side in old new; do
   rm -rf "$WORK/$side"/lb*/cache "$WORK/$side"/*.log "$WORK/$side/pred"
-  find "$WORK/$side" -name '*.html' -delete
   strip_records "$WORK/$side"
 done
 for item in data-bullet data-ode lb lb-ext; do

@@ -42,30 +42,33 @@ std::vector<std::string> SplitList(const std::string& list) {
   return items;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  namespace model = ft::model;
-  model::TrainConfig cfg;
-  CLI::App app{"train-forecaster: train the track model and its variants"};
-  app.set_version_flag("--version", std::string("futuretracks train-forecaster ") + ft::kVersion);
-  app.footer(ft::ExitCodeHelp());
-  std::string config_file;
-  std::string all_stages;
-  for (const std::string& name : model::TrainStageNames())
-    all_stages += (all_stages.empty() ? "" : ",") + name;
-  std::string stage_list = all_stages;
-  int batch_size = cfg.vae.batch_size;
+// The training run: its flags; the model settings given here win over the --config file's.
+struct TrainFlags {
+  ft::model::TrainConfig config;
+  std::string config_file, stages;
+  int batch_size = ft::model::TrainConfig().vae.batch_size;
   bool no_resume = false;
-  // model settings given on the command line win over the --config file's
   std::optional<int> cond_frames;
   std::optional<double> gate_threshold;
+};
+
+std::string AllStages() {
+  std::string all;
+  for (const std::string& name : ft::model::TrainStageNames())
+    all += (all.empty() ? "" : ",") + name;
+  return all;
+}
+
+void AddTrainFlags(CLI::App& app, TrainFlags& f) {
+  namespace model = ft::model;
+  model::TrainConfig& cfg = f.config;
+  f.stages = AllStages();
   app.add_option("--data", cfg.data, "dataset root (holds dataset.json)");
   app.add_option("--split", cfg.split, "split to train on")->capture_default_str();
   app.add_option("--out", cfg.out, "output folder (checkpoints, state, train.log)");
-  app.add_option("--stages", stage_list, "comma-separated, of: " + all_stages)
+  app.add_option("--stages", f.stages, "comma-separated, of: " + AllStages())
       ->capture_default_str();
-  app.add_option("--config", config_file, "JSON file: model architecture and stage settings");
+  app.add_option("--config", f.config_file, "JSON file: model architecture and stage settings");
   app.add_option("--threads", cfg.threads, "LibTorch threads (0: its default)")
       ->capture_default_str();
   app.add_option("--seed", cfg.seed, "seed of every random choice")->capture_default_str();
@@ -76,21 +79,51 @@ int main(int argc, char** argv) {
     app.add_option("--" + std::string(s.name) + "-steps", (cfg.*s.settings).steps,
                    std::string("steps of ") + s.summary)
         ->capture_default_str();
-  app.add_option("--batch-size", batch_size, "batch size of every stage")->capture_default_str();
+  app.add_option("--batch-size", f.batch_size, "batch size of every stage")->capture_default_str();
   app.add_option("--checkpoint-every", cfg.checkpoint_every, "steps between checkpoints")
       ->capture_default_str();
   app.add_option("--log-every", cfg.log_every, "steps between log lines")->capture_default_str();
-  app.add_option("--cond-frames", cond_frames,
+  app.add_option("--cond-frames", f.cond_frames,
                  "frames the denoiser conditions on: 1 (frame 0) or 2 (frames 0 and 1; the split "
                  "must be generated with --frames all); overrides the config's model.cond_frames");
-  app.add_option("--motion-gate-threshold", gate_threshold,
+  app.add_option("--motion-gate-threshold", f.gate_threshold,
                  "the motion mask's cut at sampling (p > cut moves), written into the "
                  "checkpoints; overrides the config's model.motion_gate_threshold");
-  app.add_flag("--no-resume", no_resume, "start over even if <out>/state exists");
+  app.add_flag("--no-resume", f.no_resume, "start over even if <out>/state exists");
   app.add_option("--stop-after-steps", cfg.stop_after_steps,
                  "stop, checkpointed, after this many steps of this run (0: run to the end)")
       ->capture_default_str();
-  model::SampleSplitConfig sc;
+}
+
+void RunTrain(TrainFlags& f, int argc, char** argv) {
+  namespace model = ft::model;
+  model::TrainConfig& cfg = f.config;
+  const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
+  if (cfg.data.empty() || cfg.out.empty()) throw ft::InputError("--data and --out are required");
+  for (int i = 0; i < argc; ++i) cfg.command += (i ? " " : "") + std::string(argv[i]);
+  for (const model::TrainStage& s : model::TrainStages())
+    (cfg.*s.settings).batch_size = f.batch_size;
+  if (!f.config_file.empty())
+    model::ReadTrainConfigJson(ft::ReadJsonFile(f.config_file), f.config_file, &cfg);
+  if (f.cond_frames) cfg.model.cond_frames = *f.cond_frames;
+  if (f.gate_threshold) cfg.model.motion_gate_threshold = *f.gate_threshold;
+  cfg.resume = !f.no_resume;
+  cfg.stages = SplitList(f.stages);
+  // one training per stage of an --out (core/writer_lock.h): runs of other stages, such as
+  // scripts/train.sh's two chains, share the folder
+  std::vector<std::unique_ptr<ft::WriterLock>> locks;
+  for (const std::string& stage : cfg.stages)
+    locks.push_back(std::make_unique<ft::WriterLock>(model::StageStateDir(cfg.out, stage)));
+  const auto results =
+      model::Train(cfg, [](const std::string& line) { std::cout << line << std::endl; });
+  for (const auto& r : results)
+    std::printf("%-11s %6d steps  loss %.5g -> %.5g  %.0f s%s\n", r.stage.c_str(), r.steps,
+                r.first_loss, r.final_loss, r.seconds,
+                r.complete ? "" : "  (stopped; rerun to resume)");
+}
+
+// train-forecaster sample: a checkpoint's samples for a split (model/sample_split.h)
+CLI::App* AddSampleCommand(CLI::App& app, ft::model::SampleSplitConfig& sc) {
   CLI::App* sample = app.add_subcommand("sample", "write a checkpoint's samples for a split");
   sample->footer(ft::ExitCodeHelp());
   sample->add_option("--checkpoint", sc.checkpoint, "checkpoint folder")->required();
@@ -108,6 +141,19 @@ int main(int argc, char** argv) {
   sample->add_option("--objects", sc.objects, "also write frame-0 object ids here");
   sample->add_flag("--reconstruct", sc.reconstruct,
                    "write the VAE round trip of the first K true futures instead of samples");
+  return sample;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"train-forecaster: train the track model and its variants"};
+  app.set_version_flag("--version", std::string("futuretracks train-forecaster ") + ft::kVersion);
+  app.footer(ft::ExitCodeHelp());
+  TrainFlags train;
+  AddTrainFlags(app, train);
+  ft::model::SampleSplitConfig sc;
+  CLI::App* sample = AddSampleCommand(app, sc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -116,34 +162,14 @@ int main(int argc, char** argv) {
   }
   if (sample->parsed())
     return ft::RunToolBody(std::string(kTool) + " sample", [&] {
-      model::SampleSplit(sc, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+      ft::model::SampleSplit(sc,
+                             [](const std::string& line) { std::printf("%s\n", line.c_str()); });
       return ft::kExitSuccess;
     });
   // SIGINT, SIGTERM: the stage saves its state and the run stops cleanly (core/stop_signal.h)
   ft::InstallStopHandlers();
   return ft::RunToolBody(kTool, [&] {
-    const ft::dataset::ManifestSnapshot one_state;  // of a dataset extended meanwhile
-    if (cfg.data.empty() || cfg.out.empty()) throw ft::InputError("--data and --out are required");
-    for (int i = 0; i < argc; ++i) cfg.command += (i ? " " : "") + std::string(argv[i]);
-    for (const model::TrainStage& s : model::TrainStages())
-      (cfg.*s.settings).batch_size = batch_size;
-    if (!config_file.empty())
-      model::ReadTrainConfigJson(ft::ReadJsonFile(config_file), config_file, &cfg);
-    if (cond_frames) cfg.model.cond_frames = *cond_frames;
-    if (gate_threshold) cfg.model.motion_gate_threshold = *gate_threshold;
-    cfg.resume = !no_resume;
-    cfg.stages = SplitList(stage_list);
-    // one training per stage of an --out (core/writer_lock.h): runs of other stages, such as
-    // scripts/train.sh's two chains, share the folder
-    std::vector<std::unique_ptr<ft::WriterLock>> locks;
-    for (const std::string& stage : cfg.stages)
-      locks.push_back(std::make_unique<ft::WriterLock>(model::StageStateDir(cfg.out, stage)));
-    const auto results =
-        model::Train(cfg, [](const std::string& line) { std::cout << line << std::endl; });
-    for (const auto& r : results)
-      std::printf("%-11s %6d steps  loss %.5g -> %.5g  %.0f s%s\n", r.stage.c_str(), r.steps,
-                  r.first_loss, r.final_loss, r.seconds,
-                  r.complete ? "" : "  (stopped; rerun to resume)");
+    RunTrain(train, argc, argv);
     return ft::kExitSuccess;
   });
 }
