@@ -6,10 +6,12 @@
 # With each build's programs it makes, in a scratch folder, the same datasets (frames all,
 # --outputs all, both engines, both presets: 2 scenes x 3 futures each) and two leaderboards
 # on them (the built-in methods that need no checkpoint, with LibTorch the shipped
-# forecaster, and an external-predictions folder), then compares every file. The records of
-# the commit that made a file and the timings are the only things allowed to differ: they are
-# removed from dataset.json and the leaderboard's .json, .md and .html before comparing. Prints one
-# line per output, "identical" or the first difference, and exits 1 when any differs.
+# forecaster, and an external-predictions folder); where a build has the Python package, it
+# also reads the data and scores the same predictions from Python. Then it compares every
+# file. The records of the commit that made a file and the timings are the only things allowed
+# to differ: they are removed from dataset.json, the Python scores and the leaderboard's .json,
+# .md and .html before comparing. Prints one line per output, "identical" or the first
+# difference, and exits 1 when any differs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OLD=$(cd "${1:?usage: scripts/check_identical.sh OLD_BUILD_DIR [NEW_BUILD_DIR]}" && pwd)
@@ -44,6 +46,26 @@ run_side() {  # run_side(bin dir, out dir): every path relative, so the records 
     done
     "$bin/run-benchmark" --data data-bullet --methods external:mine=pred --samples 8 \
       --trackers none --out lb-ext --threads 2 > lb-ext.log 2>&1
+    # Python: the dataset reader and the scores of the same predictions, with the build's module
+    if [ -d "$1/python/futuretracks" ]; then
+      PYTHONPATH="$1/python" /usr/bin/python3 - > /dev/null <<'PY'
+import json, pathlib
+import numpy as np
+import futuretracks as ft
+out = {}
+for split in ("eval-id", "eval-ood"):
+    s = ft.open_dataset("data-bullet").split(split)
+    gt = np.stack([scene.tracks for scene in s])
+    pred = np.stack([np.load(f"pred/{split}/{scene.id}/tracks.npy") for scene in s])
+    objects = np.stack([scene.query_objects for scene in s])
+    h, w = s[0].image.shape[:2]
+    out[split] = {"score": ft.score(gt, pred, objects, clip_frame=(w, h), clip_margin=1.0),
+                  "visible": int(np.stack([scene.visible for scene in s]).sum()),
+                  "tracks_sum": float(gt.astype(np.float64).sum())}
+pathlib.Path("python").mkdir(exist_ok=True)
+pathlib.Path("python/score.json").write_text(json.dumps(out, indent=1, sort_keys=True))
+PY
+    fi
   )
 }
 
@@ -58,7 +80,8 @@ def drop(o):
     if isinstance(o, list):
         return [drop(v) for v in o]
     return o
-for p in list(root.rglob("dataset.json")) + list(root.rglob("leaderboard.json")):
+for p in (list(root.rglob("dataset.json")) + list(root.rglob("leaderboard.json"))
+          + list(root.rglob("score.json"))):
     p.write_text(json.dumps(drop(json.loads(p.read_text())), indent=1))
 for p in root.rglob("leaderboard.html"):
     p.write_text(re.sub(r"commit <code>[^<]*</code>; run took [^.]*\.", "", p.read_text()))
@@ -75,7 +98,7 @@ for side in old new; do
   rm -rf "$WORK/$side"/lb*/cache "$WORK/$side"/*.log "$WORK/$side/pred"
   strip_records "$WORK/$side"
 done
-for item in data-bullet data-ode lb lb-ext; do
+for item in data-bullet data-ode lb lb-ext python; do
   if [ ! -e "$WORK/old/$item" ] && [ ! -e "$WORK/new/$item" ]; then continue; fi
   if d=$(diff -r "$WORK/old/$item" "$WORK/new/$item" 2>&1); then
     what="$(find "$WORK/new/$item" -type f | wc -l) files"
