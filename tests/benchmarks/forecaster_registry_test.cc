@@ -9,7 +9,9 @@
 #include <cmath>
 
 #include "benchmarks/nearest_neighbour.h"
+#include "benchmarks/oracle_resim.h"
 #include "benchmarks/static_forecaster.h"
+#include "core/config.h"
 #include "core/error.h"
 
 namespace ft::benchmarks {
@@ -151,13 +153,18 @@ TEST(StaticForecaster, RepeatsTheQueryGrid) {
   for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], in.query[i % in.query.size()]);
 }
 
-TEST(Forecaster, PrivilegedInputGoesOnlyToPrivilegedMethods) {
+// The runner gives the true scene to the methods whose inputs say so: the privileged role's
+// alone; an oracle run without it breaks the runner's contract.
+TEST(Forecaster, TheTrueSceneGoesOnlyToThePrivilegedRole) {
+  EXPECT_FALSE(ResolveMethod("static", {}).inputs.scene);
+  EXPECT_FALSE(ResolveMethod("external:mine=/tmp", {}).inputs.scene);
+#if FT_WITH_BULLET
+  EXPECT_TRUE(ResolveMethod("oracle-resim:bullet", {}).inputs.scene);
   const Image8 im = Flat(100);
-  ForecastInput in = SmallInput(im);
-  scenes::SceneSpec scene;
-  in.scene = &scene;
-  StaticForecaster f;
-  EXPECT_THROW(f.Predict(in), InternalError);
+  const ForecastInput in = SmallInput(im);  // no scene
+  OracleResimForecaster oracle("bullet");
+  EXPECT_THROW(oracle.Predict(in), InternalError);
+#endif
 }
 
 TEST(NearestNeighbour, RetrievesBySimilarityAndTransfersDisplacements) {
