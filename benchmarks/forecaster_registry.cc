@@ -73,18 +73,14 @@ const Registry<MethodFactory>& Methods() {
 ResolvedMethod ResolveMethod(const std::string& spec, const MethodContext& context) {
   const Registry<MethodFactory>& methods = Methods();
   // the entry: the one whose prefix starts the spec (<prefix><argument>), else by name
-  const auto* entry = &methods.entries().front();
-  std::string argument;
   const auto with_prefix =
       std::find_if(methods.entries().begin(), methods.entries().end(), [&](const auto& e) {
         return e.factory.prefix != nullptr && spec.rfind(e.factory.prefix, 0) == 0;
       });
-  if (with_prefix != methods.entries().end()) {
-    entry = &*with_prefix;
-    argument = spec.substr(std::string(entry->factory.prefix).size());
-  } else {
-    entry = &methods.Find(spec);
-  }
+  const bool prefixed = with_prefix != methods.entries().end();
+  const auto* entry = prefixed ? &*with_prefix : &methods.Find(spec);
+  const std::string argument =
+      prefixed ? spec.substr(std::string(entry->factory.prefix).size()) : std::string();
   ResolvedMethod m = entry->factory.resolve(argument, context);
   m.description = entry->description;
   m.inputs.scene = entry->factory.role == MethodRole::kPrivileged;

@@ -1,5 +1,6 @@
 #include "model/model_config.h"
 
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -181,9 +182,9 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   ReadFields(r, &c, kModelFields);
   r.Read("sampler", &c.sampler);
   // the query grid's offset and stride, optional, must be the ones the data fields give
-  double offset = -1, stride = -1;
-  r.Read("grid_offset", &offset);
-  r.Read("grid_stride", &stride);
+  std::optional<double> offset, stride;
+  if (r.Has("grid_offset")) r.Read("grid_offset", &offset.emplace());
+  if (r.Has("grid_stride")) r.Read("grid_stride", &stride.emplace());
   for (int i = 0; i < 3; ++i) {
     if (!r.Has(kTransformers[i])) continue;
     JsonObjectReader t = r.Child(kTransformers[i]);
@@ -194,10 +195,10 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   c.latent_std = ReadDoubles(r, "latent_std");
   r.Finish();
   Validate(c, where);
-  if (offset != -1 && offset != GridOffset(c))
+  if (offset && *offset != GridOffset(c))
     Bad(where, "grid_offset",
         "must be half a grid cell, " + std::to_string(GridOffset(c)) + " px (the query grid)");
-  if (stride != -1 && stride != GridStride(c))
+  if (stride && *stride != GridStride(c))
     Bad(where, "grid_stride",
         "must be resolution / grid, " + std::to_string(GridStride(c)) + " px (the query grid)");
   return c;

@@ -50,11 +50,13 @@ double LearningRate(const StageConfig& s, int step) {
   return s.lr * f;
 }
 
-// The exponential moving average of a stage's parameters (StageConfig::ema_decay).
+// The exponential moving average of a stage's parameters (StageConfig::ema_decay); holds
+// nothing when off.
 class WeightAverage {
  public:
   WeightAverage(const std::vector<torch::Tensor>& params, double decay)
       : params_(params), decay_(decay) {
+    if (!on()) return;
     torch::NoGradGuard no_grad;
     for (const auto& p : params_) average_.push_back(p.detach().clone());
   }
@@ -82,17 +84,19 @@ class WeightAverage {
     WriteFileAtomic(file, SerializeArchive(archive, "cannot write " + file.string()));
   }
   void Load(const fs::path& file) {
+    const std::string error = "cannot read " + file.string() + " (the weights' moving average)";
+    torch::serialize::InputArchive archive;
+    std::vector<torch::Tensor> read(average_.size());
     try {
-      torch::serialize::InputArchive archive;
       archive.load_from(file.string());
-      for (std::size_t i = 0; i < average_.size(); ++i) {
-        torch::Tensor t;
-        archive.read("average." + std::to_string(i), t);
-        if (t.sizes() != average_[i].sizes()) throw InputError("");
-        average_[i].copy_(t);
-      }
-    } catch (const std::exception&) {
-      throw InputError("cannot read " + file.string() + " (the weights' moving average)");
+      for (std::size_t i = 0; i < read.size(); ++i)
+        archive.read("average." + std::to_string(i), read[i]);
+    } catch (const c10::Error&) {
+      throw InputError(error);
+    }
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      if (read[i].sizes() != average_[i].sizes()) throw InputError(error);
+      average_[i].copy_(read[i]);
     }
   }
 

@@ -25,9 +25,10 @@ const auto kStageOptionalFields = [](auto& s, auto&& f) {
 
 OrderedJson StageToJson(const StageConfig& s) {
   OrderedJson j = FieldsToJson(s, kStageFields);
-  const StageConfig off;
-  if (s.ema_decay != off.ema_decay) j["ema_decay"] = s.ema_decay;
-  if (s.flip != off.flip) j["flip"] = s.flip;
+  const OrderedJson set = FieldsToJson(s, kStageOptionalFields);
+  const OrderedJson off = FieldsToJson(StageConfig(), kStageOptionalFields);
+  for (const auto& [key, value] : set.items())
+    if (value != off.at(key)) j[key] = value;
   return j;
 }
 const auto kRecipeFields = [](auto& c, auto&& f) {

@@ -23,6 +23,7 @@
 #include "preview/preview_library.h"
 #include "scenes/preset.h"
 #include "sim/engine_registry.h"
+#include "tools/parse_flags.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -241,13 +242,8 @@ int Run(int argc, char** argv) {
   CLI::App* tapvid = AddTapVidCommand(app, tapvid_config);
   ft::viewer::ViewerConfig view_config;
   CLI::App* view = AddViewCommand(app, view_config);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    return ft::ReportFailure("generate-dataset", ft::kExitBadInput,
-                             std::string(e.what()) + " (see --help)");
-  }
+  if (const std::optional<int> exit = ft::tools::ParseFlags(app, argc, argv, "generate-dataset"))
+    return *exit;
   if (verify->parsed()) return RunVerify(verify_dir);
   if (merge->parsed()) {
     RunMerge(merge_dir);

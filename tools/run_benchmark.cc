@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "benchmarks/benchmark_runner.h"
@@ -38,6 +39,7 @@
 #include "core/writer_lock.h"
 #include "dataset/manifest.h"
 #include "reports/leaderboard.h"
+#include "tools/parse_flags.h"
 
 namespace {
 
@@ -258,12 +260,7 @@ int main(int argc, char** argv) {
   ft::benchmarks::TrackScoreConfig track;
   CLI::App* track_score = AddTrackScoreCommand(app, track);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    return ft::ReportFailure(kName, ft::kExitBadInput, std::string(e.what()) + " (see --help)");
-  }
+  if (const std::optional<int> exit = ft::tools::ParseFlags(app, argc, argv, kName)) return *exit;
 
   return ft::RunToolBody(kName, [&] {
     if (*score.command) {

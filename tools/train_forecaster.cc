@@ -25,6 +25,7 @@
 #include "model/sample_split.h"
 #include "model/train_stages.h"
 #include "model/trainer.h"
+#include "tools/parse_flags.h"
 
 namespace {
 
@@ -154,12 +155,7 @@ int main(int argc, char** argv) {
   AddTrainFlags(app, train);
   ft::model::SampleSplitConfig sc;
   CLI::App* sample = AddSampleCommand(app, sc);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    return ft::ReportFailure(kTool, ft::kExitBadInput, std::string(e.what()) + " (see --help)");
-  }
+  if (const std::optional<int> exit = ft::tools::ParseFlags(app, argc, argv, kTool)) return *exit;
   if (sample->parsed())
     return ft::RunToolBody(std::string(kTool) + " sample", [&] {
       ft::model::SampleSplit(sc,

@@ -43,6 +43,12 @@ TEST(ModelConfigTest, QueryGridIsDerivedAndAStatedOtherOneIsAnError) {
   EXPECT_THAT(
       [&] { ModelConfigFromJson(j, "cfg.json"); },
       ThrowsMessage<InputError>(HasSubstr("cfg.json: grid_stride: must be resolution / grid")));
+  j["grid_stride"] = 8.0;
+  j["grid_offset"] = -1.0;  // no value is taken for "not stated"
+  EXPECT_THAT(
+      [&] { ModelConfigFromJson(j, "cfg.json"); },
+      ThrowsMessage<InputError>(HasSubstr("cfg.json: grid_offset: must be half a grid cell")));
+  j.erase("grid_offset");
   j.erase("grid_stride");
   j["grid"] = 24;
   j["patch"] = 8;
