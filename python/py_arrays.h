@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "benchmarks/score_arrays.h"
+#include "benchmarks/scoring/score_arrays.h"
 #include "core/png.h"
 
 namespace ft::python {

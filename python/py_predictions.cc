@@ -1,8 +1,9 @@
 // futuretracks.write_predictions(): one scene's predictions in the layout run-benchmark's
-// external:NAME=DIR method reads, with its checks (benchmarks/external_predictions.h).
+// external:NAME=DIR method reads, with its checks (benchmarks/external/external_predictions.h).
 #include <string>
 
-#include "benchmarks/external_predictions.h"
+#include "benchmarks/external/external_layout.h"
+#include "benchmarks/external/external_predictions.h"
 #include "core/error.h"
 #include "dataset/layout.h"
 #include "python/bindings.h"

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "benchmarks/score_arrays.h"
+#include "benchmarks/scoring/score_arrays.h"
 #include "core/error.h"
 #include "core/npy.h"
 #include "metrics/metric_columns.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/benchmark_result.h"
+#include "benchmarks/runner/benchmark_result.h"
 #include "metrics/metric_columns.h"
 
 namespace ft::reports {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "benchmarks/prediction_cache.h"
+#include "benchmarks/runner/prediction_cache.h"
 #include "core/atomic_file.h"
 #include "dataset/layout.h"
 #include "dataset/scene_files.h"

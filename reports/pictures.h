@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/benchmark_result.h"
+#include "benchmarks/runner/benchmark_result.h"
 #include "dataset/manifest.h"
 
 namespace ft::reports {

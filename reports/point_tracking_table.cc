@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "benchmarks/track_score.h"
+#include "benchmarks/tracking/track_score.h"
 #include "reports/leaderboard.h"
 
 namespace ft::reports {

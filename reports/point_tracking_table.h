@@ -5,7 +5,7 @@
 // Empty output for a split without trackers.
 #include <string>
 
-#include "benchmarks/benchmark_result.h"
+#include "benchmarks/runner/benchmark_result.h"
 #include "core/json_io.h"
 
 namespace ft::reports {

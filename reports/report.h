@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/benchmark_result.h"
+#include "benchmarks/runner/benchmark_result.h"
 #include "reports/pictures.h"
 
 namespace ft::reports {

@@ -23,12 +23,12 @@
 #include <optional>
 #include <string>
 
-#include "benchmarks/benchmark_runner.h"
-#include "benchmarks/default_benchmark.h"
-#include "benchmarks/forecaster_registry.h"
-#include "benchmarks/score_arrays.h"
-#include "benchmarks/track_score.h"
-#include "benchmarks/tracker_registry.h"
+#include "benchmarks/methods/method_registry.h"
+#include "benchmarks/runner/benchmark_runner.h"
+#include "benchmarks/runner/default_benchmark.h"
+#include "benchmarks/scoring/score_arrays.h"
+#include "benchmarks/tracking/track_score.h"
+#include "benchmarks/tracking/tracker_registry.h"
 #include "core/error.h"
 #include "core/malloc_policy.h"
 #include "core/progress.h"

@@ -9,9 +9,9 @@ target_include_directories(ft_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 
 # the two checks of ft::benchmarks the harnesses call, without the rest of that library (its
 # simulation, rendering and OpenCV dependencies)
-add_library(ft_fuzz_external_files STATIC ${PROJECT_SOURCE_DIR}/benchmarks/external_files.cc)
+add_library(ft_fuzz_external_files STATIC ${PROJECT_SOURCE_DIR}/benchmarks/external/external_files.cc)
 target_link_libraries(ft_fuzz_external_files PUBLIC ft::core)
-add_library(ft_fuzz_score_arrays STATIC ${PROJECT_SOURCE_DIR}/benchmarks/score_arrays.cc)
+add_library(ft_fuzz_score_arrays STATIC ${PROJECT_SOURCE_DIR}/benchmarks/scoring/score_arrays.cc)
 target_link_libraries(ft_fuzz_score_arrays PUBLIC ft::core ft::metrics)
 
 # harness name and the libraries its reader lives in

@@ -1,7 +1,7 @@
-// The checks of a folder of external predictions or tracks (benchmarks/external_files.h): the
-// bytes are the .npy a user put at <dir>/eval-id/00000/<file>; the first byte picks which file
+// The checks of a folder of external predictions or tracks (benchmarks/external/external_files.h):
+// the bytes are the .npy a user put at <dir>/eval-id/00000/<file>; the first byte picks which file
 // (tracks: float32 [2, 16, 4, 4, 2] finite; visible: uint8 [2, 16, 4, 4] of 0 or 1).
-#include "benchmarks/external_files.h"
+#include "benchmarks/external/external_files.h"
 #include "tests/fuzz/fuzz_target.h"
 
 FT_FUZZ_TARGET(external_folder) {

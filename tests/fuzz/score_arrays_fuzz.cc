@@ -1,9 +1,9 @@
-// The array checks of `run-benchmark score` (benchmarks/score_arrays.h): the bytes are one .npy,
-// checked as --gt/--pred tracks (and against a valid ground truth of S=1, T=16, 4x4) and as
+// The array checks of `run-benchmark score` (benchmarks/scoring/score_arrays.h): the bytes are one
+// .npy, checked as --gt/--pred tracks (and against a valid ground truth of S=1, T=16, 4x4) and as
 // --objects ids for that ground truth.
 #include <vector>
 
-#include "benchmarks/score_arrays.h"
+#include "benchmarks/scoring/score_arrays.h"
 #include "tests/fuzz/fuzz_target.h"
 
 FT_FUZZ_TARGET(score_arrays) {

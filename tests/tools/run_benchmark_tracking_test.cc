@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "benchmarks/video_mapping.h"
+#include "benchmarks/external/video_mapping.h"
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "tests/benchmarks/benchmark_test_data.h"
