@@ -35,6 +35,7 @@ ft_add_library(benchmarks
     scoring/split_statistics.cc
     runner/eval_data.cc
     runner/prediction_cache.cc
+    runner/run_plan.cc
     runner/run_versions.cc
     runner/benchmark_runner.cc
     runner/default_benchmark.cc

@@ -1,6 +1,6 @@
 #pragma once
 // The closed list of forecasters the benchmark can run (docs/benchmark.md), in one place
-// (forecaster_registry.cc). A method is named on the command line by a spec:
+// (method_registry.cc). A method is named on the command line by a spec:
 //   static | nearest-neighbour | oracle-resim:bullet | oracle-resim:ode
 //   | external:<name>=<dir>
 //   | forecaster | forecaster-2f | regression | raw-flow  (builds with LibTorch)

@@ -13,7 +13,7 @@ namespace ft::benchmarks {
 
 struct RunConfig {
   std::filesystem::path data;        // dataset root (dataset.json)
-  std::vector<std::string> methods;  // method specs (forecaster_registry.h)
+  std::vector<std::string> methods;  // method specs (methods/method_registry.h)
   // built-in point trackers of the point-tracking table (tracker_registry.h); external
   // trackers come from `methods` (external-tracker:<name>=<dir>)
   std::vector<std::string> trackers = {"static", "dis-flow"};

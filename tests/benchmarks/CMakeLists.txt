@@ -24,3 +24,6 @@ endif()
 # which method runs on which split: what it reads against what the split kept
 ft_add_test(benchmarks_method_availability_test SOURCES methods/method_availability_test.cc
             LIBS ft::benchmarks)
+# the runner's plan: refused flags, the splits and methods of a run, each scene's input,
+# which method runs where, and the cached, own-shard and other-shard predictions
+ft_add_test(benchmarks_run_plan_test SOURCES runner/run_plan_test.cc LIBS ft::benchmarks)

@@ -35,7 +35,7 @@ TEST(ModelMethods, EveryShippedCheckpointIsAMethod) {
 class TrackModelMethod : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(testing::FreshTempDir("ft_model_forecaster"));
+    root_ = new fs::path(testing::FreshTempDir("ft_track_model_method"));
     error_ = new std::string(testing::MakeTinySplit(*root_ / "data", "train", "all", 4, 1));
     for (int frames : {1, 2}) {
       if (error_->empty()) {
