@@ -27,3 +27,11 @@ ft_add_test(benchmarks_method_availability_test SOURCES methods/method_availabil
 # the runner's plan: refused flags, the splits and methods of a run, each scene's input,
 # which method runs where, and the cached, own-shard and other-shard predictions
 ft_add_test(benchmarks_run_plan_test SOURCES runner/run_plan_test.cc LIBS ft::benchmarks)
+# the layouts of a user's folders, and the two external methods on their own: reads, writes,
+# refusals, the mapping from a tracker's video, cache key and input checks
+ft_add_test(benchmarks_external_layout_test SOURCES external/external_layout_test.cc
+            LIBS ft::benchmarks)
+ft_add_test(benchmarks_external_predictions_test SOURCES external/external_predictions_test.cc
+            LIBS ft::benchmarks)
+ft_add_test(benchmarks_external_tracker_test SOURCES external/external_tracker_test.cc
+            LIBS ft::benchmarks)
