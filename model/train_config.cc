@@ -47,6 +47,8 @@ void ValidateStage(const StageConfig& s, const char* name) {
   if (s.batch_size < 1) throw InputError(w + "batch_size must be >= 1");
   if (!(s.lr > 0)) throw InputError(w + "lr must be positive");
   if (s.warmup_steps < 0) throw InputError(w + "warmup_steps must be >= 0");
+  if (!(s.lr_final_fraction >= 0 && s.lr_final_fraction <= 1))
+    throw InputError(w + "lr_final_fraction must be in [0, 1]");
   if (!(s.ema_decay >= 0 && s.ema_decay < 1)) throw InputError(w + "ema_decay must be in [0, 1)");
 }
 
@@ -99,6 +101,13 @@ void ValidateTrainConfig(const TrainConfig& c) {
   for (const TrainStage& s : TrainStages()) ValidateStage(c.*s.settings, s.name);
   if (c.checkpoint_every < 1 || c.log_every < 1)
     throw InputError("checkpoint_every and log_every must be >= 1");
+  // the losses' and the optimiser's settings; stats_scenes 0 would leave the latent
+  // statistics undefined (NaN) after the VAE has trained
+  if (!(c.beta >= 0)) throw InputError("beta must be >= 0");
+  if (!(c.huber_delta_px > 0)) throw InputError("huber_delta_px must be positive");
+  if (!(c.weight_decay >= 0)) throw InputError("weight_decay must be >= 0");
+  if (!(c.clip_grad_norm > 0)) throw InputError("clip_grad_norm must be positive");
+  if (c.stats_scenes < 1) throw InputError("stats_scenes must be >= 1");
   Validate(c.model, "model");
 }
 

@@ -68,7 +68,8 @@ OrderedJson ToJson(const TrainConfig& config);
 void ReadTrainConfigJson(const Json& json, const std::string& where, TrainConfig* config);
 
 // Checks what can be checked before any data is read: known stage names, an output folder,
-// every stage's settings, the checkpoint and log intervals. ft::InputError naming the field.
+// every stage's settings, the losses' and optimiser's settings, stats_scenes, the checkpoint
+// and log intervals. ft::InputError naming the field.
 void ValidateTrainConfig(const TrainConfig& config);
 
 }  // namespace ft::model

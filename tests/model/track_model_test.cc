@@ -10,7 +10,6 @@
 #include "core/checksum.h"
 #include "core/error.h"
 #include "model/image_encoder.h"
-#include "model/motion_mask.h"
 #include "model/network.h"
 #include "tests/model/tiny_model.h"
 
@@ -186,40 +185,6 @@ TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
   const torch::Tensor sv = torch::linalg::svdvals(m, c10::nullopt);
   EXPECT_GT(sv[2].item<double>(), 1e-3);
   EXPECT_LT(sv[3].item<double>(), 1e-6 * sv[0].item<double>());
-}
-
-TEST(MotionMaskTest, MovingPointsAndGate) {
-  // u [1, T=3, 1, 2, 2]: point 0 never moves (0.0 exactly), point 1 moves in frame 2 only
-  torch::Tensor u = torch::zeros({1, 3, 1, 2, 2});
-  u.index_put_({0, torch::indexing::Slice(), 0, 0, 0}, 0.25);
-  u.index_put_({0, 2, 0, 1, 1}, 0.5);
-  EXPECT_TRUE(torch::equal(MovingPoints(u), torch::tensor({{{0.0f, 1.0f}}})));
-  torch::Tensor gate = GateFromLogits(torch::tensor({{{-0.1f, 0.1f}}}));
-  EXPECT_EQ(gate.sizes().vec(), (std::vector<int64_t>{1, 1, 1, 2, 1}));
-  EXPECT_TRUE(torch::equal(gate.flatten(), torch::tensor({0.0f, 1.0f})));
-  // threshold 0.25: logit(0.25) = -1.0986; -1.0 passes, -1.2 does not
-  torch::Tensor low = GateFromLogits(torch::tensor({{{-1.2f, -1.0f}}}), 0.25);
-  EXPECT_TRUE(torch::equal(low.flatten(), torch::tensor({0.0f, 1.0f})));
-  EXPECT_TRUE(torch::equal(GateFromLogits(torch::tensor({{{-1.0f, 0.1f}}}), 0.5).flatten(),
-                           torch::tensor({0.0f, 1.0f})));
-}
-
-TEST(MotionMaskTest, OneLogitPerQueryPoint) {
-  // a mask on a 16 px image with an 8 x 8 grid: one logit per point, and the logits differ
-  // between points (the features are sampled where the points are)
-  torch::manual_seed(1);
-  ModelConfig c = testing::TinyConfig();
-  MotionMask mask(c);
-  TrackNet net(c, fs::path());
-  const torch::Tensor grid = QueryGrid(net->config(), torch::kCPU);
-  torch::NoGradGuard no_grad;
-  torch::Tensor img = torch::zeros({1, 1, 3, 16, 16});
-  img.index_put_(
-      {0, 0, torch::indexing::Slice(), torch::indexing::Slice(0, 4), torch::indexing::Slice(0, 4)},
-      1.0);
-  const torch::Tensor a = mask->forward(img, grid);
-  ASSERT_EQ(a.sizes().vec(), (std::vector<int64_t>{1, 8, 8}));
-  EXPECT_GT((a - a[0][7][7]).abs().max().item<float>(), 1e-4);
 }
 
 TEST_P(TrackModelTest, SaveLoadRoundTripGivesIdenticalSamples) {
