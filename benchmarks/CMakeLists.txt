@@ -33,6 +33,7 @@ ft_add_library(benchmarks
     scoring/score_arrays.cc
     scoring/method_scoring.cc
     scoring/split_statistics.cc
+    runner/run_config.cc
     runner/eval_data.cc
     runner/prediction_cache.cc
     runner/run_plan.cc

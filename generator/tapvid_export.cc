@@ -91,7 +91,8 @@ TapVidExportSummary ExportTapVid(const TapVidExportConfig& config) {
                                        visible.Data<std::uint8_t>() + f * entries, T, G * G};
       const std::uint64_t seed =
           DeriveSeed(DeriveSeed(scene.entry().seed, HashString("export-tapvid")), f);
-      const std::vector<int> chosen = SelectPoints(mode, gt, 256.0 / W, 256.0 / H, seed);
+      const std::vector<int> chosen = SelectPoints(mode, gt, double{metrics::kTapVidFrameSize} / W,
+                                                   double{metrics::kTapVidFrameSize} / H, seed);
       const std::int64_t n = static_cast<std::int64_t>(chosen.size());
 
       // the arrays, TAP-Vid's axis order: points first

@@ -28,22 +28,15 @@ Report MakeReport(benchmarks::BenchmarkResult result, const ReportOptions& optio
 }
 
 OrderedJson ConfigJson(const Report& report) {
-  const benchmarks::RunConfig& c = report.result.config;
-  return {{"data", c.data.string()},
-          {"methods", c.methods},
-          {"trackers", c.trackers},
-          {"samples", c.samples},
-          {"splits", c.splits},
-          {"out", c.out.string()},
-          {"threads", c.threads},
-          {"train_split", c.train_split},
-          {"checkpoints", c.checkpoints.string()},
-          {"fvmd_accel", c.fvmd_accel},
-          {"clip_margin", c.clip_margin ? OrderedJson(*c.clip_margin) : OrderedJson()},
-          {"seed", c.seed},
-          {"pictures", report.options.pictures},
-          {"skip_unavailable", c.skip_unavailable},
-          {"title", report.options.title}};
+  OrderedJson j = benchmarks::RunConfigJson(report.result.config);
+  // the report's own options, in the record's order
+  OrderedJson out = OrderedJson::object();
+  for (auto& [key, value] : j.items()) {
+    if (key == "skip_unavailable") out["pictures"] = report.options.pictures;
+    out[key] = std::move(value);
+  }
+  out["title"] = report.options.title;
+  return out;
 }
 
 }  // namespace ft::reports

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/json_io.h"
 #include "core/shard.h"
 
 namespace ft::benchmarks {
@@ -36,5 +37,9 @@ struct RunConfig {
   // with a note instead of failing the run.
   bool skip_unavailable = false;
 };
+
+// The run config as leaderboard.json records it ("config"), every field but `shard`: a
+// leaderboard is written by an unsharded run only.
+OrderedJson RunConfigJson(const RunConfig& config);
 
 }  // namespace ft::benchmarks
