@@ -37,7 +37,7 @@ std::vector<generator::GenerateConfig> SplitConfigs(const DefaultBenchmarkConfig
   eval.futures = config.futures;
   eval.engine = DefaultEngine(config);
   eval.seed = config.seed;
-  eval.frames = generator::FramesKept::kFirst;
+  eval.frames = dataset::FramesKept::kFirst;
   eval.threads = ResolveThreads(config.threads);
   // out-of-distribution shapes (the paper's second table), same rig and sizes
   generator::GenerateConfig ood = eval;
@@ -57,7 +57,7 @@ bool Complete(const fs::path& dir, const std::vector<generator::GenerateConfig>&
   if (!fs::is_regular_file(dataset::ManifestPath(dir))) return false;
   try {
     const dataset::Manifest m = dataset::Manifest::Read(dir);
-    if (m.json().at("generator").at("version") != kVersion) return false;
+    if (m.generator_version() != kVersion) return false;
     for (const auto& c : configs) {
       if (!m.HasSplit(c.split)) return false;
       const dataset::SplitEntry& s = m.Split(c.split);

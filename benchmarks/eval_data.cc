@@ -74,7 +74,7 @@ EvalSplit LoadEvalSplit(const dataset::Manifest& manifest, const std::string& sp
   out.engine = entry.engine;
   out.engine_version = entry.engine_version;
   out.preset = entry.preset;
-  out.frames_kept = entry.frames_kept;
+  out.frames_kept = dataset::FramesKeptName(entry.frames_kept);
   out.keeps_frame1 = entry.has_frames() && entry.has_output("rgb");
   for (const dataset::SceneFiles& files : dataset::SplitScenes(manifest, split)) {
     out.scenes.push_back(LoadScene(files, entry.frames, with_frame1 && out.keeps_frame1));

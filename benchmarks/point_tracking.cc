@@ -78,7 +78,8 @@ void ScoreTrackers(const dataset::Manifest& manifest, const EvalSplit& split,
   for (const ResolvedTracker& t : trackers) {
     if (t.needs_frames && !entry.has_frames()) {
       out->trackers_not_run.push_back(t.name + ": needs every frame of the true videos; split '" +
-                                      split.name + "' kept frames '" + entry.frames_kept +
+                                      split.name + "' kept frames '" +
+                                      dataset::FramesKeptName(entry.frames_kept) +
                                       "' (generate it with --frames all)");
     } else {
       run.push_back(&t);

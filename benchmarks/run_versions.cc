@@ -20,12 +20,9 @@ OrderedJson RunVersions(const dataset::Manifest& data) {
   v["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                        std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                        std::to_string(NLOHMANN_JSON_VERSION_PATCH);
-  const OrderedJson& m = data.json();
-  v["dataset_generator"] = m.value("generator", OrderedJson::object());
+  v["dataset_generator"] = data.generator();
   OrderedJson renderers = OrderedJson::object();
-  for (const auto& [name, split] : m.at("splits").items()) {
-    renderers[name] = split.value("render", OrderedJson::object()).value("renderer", "");
-  }
+  for (const std::string& name : data.SplitNames()) renderers[name] = data.Split(name).renderer;
   v["dataset_renderer"] = renderers;
   return v;
 }

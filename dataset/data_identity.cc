@@ -7,8 +7,7 @@ namespace ft::dataset {
 DataIdentity DataIdentity::OfSplit(const Manifest& manifest, const std::string& split) {
   const SplitEntry& e = manifest.Split(split);
   DataIdentity id;
-  const OrderedJson& generator = manifest.json().at("generator");
-  id.generator_version = generator.value("version", std::string());
+  id.generator_version = manifest.generator_version();
   id.preset = e.preset;
   id.engine = e.engine;
   id.resolution = e.width;

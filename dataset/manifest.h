@@ -4,8 +4,9 @@
 // version, every scene with its seed, rejection counts and the sha256 of every file.
 //
 // Read side: Manifest::Read parses and checks the file once into typed split and scene
-// entries. Write side: MergeIntoManifest adds scene entries (another --start range of the same
-// split, or a shard), MergeShardManifests joins shard manifests, VerifyDataset re-checks files.
+// entries (dataset/scene_entry.h), through which everything reads a manifest. Write side:
+// MergeIntoManifest adds scene entries (another --start range of the same split, or a shard),
+// MergeShardManifests joins shard manifests, VerifyDataset re-checks files.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include "core/json_io.h"
+#include "dataset/frames_kept.h"
+#include "dataset/scene_entry.h"
 
 namespace ft {
 class Progress;
@@ -22,25 +25,14 @@ namespace ft::dataset {
 
 inline constexpr int kManifestFormatVersion = 1;
 
-// One scene as the manifest lists it.
-struct SceneEntry {
-  int index = 0;
-  std::string id;  // SceneId(index)
-  std::uint64_t seed = 0;
-  int objects = 0;                            // N, objects in the scene
-  std::map<std::string, std::string> sha256;  // file relative to the scene dir -> sha256
-
-  // The sha256 of `file`, or "" when the manifest does not list it.
-  std::string Sha256(const std::string& file) const;
-};
-
 // One split as the manifest lists it, with the sizes every scene's arrays must have.
 struct SplitEntry {
-  std::string name;            // "eval-id"
-  std::string preset;          // config.preset ("movi-a")
-  std::string engine;          // engine.name ("bullet")
-  std::string engine_version;  // engine.version
-  std::string frames_kept;     // config.frames: "all" | "first" | "none"
+  std::string name;                             // "eval-id"
+  std::string preset;                           // config.preset ("movi-a")
+  std::string engine;                           // engine.name ("bullet")
+  std::string engine_version;                   // engine.version
+  FramesKept frames_kept = FramesKept::kFirst;  // config.frames
+  std::string renderer;  // render.renderer: the OpenGL renderer that drew it ("" if not recorded)
   // config.outputs: of rgb, mask, depth, flow, events; {rgb, mask} when the field is absent
   std::vector<std::string> outputs = {"rgb", "mask"};
   int futures = 0;     // F, config.futures
@@ -51,10 +43,11 @@ struct SplitEntry {
   OrderedJson config;  // the split's entries as written, for identity checks
   OrderedJson preset_config;
   OrderedJson engine_json;
-  std::vector<SceneEntry> scenes;  // in index order
+  OrderedJson render_json = OrderedJson::object();  // "render" as written ({} when absent)
+  std::vector<SceneEntry> scenes;                   // in index order
 
-  // Whether every frame's PNGs were kept (frames/fFFF/..., frames_kept == "all").
-  bool has_frames() const { return frames_kept == "all"; }
+  // Whether every frame's PNGs were kept (frames/fFFF/..., frames "all").
+  bool has_frames() const { return frames_kept == FramesKept::kAll; }
   // Whether config.outputs lists `name` ("depth", "flow", "events", ...).
   bool has_output(const std::string& name) const;
 };
@@ -71,7 +64,11 @@ class Manifest {
   const std::filesystem::path& path() const { return path_; }
   // The dataset root (the manifest's folder).
   std::filesystem::path root() const { return path_.parent_path(); }
-  const OrderedJson& json() const { return json_; }
+  // "generator" as recorded ({"name", "version", "git_commit"}, in the file's key order); an
+  // empty object when the manifest has none.
+  const OrderedJson& generator() const { return generator_; }
+  // generator.version, "" when not recorded.
+  const std::string& generator_version() const { return generator_version_; }
 
   // Split names in the manifest's order (sorted by name, as written).
   std::vector<std::string> SplitNames() const;
@@ -81,7 +78,8 @@ class Manifest {
 
  private:
   std::filesystem::path path_;
-  OrderedJson json_;
+  OrderedJson generator_ = OrderedJson::object();
+  std::string generator_version_;
   std::vector<SplitEntry> splits_;
 };
 
@@ -121,13 +119,12 @@ struct SplitIdentity {
 void CheckSplitIdentity(const std::filesystem::path& path, const std::string& split,
                         const SplitIdentity& identity);
 
-// Merges scene entries (JSON objects with at least "index"; any order; an index already
-// present is replaced) into the manifest at `path` (created if missing) under `split` and
-// writes it atomically; its "generator" becomes `identity.generator`. Throws ft::InputError
-// if the manifest was made by another generator version or the split exists with another
-// identity, naming the file and the field.
+// Merges scene entries (any order; an index already present is replaced) into the manifest at
+// `path` (created if missing) under `split` and writes it atomically; its "generator" becomes
+// `identity.generator`. Throws ft::InputError if the manifest was made by another generator version
+// or the split exists with another identity, naming the file and the field.
 void MergeIntoManifest(const std::filesystem::path& path, const std::string& split,
-                       const SplitIdentity& identity, const std::vector<OrderedJson>& scenes);
+                       const SplitIdentity& identity, const std::vector<SceneEntry>& scenes);
 
 // `generate-dataset merge DIR`: folds every DIR/dataset.shard-I-of-N.json into
 // DIR/dataset.json (the result is byte-identical to an unsharded run) and removes the shard
@@ -137,12 +134,13 @@ void MergeIntoManifest(const std::filesystem::path& path, const std::string& spl
 // process writes DIR (it holds the whole root's lock, core/writer_lock.h).
 int MergeShardManifests(const std::filesystem::path& dir);
 
-// Checks one scene folder against its manifest entry's "files" (relative path -> {"sha256"}):
-// every listed file present with its sha256, no unlisted file, nothing but files and folders.
-// Returns one line per problem (empty when the folder matches); `files_checked`, if given, is
-// incremented for every file read.
+// Checks one scene folder against its manifest entry's files (SceneEntry::sha256, relative
+// path -> sha256): every listed file present with its sha256, no unlisted file, nothing but
+// files and folders. Returns one line per problem (empty when the folder matches);
+// `files_checked`, if given, is incremented for every file read.
 std::vector<std::string> CheckSceneFolder(const std::filesystem::path& dir,
-                                          const OrderedJson& files, long* files_checked = nullptr);
+                                          const std::map<std::string, std::string>& sha256,
+                                          long* files_checked = nullptr);
 
 // VerifyDataset's checks for the scenes of one split of `manifest` (the state it was read in),
 // on up to `threads` threads (ResolveThreads): one line per problem, in scene order. `progress`,

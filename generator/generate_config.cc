@@ -4,29 +4,10 @@
 
 namespace ft::generator {
 
-const char* FramesKeptName(FramesKept f) {
-  switch (f) {
-    case FramesKept::kAll:
-      return "all";
-    case FramesKept::kFirst:
-      return "first";
-    case FramesKept::kNone:
-      return "none";
-  }
-  FT_CHECK(false);
-}
-
-FramesKept FramesKeptFromName(const std::string& name) {
-  if (name == "all") return FramesKept::kAll;
-  if (name == "first") return FramesKept::kFirst;
-  if (name == "none") return FramesKept::kNone;
-  throw InputError("--frames: expected all, first or none, got '" + name + "'");
-}
-
 SplitDefaults DefaultsForSplit(const std::string& split) {
-  if (split == "eval-id") return {16, 64, FramesKept::kAll, "movi-a"};
-  if (split == "eval-ood") return {16, 64, FramesKept::kAll, "movi-a-ood"};
-  return {1, 1, FramesKept::kFirst, "movi-a"};
+  if (split == "eval-id") return {16, 64, dataset::FramesKept::kAll, "movi-a"};
+  if (split == "eval-ood") return {16, 64, dataset::FramesKept::kAll, "movi-a-ood"};
+  return {1, 1, dataset::FramesKept::kFirst, "movi-a"};
 }
 
 void Validate(const GenerateConfig& c) {
@@ -85,7 +66,7 @@ OrderedJson OutputDefiningJson(const GenerateConfig& c) {
                    {"futures", c.futures},
                    {"engine", c.engine},
                    {"seed", c.seed},
-                   {"frames", FramesKeptName(c.frames)},
+                   {"frames", dataset::FramesKeptName(c.frames)},
                    {"max_future_attempts", c.max_future_attempts},
                    {"grid", c.grid}};
   if (!c.outputs.IsDefault()) j["outputs"] = OutputNames(c.outputs);

@@ -6,17 +6,11 @@
 #include <string>
 
 #include "core/json_io.h"
+#include "dataset/frames_kept.h"
 #include "generator/outputs.h"
 #include "scenes/preset.h"
 
 namespace ft::generator {
-
-// Which rendered frames are written to disk (frame 0's image.png and mask.png always are,
-// once rendering is part of the build).
-enum class FramesKept { kAll, kFirst, kNone };
-const char* FramesKeptName(FramesKept f);
-// Parses "all" / "first" / "none"; ft::InputError otherwise.
-FramesKept FramesKeptFromName(const std::string& name);
 
 struct GenerateConfig {
   std::filesystem::path out;    // dataset root (created if missing)
@@ -27,8 +21,8 @@ struct GenerateConfig {
   int start = 0;                      // index of the first scene (for subsets and shards)
   int futures = 1;                    // futures per scene
   std::string engine = "bullet";
-  std::uint64_t seed = 0;  // dataset seed
-  FramesKept frames = FramesKept::kFirst;
+  std::uint64_t seed = 0;                                    // dataset seed
+  dataset::FramesKept frames = dataset::FramesKept::kFirst;  // which frames go to disk
   Outputs outputs;                // --outputs: rgb,mask (the kept frames' PNGs) by default
   int threads = 1;                // worker threads (never changes the output)
   int shard_index = 0;            // this process generates scenes i with i % shard_count
@@ -46,7 +40,7 @@ struct GenerateConfig {
 struct SplitDefaults {
   int scenes;
   int futures;
-  FramesKept frames;
+  dataset::FramesKept frames;
   std::string preset;
 };
 SplitDefaults DefaultsForSplit(const std::string& split);

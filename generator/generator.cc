@@ -51,7 +51,7 @@ void CreateOutputDirectory(const fs::path& dir) {
 std::string GenerateScenes(const GenerateConfig& config, const scenes::PresetConfig& preset,
                            const std::vector<scenes::ShapeOption>& shapes,
                            const std::vector<int>& indices, const std::vector<std::size_t>& todo,
-                           const ResumeState& resume, std::vector<OrderedJson>& entries) {
+                           const ResumeState& resume, std::vector<dataset::SceneEntry>& entries) {
   // one SceneWorker (engine, renderer, OSMesa context) per worker thread, each made before any
   // scene is generated, so a missing OSMesa fails before any work. The work is handed out
   // future by future, scene after scene, so that the workers stay busy to the end of a run
@@ -82,7 +82,7 @@ std::string GenerateScenes(const GenerateConfig& config, const scenes::PresetCon
         worker->WriteFuture(*slot.scene, static_cast<int>(i % futures));
         progress.Advance();
         if (slot.scene->FutureDone()) {
-          entries[k] = SceneEntry(slot.scene->Commit());
+          entries[k] = slot.scene->Commit();
           slot.scene.reset();
           resume.RecordScene(entries[k]);
         }
@@ -137,10 +137,10 @@ GenerateSummary GenerateDataset(const GenerateConfig& config) {
 
   // what an earlier run of the same command left complete is kept (generator/resume.h)
   const ResumeState resume(config.out, config.split, summary.manifest, identity);
-  std::vector<OrderedJson> entries(indices.size());
+  std::vector<dataset::SceneEntry> entries(indices.size());
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < indices.size(); ++k) {
-    if (std::optional<OrderedJson> kept = resume.CompletedScene(indices[k])) {
+    if (std::optional<dataset::SceneEntry> kept = resume.CompletedScene(indices[k])) {
       entries[k] = std::move(*kept);
     } else {
       todo.push_back(k);

@@ -12,9 +12,9 @@ ResumeState::ResumeState(const fs::path& out, const std::string& split, const fs
     : out_(out), split_(split), identity_(identity) {
   // the earlier manifest's identity was checked by the caller (dataset::CheckSplitIdentity)
   if (!fs::is_regular_file(manifest)) return;
-  const OrderedJson m = dataset::Manifest::ReadFile(manifest).json();
-  if (!m["splits"].contains(split)) return;
-  for (const OrderedJson& s : m["splits"][split]["scenes"]) listed_[s.at("index").get<int>()] = s;
+  const dataset::Manifest m = dataset::Manifest::ReadFile(manifest);
+  if (!m.HasSplit(split)) return;
+  for (const dataset::SceneEntry& s : m.Split(split).scenes) listed_[s.index] = s;
 }
 
 OrderedJson ResumeState::IdentityJson() const {
@@ -24,10 +24,10 @@ OrderedJson ResumeState::IdentityJson() const {
           {"generator_version", identity_.generator.at("version")}};
 }
 
-std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {
+std::optional<dataset::SceneEntry> ResumeState::CompletedScene(int index) const {
   const std::string id = dataset::SceneId(index);
   const fs::path dir = dataset::SceneDir(out_, split_, id);
-  std::optional<OrderedJson> entry;
+  std::optional<dataset::SceneEntry> entry;
   if (const auto it = listed_.find(index); it != listed_.end()) {
     entry = it->second;
   } else {
@@ -36,24 +36,23 @@ std::optional<OrderedJson> ResumeState::CompletedScene(int index) const {
     try {
       const OrderedJson r = ParseOrderedJson(ReadFile(record), record.string());
       if (r.value("identity", OrderedJson()) != IdentityJson()) return std::nullopt;
-      entry = r.at("entry");
+      entry = dataset::ParseSceneEntry(r.at("entry"), record, "entry");
     } catch (const std::exception&) {
       return std::nullopt;  // a damaged record: the scene is generated again
     }
   }
-  if (entry->value("index", -1) != index || !entry->contains("files") ||
-      !(*entry)["files"].is_object() || !fs::is_directory(dir) ||
-      !dataset::CheckSceneFolder(dir, (*entry)["files"]).empty()) {
+  if (entry->index != index || !fs::is_directory(dir) ||
+      !dataset::CheckSceneFolder(dir, entry->sha256).empty()) {
     return std::nullopt;
   }
   return entry;
 }
 
-void ResumeState::RecordScene(const OrderedJson& entry) const {
-  const std::string id = entry.at("id").get<std::string>();
-  RemoveTemporarySiblings(dataset::SceneRecordPath(out_, split_, id));  // from a killed run
-  WriteJsonFile(dataset::SceneRecordPath(out_, split_, id),
-                OrderedJson{{"identity", IdentityJson()}, {"entry", entry}});
+void ResumeState::RecordScene(const dataset::SceneEntry& entry) const {
+  const fs::path record = dataset::SceneRecordPath(out_, split_, entry.id);
+  RemoveTemporarySiblings(record);  // from a killed run
+  WriteJsonFile(record,
+                OrderedJson{{"identity", IdentityJson()}, {"entry", dataset::ToJson(entry)}});
 }
 
 void ResumeState::RemoveRecords(int begin, int end) const {

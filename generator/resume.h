@@ -14,6 +14,7 @@
 
 #include "core/json_io.h"
 #include "dataset/manifest.h"
+#include "dataset/scene_entry.h"
 
 namespace ft::generator {
 
@@ -25,10 +26,11 @@ class ResumeState {
               const std::filesystem::path& manifest, const dataset::SplitIdentity& identity);
 
   // The manifest entry of scene `index` when its folder is complete (checksums included).
-  std::optional<OrderedJson> CompletedScene(int index) const;
+  std::optional<dataset::SceneEntry> CompletedScene(int index) const;
 
-  // Writes the record of a scene this run finished (after its folder is in place).
-  void RecordScene(const OrderedJson& entry) const;
+  // Writes the record of a scene this run finished (after its folder is in place):
+  // {"identity", "entry"}, the entry as the manifest writes it.
+  void RecordScene(const dataset::SceneEntry& entry) const;
 
   // Removes the records of scenes [begin, end) once the manifest lists them.
   void RemoveRecords(int begin, int end) const;
@@ -39,7 +41,7 @@ class ResumeState {
   std::filesystem::path out_;
   std::string split_;
   dataset::SplitIdentity identity_;
-  std::map<int, OrderedJson> listed_;  // index -> entry of the earlier manifest
+  std::map<int, dataset::SceneEntry> listed_;  // index -> entry of the earlier manifest
 };
 
 }  // namespace ft::generator

@@ -53,7 +53,7 @@ RunSize EstimateRunSize(const GenerateConfig& c, const scenes::PresetConfig& p) 
   const std::int64_t f = c.futures, t = p.timing.frames, g = c.grid, n = p.max_objects;
   const std::int64_t ft = f * t, gg = g * g, px = std::int64_t{p.camera.width} * p.camera.height;
   const Outputs& o = c.outputs;
-  const bool all_frames = c.frames == FramesKept::kAll && (o.rgb || o.mask);
+  const bool all_frames = c.frames == dataset::FramesKept::kAll && (o.rgb || o.mask);
   const bool depth_flow = o.depth || o.flow;
   RunSize s;
   s.flags = Dims(c, p);
@@ -77,8 +77,10 @@ RunSize EstimateRunSize(const GenerateConfig& c, const scenes::PresetConfig& p) 
                    {"query_objects.npy", kNpyHeader + gg},
                    {"image.png, mask.png", px * 4},
                    {"scene.json", 4096 + f * (256 + n * 96)}};
-  if (c.frames == FramesKept::kAll && o.rgb) s.scene_files.push_back({"frame PNGs", ft * px * 3});
-  if (c.frames == FramesKept::kAll && o.mask) s.scene_files.push_back({"mask PNGs", ft * px});
+  if (c.frames == dataset::FramesKept::kAll && o.rgb)
+    s.scene_files.push_back({"frame PNGs", ft * px * 3});
+  if (c.frames == dataset::FramesKept::kAll && o.mask)
+    s.scene_files.push_back({"mask PNGs", ft * px});
   if (o.depth) s.scene_files.push_back({"depth.npy", f * (kNpyHeader + t * px * 4)});
   if (o.flow) s.scene_files.push_back({"flow .npy", f * 2 * (kNpyHeader + t * px * 8)});
   if (o.events) s.scene_files.push_back({"events.json", f * 16384});

@@ -25,22 +25,6 @@
 namespace ft::generator {
 namespace fs = std::filesystem;
 
-OrderedJson SceneEntry(const SceneRecord& r) {
-  OrderedJson rejections = OrderedJson::object();
-  for (int k = 1; k < sim::kRolloutFaultCount; ++k) {
-    rejections[sim::RolloutFaultName(static_cast<sim::RolloutFault>(k))] = r.rejections[k];
-  }
-  OrderedJson files = OrderedJson::object();
-  for (const auto& [name, sha] : r.files) files[name] = {{"sha256", sha}};
-  return {{"index", r.index},
-          {"id", r.id},
-          {"seed", r.seed},
-          {"objects", r.objects},
-          {"placement_attempt", r.placement_attempt},
-          {"rejected_futures", rejections},
-          {"files", files}};
-}
-
 SceneWorker::SceneWorker(const GenerateConfig& config, const scenes::PresetConfig& preset,
                          const std::vector<scenes::ShapeOption>& pool)
     : config_(config), preset_(preset), pool_(pool), engine_(sim::MakeEngine(config.engine)) {
@@ -81,7 +65,7 @@ std::uint64_t NextSceneSerial() {
 SceneInProgress::SceneInProgress(const GenerateConfig& config, const scenes::PresetConfig& preset,
                                  const std::vector<scenes::ShapeOption>& pool, int index)
     : serial_(NextSceneSerial()) {
-  SceneRecord& record = arrays_.record;
+  dataset::SceneEntry& record = arrays_.record;
   record.index = index;
   record.id = dataset::SceneId(index);
   record.seed = SceneSeed(config.seed, config.split, static_cast<std::uint64_t>(index));
@@ -108,8 +92,14 @@ SceneInProgress::SceneInProgress(const GenerateConfig& config, const scenes::Pre
 
 SceneArrays SceneInProgress::Finish() {
   SceneArrays out = std::move(arrays_);
+  // the rejections of every future, by fault name in the simulator's order ("none" left out)
+  std::array<int, sim::kRolloutFaultCount> rejected{};
   for (const auto& r : rejections_) {
-    for (int k = 0; k < sim::kRolloutFaultCount; ++k) out.record.rejections[k] += r[k];
+    for (int k = 0; k < sim::kRolloutFaultCount; ++k) rejected[k] += r[k];
+  }
+  for (int k = 1; k < sim::kRolloutFaultCount; ++k) {
+    out.record.rejected_futures.emplace_back(
+        sim::RolloutFaultName(static_cast<sim::RolloutFault>(k)), rejected[k]);
   }
   out.scene_json = scenes::ToJson(scene_);
   OrderedJson futures = OrderedJson::array();
@@ -138,7 +128,7 @@ void SceneWorker::MakeFuture(SceneInProgress& s, int f, const FutureFramesSink& 
 
   // the frame-0 picture and mask once per scene; every frame's where frames "all" keeps
   // them or the depth and flow (made from the label buffers, camera z included) are asked for
-  const bool all_frames = config_.frames == FramesKept::kAll;
+  const bool all_frames = config_.frames == dataset::FramesKept::kAll;
   const bool depth_flow = outputs.depth || outputs.flow;
   const render::FrameSet first = f == 0 ? render::FrameSet::kFirst : render::FrameSet::kNone;
   render::RolloutPasses passes;
@@ -191,7 +181,7 @@ SceneWrite::~SceneWrite() {
 
 bool SceneWrite::FutureDone() { return remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1; }
 
-SceneRecord SceneWrite::Commit() {
+dataset::SceneEntry SceneWrite::Commit() {
   SceneArrays s = scene_.Finish();
   const fs::path& dir = staging_;
   const RecordChecksumsOfWrites recording(&checksums_);
@@ -208,13 +198,13 @@ SceneRecord SceneWrite::Commit() {
            s.tracks.data());
   WriteNpy(dir / dataset::kVisibleNpy, DType::kUInt8, {s.futures, s.frames, g, g},
            s.visible.data());
-  SceneRecord record = std::move(s.record);
+  dataset::SceneEntry record = std::move(s.record);
   // every file in the folder, with the checksum of what was written (read back only for a
   // file not written through WriteFileAtomic); names taken lexically (fs::relative would
   // resolve every component of both paths)
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    record.files[entry.path().lexically_relative(dir).generic_string()] =
+    record.sha256[entry.path().lexically_relative(dir).generic_string()] =
         checksums_.Of(entry.path());
   }
   CommitDirectory(dir, dataset::SceneDir(config_.out, config_.split, record.id));
@@ -227,7 +217,7 @@ void SceneWorker::WriteFuture(SceneWrite& scene, int f) {
   const RecordChecksumsOfWrites recording(&scene.checksums());
   const PngWriteOptions png = ScenePng();
   // every frame's PNGs (frames "all") and the optional outputs go to disk as they are made
-  const bool all_frames = config_.frames == FramesKept::kAll;
+  const bool all_frames = config_.frames == dataset::FramesKept::kAll;
   const Outputs& outputs = config_.outputs;
   MakeFuture(scene.scene(), f,
              [&](int, const sim::FutureRollout& r, const render::RenderedRollout& rendered) {

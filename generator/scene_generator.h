@@ -15,6 +15,7 @@
 
 #include "core/checksum.h"
 #include "core/json_io.h"
+#include "dataset/scene_entry.h"
 #include "generator/generate_config.h"
 #include "scenes/preset.h"
 #include "scenes/scene_spec.h"
@@ -31,22 +32,11 @@ struct RenderedRollout;
 
 namespace ft::generator {
 
-// What the manifest records about a finished scene.
-struct SceneRecord {
-  int index = 0;
-  std::string id;  // "%05d" of index
-  std::uint64_t seed = 0;
-  int objects = 0;
-  int placement_attempt = 0;                              // whole-scene resamples during placement
-  std::array<int, sim::kRolloutFaultCount> rejections{};  // rejected futures by fault
-  std::map<std::string, std::string> files;  // path relative to the scene dir -> sha256
-};
-
 // One scene as SceneWrite writes it, in memory: the arrays of the files (docs/format.md) and
-// scene.json. record.files is left empty.
+// scene.json. record.sha256 is left empty.
 struct SceneArrays {
-  SceneRecord record;
-  OrderedJson scene_json;  // scene.json
+  dataset::SceneEntry record;  // the scene's manifest entry
+  OrderedJson scene_json;      // scene.json
   int futures = 0, frames = 0, objects = 0, grid = 0, width = 0, height = 0;
   std::vector<std::uint8_t> image;          // image.png: [H, W, 3]
   std::vector<std::uint8_t> mask;           // mask.png: [H, W]
@@ -73,7 +63,7 @@ class SceneInProgress {
                   const std::vector<scenes::ShapeOption>& pool, int index);
   int futures() const { return arrays_.futures; }
   // Assembles what the futures made (the scene.json with its future records, the rejection
-  // counts) once every future is made, and hands the arrays over.
+  // counts by fault name) once every future is made, and hands the arrays over.
   SceneArrays Finish();
 
  private:
@@ -104,8 +94,9 @@ class SceneWrite {
   // Counts one more future made; true for the call that counts the last one (thread-safe:
   // the futures' writes happen before it for the caller that gets true).
   bool FutureDone();
-  // Once every future is made: writes the scene's own files and moves it into place.
-  SceneRecord Commit();
+  // Once every future is made: writes the scene's own files and moves it into place; returns
+  // the scene's manifest entry (dataset::MergeIntoManifest).
+  dataset::SceneEntry Commit();
 
  private:
   const GenerateConfig& config_;
@@ -154,8 +145,5 @@ class SceneWorker {
   // written over, not allocated again)
   std::unique_ptr<render::RenderedRollout> rendered_;
 };
-
-// The manifest's entry of a finished scene (dataset::MergeIntoManifest).
-OrderedJson SceneEntry(const SceneRecord& record);
 
 }  // namespace ft::generator

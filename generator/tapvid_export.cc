@@ -68,7 +68,7 @@ TapVidExportSummary ExportTapVid(const TapVidExportConfig& config) {
   const dataset::SplitEntry& split = manifest.Split(config.split);
   if (!split.has_frames()) {
     throw InputError("export-tapvid: split '" + config.split + "' of '" + config.dataset.string() +
-                     "' kept frames '" + split.frames_kept +
+                     "' kept frames '" + dataset::FramesKeptName(split.frames_kept) +
                      "'; the videos need every frame (generate it with --frames all)");
   }
   const int T = split.frames, G = split.grid, W = split.width, H = split.height;

@@ -29,7 +29,7 @@ py::dict SplitInfo(const Manifest& manifest, const std::string& name) {
   d["name"] = s.name;
   d["preset"] = s.preset;
   d["engine"] = s.engine;
-  d["frames_kept"] = s.frames_kept;
+  d["frames_kept"] = dataset::FramesKeptName(s.frames_kept);
   d["futures"] = s.futures;
   d["frames"] = s.frames;
   d["grid"] = s.grid;
@@ -43,6 +43,14 @@ py::dict SplitInfo(const Manifest& manifest, const std::string& name) {
 }  // namespace
 
 void BindDataset(py::module_& m) {
+  // the names of a scene's arrays (dataset/layout.h), so that the Python side spells none
+  py::dict arrays;
+  arrays["tracks"] = dataset::kTracksNpy;
+  arrays["visible"] = dataset::kVisibleNpy;
+  arrays["query_objects"] = dataset::kQueryObjectsNpy;
+  arrays["poses"] = dataset::kPosesNpy;
+  m.attr("_SCENE_ARRAYS") = arrays;
+
   py::class_<Manifest, std::shared_ptr<Manifest>>(m, "_Manifest",
                                                   "dataset.json, read and checked (internal)")
       .def(py::init([](const std::string& root) {

@@ -64,11 +64,11 @@ py::dict GenerateScene(std::uint64_t seed, int scene_index, const std::string& s
   config.futures = futures;
   config.engine = engine;
   config.seed = seed;
-  config.frames = generator::FramesKeptFromName(frames);
+  config.frames = dataset::FramesKeptFromName(frames);
   config.resolution = resolution;
   config.frames_per_future = frames_per_future;
   config.grid = grid;
-  const bool all = config.frames == generator::FramesKept::kAll;
+  const bool all = config.frames == dataset::FramesKept::kAll;
 
   std::optional<generator::SceneArrays> s;
   std::vector<std::uint8_t> rgb, ids;  // [F, T, H, W, 3], [F, T, H, W] with frames "all"

@@ -112,7 +112,7 @@ void RunGenerate(GenerateFlags& f) {
   const ft::generator::SplitDefaults d = ft::generator::DefaultsForSplit(c.split);
   c.scenes = f.scenes.value_or(d.scenes);
   c.futures = f.futures.value_or(d.futures);
-  c.frames = f.frames ? ft::generator::FramesKeptFromName(*f.frames) : d.frames;
+  c.frames = f.frames ? ft::dataset::FramesKeptFromName(*f.frames) : d.frames;
   c.preset = f.preset.value_or(d.preset);
   c.outputs = ft::generator::ParseOutputs(f.outputs);
   if (!f.shard.empty()) {

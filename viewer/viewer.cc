@@ -83,7 +83,7 @@ OrderedJson IndexJson(const dataset::Manifest& manifest, const dataset::SplitEnt
   j["preset"] = split.preset;
   j["engine"] = split.engine;
   j["engine_version"] = split.engine_version;
-  j["frames_kept"] = split.frames_kept;
+  j["frames_kept"] = dataset::FramesKeptName(split.frames_kept);
   j["outputs"] = split.outputs;
   j["futures"] = split.futures;
   j["frames"] = split.frames;
@@ -97,7 +97,7 @@ OrderedJson IndexJson(const dataset::Manifest& manifest, const dataset::SplitEnt
   OrderedJson links = OrderedJson::array();
   for (int p = 0; p < pages; ++p) links.push_back(UrlOf(DataDir() / ListPageScript(p)));
   j["pages"] = links;
-  j["generator"] = manifest.json().value("generator", OrderedJson::object());
+  j["generator"] = manifest.generator();
   j["viewer"] = dataset::ThisGenerator();
   return j;
 }

@@ -22,8 +22,7 @@ int Threads() {
   return t ? std::atoi(t) : 2;
 }
 
-void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int scenes,
-                 int futures) {
+void RunPipeline(benchmark::State& state, ft::dataset::FramesKept frames, int scenes, int futures) {
   const fs::path out =
       fs::temp_directory_path() / ("ft_pipeline_bench_" + std::to_string(::getpid()));
   int run = 0;
@@ -46,10 +45,10 @@ void RunPipeline(benchmark::State& state, ft::generator::FramesKept frames, int 
 }
 
 void BM_FullPipeline(benchmark::State& state) {
-  RunPipeline(state, ft::generator::FramesKept::kAll, 4, 8);
+  RunPipeline(state, ft::dataset::FramesKept::kAll, 4, 8);
 }
 void BM_TracksOnly(benchmark::State& state) {
-  RunPipeline(state, ft::generator::FramesKept::kFirst, 4, 32);
+  RunPipeline(state, ft::dataset::FramesKept::kFirst, 4, 32);
 }
 
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);

@@ -10,7 +10,8 @@ import numpy as np
 
 from . import _core
 
-_ARRAYS = ("tracks.npy", "visible.npy", "query_objects.npy", "poses.npy")
+# array -> its file name in a scene folder, from the C++ layout (dataset/layout.h)
+_ARRAYS = _core._SCENE_ARRAYS
 
 
 def _dtype_name(array: np.ndarray) -> str:
@@ -62,7 +63,7 @@ class Scene:
             if not array.flags.c_contiguous:
                 raise ValueError(f"'{path}': expected C order (fortran_order False)")
             self._files.check_array(name, _dtype_name(array), list(array.shape))
-            if name == "tracks.npy":
+            if name == _ARRAYS["tracks"]:
                 self._files.check_tracks_finite(array)
             self._arrays[name] = array
         return self._arrays[name]
@@ -70,22 +71,22 @@ class Scene:
     @property
     def tracks(self) -> np.ndarray:
         """float32 [F, T, G, G, 2]: (x, y) px of every query point (tracks.npy)."""
-        return self._array("tracks.npy")
+        return self._array(_ARRAYS["tracks"])
 
     @property
     def visible(self) -> np.ndarray:
         """uint8 [F, T, G, G]: 1 visible, 0 not (visible.npy)."""
-        return self._array("visible.npy")
+        return self._array(_ARRAYS["visible"])
 
     @property
     def query_objects(self) -> np.ndarray:
         """uint8 [G, G]: the instance id under each query point at frame 0 (query_objects.npy)."""
-        return self._array("query_objects.npy")
+        return self._array(_ARRAYS["query_objects"])
 
     @property
     def poses(self) -> np.ndarray:
         """float32 [F, T, N, 7]: (x, y, z, qw, qx, qy, qz) per object (poses.npy)."""
-        return self._array("poses.npy")
+        return self._array(_ARRAYS["poses"])
 
     @property
     def image(self) -> np.ndarray:

@@ -12,6 +12,7 @@
 
 #include "benchmark_test_data.h"
 #include "benchmarks/benchmark_runner.h"
+#include "core/atomic_file.h"
 #include "core/json_io.h"
 #include "core/version.h"
 #include "dataset/layout.h"
@@ -49,21 +50,19 @@ TEST(DefaultBenchmark, DataHoldsEvalOodOnTheOodPreset) {
   ASSERT_TRUE(EnsureDefaultData(c));
   EXPECT_FALSE(EnsureDefaultData(c)) << "a complete cache must be reused";
 
-  const OrderedJson m = dataset::Manifest::Read(c.cache).json();
-  const OrderedJson& splits = m.at("splits");
-  ASSERT_TRUE(splits.contains("eval-id"));
-  ASSERT_TRUE(splits.contains("eval-ood"));
-  ASSERT_TRUE(splits.contains("train"));
-  EXPECT_EQ(splits.at("eval-id").at("config").at("preset"), "movi-a");
-  EXPECT_EQ(splits.at("eval-ood").at("config").at("preset"), "movi-a-ood");
-  EXPECT_EQ(splits.at("eval-ood").at("scenes").size(), 2u);
+  const dataset::Manifest m = dataset::Manifest::Read(c.cache);
+  ASSERT_TRUE(m.HasSplit("eval-id"));
+  ASSERT_TRUE(m.HasSplit("eval-ood"));
+  ASSERT_TRUE(m.HasSplit("train"));
+  EXPECT_EQ(m.Split("eval-id").preset, "movi-a");
+  EXPECT_EQ(m.Split("eval-ood").preset, "movi-a-ood");
+  EXPECT_EQ(m.Split("eval-ood").scenes.size(), 2u);
 
   // every eval-ood object is one of the OOD shapes, none a movi-a primitive
   const std::set<std::string> in_distribution = {"cube", "cylinder", "sphere"};
   int objects = 0;
-  for (const auto& scene : splits.at("eval-ood").at("scenes")) {
-    const Json sj =
-        ReadJsonFile(c.cache / "eval-ood" / scene.at("id").get<std::string>() / "scene.json");
+  for (const dataset::SceneEntry& scene : m.Split("eval-ood").scenes) {
+    const Json sj = ReadJsonFile(c.cache / "eval-ood" / scene.id / "scene.json");
     for (const auto& o : sj.at("objects")) {
       EXPECT_EQ(in_distribution.count(o.at("shape").get<std::string>()), 0u) << o.dump();
       ++objects;
@@ -79,12 +78,12 @@ TEST(DefaultBenchmark, DataOfAnotherGeneratorVersionIsRegenerated) {
   const DefaultBenchmarkConfig c = TinyDefault(root);
   ASSERT_TRUE(EnsureDefaultData(c));
   const fs::path manifest = dataset::ManifestPath(c.cache);
-  OrderedJson m = dataset::Manifest::Read(c.cache).json();
-  EXPECT_EQ(m.at("generator").at("version"), kVersion);
+  EXPECT_EQ(dataset::Manifest::Read(c.cache).generator_version(), kVersion);
+  OrderedJson m = ParseOrderedJson(ReadFile(manifest), manifest.string());
   m["generator"]["version"] = "0.0.1";
   WriteJsonFile(manifest, m);
   EXPECT_TRUE(EnsureDefaultData(c)) << "data of generator 0.0.1 must not be reused";
-  EXPECT_EQ(dataset::Manifest::Read(c.cache).json().at("generator").at("version"), kVersion);
+  EXPECT_EQ(dataset::Manifest::Read(c.cache).generator_version(), kVersion);
   EXPECT_FALSE(EnsureDefaultData(c));
   fs::remove_all(root);
 }

@@ -19,7 +19,6 @@ namespace ft::dataset {
 namespace {
 
 namespace fs = std::filesystem;
-using generator::FramesKept;
 using generator::GenerateConfig;
 using generator::GenerateDataset;
 using test_support::ReadTree;
@@ -138,9 +137,9 @@ TEST(ManifestTest, ScenesOfAnotherGeneratorVersionAreRefused) {
   // both shards of 0.0.1: merged, under 0.0.1, not under this build's version
   SetGeneratorVersion(sharded.path() / "dataset.shard-0-of-2.json", "0.0.1");
   EXPECT_EQ(MergeShardManifests(sharded.path()), 2);
-  const OrderedJson merged = Manifest::Read(sharded.path()).json();
-  EXPECT_EQ(merged.at("generator").at("version"), "0.0.1");
-  EXPECT_EQ(merged.at("generator").at("git_commit"), kGitCommit);
+  const Manifest merged = Manifest::Read(sharded.path());
+  EXPECT_EQ(merged.generator_version(), "0.0.1");
+  EXPECT_EQ(merged.generator().at("git_commit"), kGitCommit);
 }
 
 TEST(ManifestTest, VerifyFindsChangedMissingAndExtraFiles) {
@@ -158,6 +157,55 @@ TEST(ManifestTest, VerifyFindsChangedMissingAndExtraFiles) {
   EXPECT_THAT(problems, ::testing::Contains(HasSubstr("tracks.npy: sha256 differs")));
   EXPECT_THAT(problems, ::testing::Contains(HasSubstr("mask.png: missing")));
   EXPECT_THAT(problems, ::testing::Contains(HasSubstr("stray.txt: not in the manifest")));
+}
+
+// The typed entries hold everything the file says: written again, each scene entry gives back
+// the file's bytes, and the split's render and the generator are the file's.
+TEST(ManifestTest, TypedEntriesGiveBackTheFilesBytes) {
+  TempDir dir("manifest_typed");
+  GenerateConfig c = Tiny(dir.path());
+  c.scenes = 2;
+  GenerateDataset(c);
+  const fs::path path = ManifestPath(dir.path());
+  const OrderedJson raw = ParseOrderedJson(ReadFile(path), path.string());
+  const Manifest m = Manifest::ReadFile(path);
+  const SplitEntry& split = m.Split("eval-id");
+  ASSERT_EQ(split.scenes.size(), 2u);
+  for (std::size_t i = 0; i < split.scenes.size(); ++i) {
+    EXPECT_EQ(ToJson(split.scenes[i]).dump(2), raw["splits"]["eval-id"]["scenes"][i].dump(2));
+  }
+  EXPECT_EQ(split.frames_kept, FramesKept::kNone);
+  EXPECT_EQ(split.renderer, raw["splits"]["eval-id"]["render"]["renderer"]);
+  EXPECT_EQ(m.generator().dump(), raw["generator"].dump());
+  EXPECT_EQ(m.generator_version(), kVersion);
+}
+
+// config.frames is one of all, first and none; anything else is refused naming the field
+TEST(ManifestTest, FramesOtherThanAllFirstOrNoneAreRejectedByName) {
+  TempDir dir("manifest_frames");
+  GenerateConfig c = Tiny(dir.path());
+  c.scenes = 1;
+  c.futures = 1;
+  GenerateDataset(c);
+  const fs::path path = ManifestPath(dir.path());
+  OrderedJson m = ParseOrderedJson(ReadFile(path), path.string());
+  m["splits"]["eval-id"]["config"]["frames"] = "some";
+  WriteJsonFile(path, m);
+  EXPECT_THAT([&] { Manifest::ReadFile(path); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "dataset.json': splits['eval-id'].config.frames: expected all, first or none, "
+                  "got 'some'")));
+  m["splits"]["eval-id"]["config"]["frames"] = 1;
+  WriteJsonFile(path, m);
+  EXPECT_THAT([&] { Manifest::ReadFile(path); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("dataset.json': splits['eval-id'].config.frames must be a string")));
+  m["splits"]["eval-id"]["config"]["frames"] = "first";
+  m["splits"]["eval-id"]["render"]["renderer"] = 3;
+  WriteJsonFile(path, m);
+  EXPECT_THAT([&] { Manifest::ReadFile(path); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("dataset.json': splits['eval-id'].render.renderer must be a string")));
 }
 
 TEST(ManifestTest, ANonManifestIsRejectedByName) {

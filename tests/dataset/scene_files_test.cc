@@ -31,7 +31,7 @@ class SceneFilesTest : public ::testing::Test {
     c.scenes = 2;
     c.futures = 3;
     c.seed = 11;
-    c.frames = generator::FramesKept::kAll;
+    c.frames = FramesKept::kAll;
     c.resolution = 64;
     c.grid = 8;
     c.frames_per_future = 5;

@@ -32,7 +32,7 @@ GenerateConfig Small(const fs::path& out, const std::string& engine) {
   c.futures = 3;
   c.engine = engine;
   c.seed = 17;
-  c.frames = FramesKept::kNone;
+  c.frames = dataset::FramesKept::kNone;
   return c;
 }
 
@@ -107,7 +107,7 @@ TEST_P(GeneratorTest, EveryFrameAndMaskIsByteIdenticalAcrossThreadCounts) {
   GenerateConfig c = Small({}, GetParam());
   c.scenes = 3;
   c.futures = 2;
-  c.frames = FramesKept::kAll;
+  c.frames = dataset::FramesKept::kAll;
   const OneAndTwoWorkers r = GenerateOnOneAndTwoWorkers(c);
   // 7 files per scene plus rgb and mask PNGs for 2 futures x 24 frames
   EXPECT_EQ(r.one.size(), 1u + 3u * (7u + 2u * 24u * 2u));
@@ -120,7 +120,7 @@ TEST_P(GeneratorTest, ASceneWhoseFuturesTwoWorkersShareIsByteIdenticalToOneWorke
   GenerateConfig c = Small({}, GetParam());
   c.scenes = 1;
   c.futures = 5;
-  c.frames = FramesKept::kAll;
+  c.frames = dataset::FramesKept::kAll;
   c.outputs = ParseOutputs("all");
   const OneAndTwoWorkers r = GenerateOnOneAndTwoWorkers(c);
   EXPECT_EQ(r.two_summary.scenes_written, 1);

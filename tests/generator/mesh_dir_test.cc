@@ -55,7 +55,7 @@ TEST(MeshDirTest, UserMeshesRenderWithConsistentTracksAndMasks) {
   c.split = "mine";
   c.scenes = 2;
   c.futures = 3;
-  c.frames = FramesKept::kNone;
+  c.frames = dataset::FramesKept::kNone;
   c.config_file = dir.path() / "only_meshes.json";
   c.mesh_dir = meshes;
   GenerateDataset(c);

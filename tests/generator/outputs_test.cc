@@ -67,7 +67,7 @@ class OutputsDatasetTest : public ::testing::TestWithParam<std::string> {
     c.futures = 2;
     c.engine = engine;
     c.seed = 3;
-    c.frames = FramesKept::kAll;
+    c.frames = dataset::FramesKept::kAll;
     c.resolution = 64;
     c.grid = 16;
     c.frames_per_future = 12;

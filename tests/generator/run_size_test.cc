@@ -20,7 +20,8 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-GenerateConfig Config(int scenes, int futures, int resolution, int grid, FramesKept frames) {
+GenerateConfig Config(int scenes, int futures, int resolution, int grid,
+                      dataset::FramesKept frames) {
   GenerateConfig c;
   c.split = "eval-id";
   c.scenes = scenes;
@@ -40,7 +41,7 @@ std::int64_t Part(const std::vector<std::pair<std::string, std::int64_t>>& parts
 }
 
 TEST(RunSizeTest, SixtyFourFuturesOnA2048GridNeedTensOfGigabytesPerScene) {
-  const GenerateConfig c = Config(1, 64, 2048, 2048, FramesKept::kNone);
+  const GenerateConfig c = Config(1, 64, 2048, 2048, dataset::FramesKept::kNone);
   const RunSize s = EstimateRunSize(c, ResolvePreset(c));
   // float32 [64, 24, 2048, 2048, 2] and uint8 [64, 24, 2048, 2048]
   EXPECT_EQ(Part(s.scene_arrays, "tracks"), 64LL * 24 * 2048 * 2048 * 2 * 4);
@@ -61,7 +62,7 @@ TEST(RunSizeTest, SixtyFourFuturesOnA2048GridNeedTensOfGigabytesPerScene) {
 }
 
 TEST(RunSizeTest, TooManyWorkersAreRefusedNamingThreads) {
-  GenerateConfig c = Config(8, 16, 512, 512, FramesKept::kFirst);
+  GenerateConfig c = Config(8, 16, 512, 512, dataset::FramesKept::kFirst);
   c.threads = 8;
   const RunSize s = EstimateRunSize(c, ResolvePreset(c));
   EXPECT_EQ(s.workers, 8);
@@ -78,10 +79,10 @@ TEST(RunSizeTest, TooManyWorkersAreRefusedNamingThreads) {
 }
 
 TEST(RunSizeTest, DiskCountsKeptFramesOptionalOutputsAndTheShardsScenes) {
-  GenerateConfig c = Config(10, 4, 256, 32, FramesKept::kFirst);
+  GenerateConfig c = Config(10, 4, 256, 32, dataset::FramesKept::kFirst);
   const RunSize first = EstimateRunSize(c, ResolvePreset(c));
   EXPECT_EQ(first.scenes, 10);
-  c.frames = FramesKept::kAll;
+  c.frames = dataset::FramesKept::kAll;
   c.outputs = ParseOutputs("all");
   const RunSize all = EstimateRunSize(c, ResolvePreset(c));
   EXPECT_EQ(Part(all.scene_files, "frame PNGs"), 4LL * 24 * 256 * 256 * 3);
@@ -107,7 +108,7 @@ TEST(RunSizeTest, TheEstimateBoundsARealRunsPeakMemoryAndDisk) {
     GTEST_SKIP() << "measures the program's own memory: not under a sanitizer";
   }
   test_support::TempDir dir("run_size_peak");
-  GenerateConfig c = Config(1, 8, 256, 256, FramesKept::kFirst);
+  GenerateConfig c = Config(1, 8, 256, 256, dataset::FramesKept::kFirst);
   c.out = dir.path() / "d";
   const RunSize s = EstimateRunSize(c, ResolvePreset(c));
   const pid_t pid = testing::SpawnBuiltTool(

@@ -32,7 +32,7 @@ TEST_P(VelocityLawTest, FirstFrameHorizontalVelocityPlusPositionIsUniform) {
   c.futures = 16;
   c.engine = GetParam();
   c.seed = 3;
-  c.frames = FramesKept::kNone;
+  c.frames = dataset::FramesKept::kNone;
   c.threads = 2;
   GenerateDataset(c);
 

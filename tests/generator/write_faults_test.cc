@@ -55,7 +55,7 @@ GenerateConfig Config(const fs::path& out) {
   c.scenes = 3;
   c.futures = 2;
   c.seed = 23;
-  c.frames = FramesKept::kFirst;
+  c.frames = dataset::FramesKept::kFirst;
   c.threads = 2;
   return c;
 }

@@ -60,7 +60,7 @@ inline void WriteSyntheticDataset(const std::filesystem::path& root, const std::
   identity.preset = {{"timing", {{"frames", t}}}, {"camera", {{"width", r}, {"height", r}}}};
   identity.engine = {{"name", "synthetic"}, {"version", "1"}};
   identity.render = OrderedJson::object();
-  std::vector<OrderedJson> entries;
+  std::vector<dataset::SceneEntry> entries;
   for (int i = 0; i < scenes; ++i) {
     Rng rng(DeriveSeed(seed, i));
     const std::string id = dataset::SceneId(i);
@@ -87,16 +87,14 @@ inline void WriteSyntheticDataset(const std::filesystem::path& root, const std::
           p[1] = static_cast<float>(py + (inside ? vy * f : 0.0));
         }
     WriteNpy(dir / dataset::kTracksNpy, {1, t, g, g, 2}, tracks);
-    OrderedJson files;
+    dataset::SceneEntry entry;
+    entry.index = i;
+    entry.id = id;
+    entry.seed = DeriveSeed(seed, i);
+    entry.objects = 1;
     for (const char* f : {dataset::kImagePng, dataset::kTracksNpy})
-      files[f] = {{"sha256", Sha256File(dir / f)}};
-    entries.push_back({{"index", i},
-                       {"id", id},
-                       {"seed", DeriveSeed(seed, i)},
-                       {"objects", 1},
-                       {"placement_attempt", 0},
-                       {"rejected_futures", OrderedJson::object()},
-                       {"files", files}});
+      entry.sha256[f] = Sha256File(dir / f);
+    entries.push_back(entry);
   }
   dataset::MergeIntoManifest(dataset::ManifestPath(root), split, identity, entries);
 }

@@ -63,7 +63,7 @@ TEST(PreviewOverlaysTest, ADatasetWithEveryOutputGetsAFlowVideo) {
   c.scenes = 1;
   c.futures = 1;
   c.seed = 4;
-  c.frames = generator::FramesKept::kAll;
+  c.frames = dataset::FramesKept::kAll;
   c.resolution = 64;
   c.grid = 8;
   c.frames_per_future = 12;

@@ -27,7 +27,7 @@ TEST(PreviewTest, WritesThePictureAndTheVideoOfAFuture) {
   c.scenes = 1;
   c.futures = 2;
   c.seed = 4;
-  c.frames = generator::FramesKept::kAll;
+  c.frames = dataset::FramesKept::kAll;
   c.resolution = 64;
   c.grid = 8;
   c.frames_per_future = 6;

@@ -36,11 +36,10 @@ State ReadAndCheck(const fs::path& root, std::vector<std::string>* problems) {
   const ft::dataset::Manifest m = ft::dataset::Manifest::ReadFile(ft::dataset::ManifestPath(root));
   State state;
   for (const std::string& split : m.SplitNames()) {
-    for (const auto& scene : m.json()["splits"][split]["scenes"]) {
-      const std::string id = scene.at("id").get<std::string>();
-      state[split].push_back(scene.at("index").get<int>());
-      for (std::string& p : ft::dataset::CheckSceneFolder(ft::dataset::SceneDir(root, split, id),
-                                                          scene.at("files"))) {
+    for (const ft::dataset::SceneEntry& scene : m.Split(split).scenes) {
+      state[split].push_back(scene.index);
+      for (std::string& p : ft::dataset::CheckSceneFolder(
+               ft::dataset::SceneDir(root, split, scene.id), scene.sha256)) {
         problems->push_back(std::move(p));
       }
     }

@@ -56,7 +56,7 @@ class ViewerTest : public ::testing::Test {
     c.scenes = 2;
     c.futures = 2;
     c.seed = 11;
-    c.frames = generator::FramesKept::kAll;
+    c.frames = dataset::FramesKept::kAll;
     c.resolution = 64;
     c.grid = 8;
     c.frames_per_future = 6;
