@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft {
 namespace {
@@ -46,8 +47,8 @@ TEST(NpyTest, OneDimensionalShapeHasTrailingComma) {
 }
 
 TEST(NpyTest, RoundTripsEveryDType) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ft_npy_test";
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir tmp("npy_test");
+  const std::filesystem::path& dir = tmp.path();
   {
     std::vector<float> v = {1.5f, -2.25f, 3e30f, 0.f};
     WriteNpy(dir / "f.npy", {2, 1, 2}, v);
@@ -80,7 +81,6 @@ TEST(NpyTest, RoundTripsEveryDType) {
     WriteNpy(dir / "empty.npy", DType::kFloat32, {0, 4}, nullptr);
     EXPECT_EQ(ReadNpy(dir / "empty.npy").NumElements(), 0);
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(NpyTest, ReadsVersion2HeadersAndInt64) {
@@ -177,14 +177,14 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.id); });
 
 TEST(NpyTest, ATruncatedFileIsRefusedNamingIt) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ft_npy_cut.npy";
+  const test_support::TempDir tmp("npy_cut");
+  const std::filesystem::path path = tmp.path() / "cut.npy";
   const std::vector<float> values(1000, 1.0f);
   WriteNpy(path, {10, 100}, values);
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 1);
   EXPECT_THAT([&] { ReadNpy(path); },
               ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()),
                                               HasSubstr("payload is 3999 bytes, expected 4000"))));
-  std::filesystem::remove(path);
 }
 
 TEST(NpyTest, MissingFileIsAnIoErrorNamingIt) {

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft {
 namespace {
@@ -28,16 +29,6 @@ Image8 RandomImage(int w, int h, int channels, unsigned seed) {
   std::mt19937 rng(seed);
   for (auto& p : im.pixels) p = static_cast<std::uint8_t>(rng() & 0xff);
   return im;
-}
-
-fs::path TempDir() {
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("ft_png_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 TEST(Png, RoundTripsRgbAndGreyAtEveryLevel) {
@@ -74,7 +65,8 @@ TEST(Png, HigherLevelsAreNotLargerOnSmoothImages) {
 }
 
 TEST(Png, WritesAtomicallyAndReadsBack) {
-  const fs::path dir = TempDir();
+  const test_support::TempDir tmp("png_atomic");
+  const fs::path& dir = tmp.path();
   const Image8 mask = RandomImage(16, 8, 1, 3);
   WritePng(dir / "mask.png", mask, {1});
   EXPECT_EQ(ReadPng(dir / "mask.png").pixels, mask.pixels);
@@ -85,7 +77,6 @@ TEST(Png, WritesAtomicallyAndReadsBack) {
     EXPECT_EQ(e.path().filename(), "mask.png");
   }
   EXPECT_EQ(files, 1);
-  fs::remove_all(dir);
 }
 
 TEST(Png, WriteToMissingFolderIsAnIoError) {
@@ -133,7 +124,8 @@ TEST(Png, RejectsHeadersDeclaringMorePixelsThanTheFileHolds) {
 
 // A 16-bit grey PNG written straight with libpng: valid PNG, but not a format we accept.
 TEST(Png, RejectsOtherPixelFormats) {
-  const fs::path dir = TempDir();
+  const test_support::TempDir tmp("png_grey16");
+  const fs::path& dir = tmp.path();
   const fs::path path = dir / "grey16.png";
   FILE* f = std::fopen(path.c_str(), "wb");
   ASSERT_NE(f, nullptr);
@@ -151,7 +143,6 @@ TEST(Png, RejectsOtherPixelFormats) {
   std::fclose(f);
   EXPECT_THAT([&] { ReadPng(path); },
               ThrowsMessage<InputError>(HasSubstr("expected 8-bit grey or 8-bit RGB")));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "tests/model/tiny_model.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::model {
 namespace {
@@ -118,7 +119,8 @@ TEST_F(ImageEncoderTest, AMissingTorchScriptEncoderIsAnInputErrorNamingIt) {
   c.torchscript_encoder = "no-such-encoder.pt";
   c.torchscript_channels = 4;
   c.torchscript_tokens = 2;
-  const fs::path dir = fs::temp_directory_path() / "ft_image_encoder_test_missing";
+  const test_support::TempDir tmp("image_encoder_missing");
+  const fs::path& dir = tmp.path();
   EXPECT_THAT([&] { ImageEncoder(c, 8, 1, dir); },
               ThrowsMessage<InputError>(HasSubstr("cannot load TorchScript encoder " +
                                                   (dir / "no-such-encoder.pt").string())));

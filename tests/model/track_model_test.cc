@@ -12,6 +12,7 @@
 #include "model/image_encoder.h"
 #include "model/network.h"
 #include "tests/model/tiny_model.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::model {
 namespace {
@@ -23,9 +24,6 @@ using ::testing::ThrowsMessage;
 class TrackModelTest : public ::testing::TestWithParam<Variant> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ft_track_model_test_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(static_cast<int>(GetParam())));
-    fs::remove_all(dir_);
     torch::manual_seed(3);
     TrackNet net(testing::TinyConfig(GetParam()), fs::path());
     // give the zero-initialised output layers some weight so samples depend on everything
@@ -39,9 +37,9 @@ class TrackModelTest : public ::testing::TestWithParam<Variant> {
     net->denoiser->named_parameters()["motion_mask.head.2.bias"].sub_(logits.median());
     SaveCheckpoint(dir_ / "ckpt", net, {{"note", "random weights"}});
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_;
+  const test_support::TempDir tmp_{"track_model_test"};
+  const fs::path dir_ = tmp_.path();
   Image8 frame_;
 };
 
@@ -141,9 +139,8 @@ TEST_P(TrackModelTest, ReconstructRoundTripsGivenFuturesOrRefusesWithoutAVae) {
 
 TEST(TrackModelLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample) {
   // the first shipped checkpoints: linear patch decoder, no motion mask
-  const fs::path dir =
-      fs::temp_directory_path() / ("ft_track_model_old_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const test_support::TempDir tmp("track_model_old");
+  const fs::path dir = tmp.path() / "ckpt";
   ModelConfig c = testing::TinyConfig();
   c.motion_mask_width = 0;
   c.point_decoder_width = 0;
@@ -156,7 +153,6 @@ TEST(TrackModelLoadTest, CheckpointsWithoutMaskOrPointDecoderStillLoadAndSample)
   const std::vector<float> s = f.Sample(frame, 2, 1);
   ASSERT_EQ(s.size(), 2u * 4 * 8 * 8 * 2);
   for (float v : s) ASSERT_TRUE(std::isfinite(v));
-  fs::remove_all(dir);
 }
 
 TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
@@ -252,9 +248,8 @@ INSTANTIATE_TEST_SUITE_P(Variants, TrackModelTest,
                          });
 
 TEST(TrackModelLoadTest, MissingOrGarbageCheckpointIsAnInputError) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ft_track_model_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const test_support::TempDir tmp("track_model_bad");
+  const fs::path dir = tmp.path() / "ckpt";
   EXPECT_THAT([&] { TrackModel::Load(dir); },
               ThrowsMessage<InputError>(HasSubstr("no config.json")));
   fs::create_directories(dir);
@@ -263,7 +258,6 @@ TEST(TrackModelLoadTest, MissingOrGarbageCheckpointIsAnInputError) {
   WriteFileAtomic(dir / "config.json", std::string("{\"format\": \"something-else\"}"));
   EXPECT_THAT([&] { TrackModel::Load(dir); },
               ThrowsMessage<InputError>(HasSubstr("futuretracks-forecaster")));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 // one moving square): the VAE's Huber reconstruction loss drops at least 1.5x in 150 steps
 // (measured: 1.85x), and the motion mask tells the square's points from the background's.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "dataset/manifest.h"
 #include "dataset/scene_files.h"
 #include "model/track_model.h"
 #include "model/trainer.h"
 #include "tests/model/tiny_model.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::model {
 namespace {
@@ -16,9 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
-  const fs::path root =
-      fs::temp_directory_path() / ("ft_trainer_slow_" + std::to_string(::getpid()));
-  fs::remove_all(root);
+  const test_support::TempDir tmp("trainer_slow");
+  const fs::path& root = tmp.path();
   TrainConfig cfg;
   cfg.data = root / "data";
   cfg.out = root / "out";
@@ -59,7 +58,6 @@ TEST(TrainerSlowTest, ShortRunLowersTheVaeLossAtLeast1p5x) {
     }
   }
   EXPECT_GT(right, 0.9 * all) << right << " of " << all << " points";
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -3,11 +3,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "core/error.h"
 #include "model/track_model.h"
 #include "tests/model/tiny_model.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::model {
 namespace {
@@ -19,8 +19,6 @@ using ::testing::ThrowsMessage;
 class TrainerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("ft_trainer_test_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
     cfg_.data = root_ / "data";
     cfg_.out = root_ / "out";
     cfg_.model = testing::TinyConfig();
@@ -33,9 +31,9 @@ class TrainerTest : public ::testing::Test {
       s->warmup_steps = 2;
     }
   }
-  void TearDown() override { fs::remove_all(root_); }
 
-  fs::path root_;
+  const test_support::TempDir tmp_{"trainer_test"};
+  const fs::path root_ = tmp_.path();
   TrainConfig cfg_;
 };
 

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scenes/scene_sampler.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::scenes {
 namespace {
@@ -20,7 +21,8 @@ using ::testing::ThrowsMessage;
 
 TEST(SceneJsonTest, RoundTripIsExact) {
   const SceneSpec a = SampleScene(PresetByName("movi-a"), 1234);
-  const fs::path path = fs::temp_directory_path() / "ft_scene_json_test.json";
+  const test_support::TempDir tmp("scene_json");
+  const fs::path path = tmp.path() / "scene.json";
   WriteSceneJson(path, a);
   const SceneSpec b = ReadSceneJson(path);
   EXPECT_EQ(b.seed, a.seed);
@@ -34,11 +36,9 @@ TEST(SceneJsonTest, RoundTripIsExact) {
     EXPECT_EQ(b.objects[i].material.friction, a.objects[i].material.friction);
   }
   // and writing it again gives the same bytes
-  const fs::path again = fs::temp_directory_path() / "ft_scene_json_test2.json";
+  const fs::path again = tmp.path() / "scene2.json";
   WriteSceneJson(again, b);
   EXPECT_EQ(ReadFile(path), ReadFile(again));
-  fs::remove(path);
-  fs::remove(again);
 }
 
 TEST(SceneJsonTest, CameraRecordsKubricIntrinsics) {
@@ -50,7 +50,8 @@ TEST(SceneJsonTest, CameraRecordsKubricIntrinsics) {
 }
 
 TEST(SceneJsonTest, BadFieldsNameTheFileAndField) {
-  const fs::path path = fs::temp_directory_path() / "ft_scene_bad.json";
+  const test_support::TempDir tmp("scene_bad");
+  const fs::path path = tmp.path() / "scene.json";
   OrderedJson j = ToJson(SampleScene(PresetByName("movi-a"), 1));
   j["objects"][0]["colour"] = "red";
   WriteFileAtomic(path, j.dump());
@@ -62,13 +63,13 @@ TEST(SceneJsonTest, BadFieldsNameTheFileAndField) {
   EXPECT_THAT(
       [&] { ReadSceneJson(path); },
       ThrowsMessage<InputError>(HasSubstr("objects[1].rotation_wxyz: expected a unit quaternion")));
-  fs::remove(path);
 }
 
 // Values a scene.json from outside may hold that no engine can simulate: refused, naming the
 // file and the field.
 TEST(SceneJsonTest, ValuesOutOfRangeForTheEnginesAreRefused) {
-  const fs::path path = fs::temp_directory_path() / "ft_scene_range.json";
+  const test_support::TempDir tmp("scene_range");
+  const fs::path path = tmp.path() / "scene.json";
   const OrderedJson good = ToJson(SampleScene(PresetByName("movi-a"), 1));
   auto expect_refused = [&](const std::function<void(OrderedJson*)>& edit, const char* message) {
     OrderedJson j = good;
@@ -122,7 +123,6 @@ TEST(SceneJsonTest, ValuesOutOfRangeForTheEnginesAreRefused) {
         ThrowsMessage<InputError>(AllOf(HasSubstr(path.string()), HasSubstr("is not valid JSON"))))
         << bad;
   }
-  fs::remove(path);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/malloc_policy.h"
 #include "tests/support/subprocess.h"
+#include "tests/support/temp_tree.h"
 
 namespace {
 
@@ -27,13 +27,8 @@ Result RunTool(const std::string& args) {
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ft_cli_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const ft::test_support::TempDir tmp_{"cli"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(CliTest, GeneratesAndReportsWhereTheDataIs) {

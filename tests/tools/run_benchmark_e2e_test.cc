@@ -27,6 +27,7 @@ using ::ft::benchmarks::testing::FreshTempDir;
 using ::ft::benchmarks::testing::MakeTinyDataset;
 using ::ft::benchmarks::testing::RunTool;
 using ::ft::benchmarks::testing::ToolResult;
+using ::ft::test_support::TempDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -34,27 +35,17 @@ constexpr int kScenes = 2;
 constexpr int kFutures = 6;  // = --samples, so the ground truth itself is a valid prediction
 const char* const kSceneIds[] = {"00000", "00001"};
 
-// The dataset, made once per test process.
+// The dataset, made once per test process and removed when the process ends.
 const fs::path& Data() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("ft_bench_e2e_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    const std::string error = MakeTinyDataset(d, kScenes, kFutures, 6);
+  static const TempDir dir("bench_e2e");
+  static const bool made = [] {
+    const std::string error = MakeTinyDataset(dir.path(), kScenes, kFutures, 6);
     if (!error.empty()) ADD_FAILURE() << "generate-dataset failed:\n" << error;
-    return d;
+    return true;
   }();
-  return dir;
+  (void)made;
+  return dir.path();
 }
-
-// Removes the dataset when the process ends.
-class DataCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("ft_bench_e2e_" + std::to_string(::getpid())), ec);
-  }
-};
-::testing::Environment* const kDataCleanup = ::testing::AddGlobalTestEnvironment(new DataCleanup);
 
 // Copies the ground truth of every eval scene into <dir>/eval-id/<scene>/tracks.npy.
 void WriteGroundTruthPredictions(const fs::path& dir) {
@@ -93,34 +84,31 @@ double Metric(const ft::Json& board, const std::string& method, const char* key)
 class FullRunTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ =
-        new fs::path(fs::temp_directory_path() / ("ft_bench_full_" + std::to_string(::getpid())));
-    fs::remove_all(*root_);
-    WriteGroundTruthPredictions(*root_ / "gt-preds");
-    args_ =
-        new std::string("--data " + Q(Data()) +
-                        " --methods static,nearest-neighbour,oracle-resim:bullet,"
-                        "oracle-resim:ode,external:truth=" +
-                        (*root_ / "gt-preds").string() + " --samples " + std::to_string(kFutures) +
-                        " --splits eval-id --threads 2 --out " + Q(*root_ / "report"));
+    root_ = new TempDir("bench_full");
+    WriteGroundTruthPredictions(root_->path() / "gt-preds");
+    args_ = new std::string("--data " + Q(Data()) +
+                            " --methods static,nearest-neighbour,oracle-resim:bullet,"
+                            "oracle-resim:ode,external:truth=" +
+                            (root_->path() / "gt-preds").string() + " --samples " +
+                            std::to_string(kFutures) + " --splits eval-id --threads 2 --out " +
+                            Q(root_->path() / "report"));
     first_ = new ToolResult(RunTool("run-benchmark", *args_));
   }
   static void TearDownTestSuite() {
-    fs::remove_all(*root_);
     delete root_;
     delete args_;
     delete first_;
   }
   void SetUp() override { ASSERT_EQ(first_->code, 0) << first_->output; }
 
-  static fs::path Report(const char* file) { return *root_ / "report" / file; }
+  static fs::path Report(const char* file) { return root_->path() / "report" / file; }
   static ft::Json Board() { return ft::ReadJsonFile(Report("leaderboard.json")); }
 
-  static fs::path* root_;
+  static TempDir* root_;
   static std::string* args_;
   static ToolResult* first_;
 };
-fs::path* FullRunTest::root_ = nullptr;
+TempDir* FullRunTest::root_ = nullptr;
 std::string* FullRunTest::args_ = nullptr;
 ToolResult* FullRunTest::first_ = nullptr;
 
@@ -249,7 +237,7 @@ TEST_F(FullRunTest, ARerunWithTheSameArgumentsReusesEveryResult) {
 }
 
 TEST_F(FullRunTest, ChangingTheSamplesRecomputes) {
-  const fs::path out = *root_ / "report-k4";
+  const fs::path out = root_->path() / "report-k4";
   const ToolResult r =
       RunTool("run-benchmark",
               "--data " + Q(Data()) + " --methods static --samples 4 --threads 1 --out " + Q(out));

@@ -3,10 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +18,7 @@
 #include "core/npy.h"
 #include "tests/metrics/test_tracks.h"
 #include "tests/support/subprocess.h"
+#include "tests/support/temp_tree.h"
 
 namespace {
 
@@ -54,25 +53,19 @@ void WriteObjects(const fs::path& path, ft::DType dtype, T first_value = 0) {
 class ScoreCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    dir_ = fs::temp_directory_path() / ("ft_score_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // a valid split: 2 scenes, K_gt = 3, K_pred = 4, T = 17, 8 x 8 grid
     WriteTracks(dir_ / "gt.npy", 2, 3, 17, 8, 8, 1);
     WriteTracks(dir_ / "pred.npy", 2, 4, 17, 8, 8, 2);
     WriteObjects<std::uint8_t>(dir_ / "obj.npy", ft::DType::kUInt8);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string P(const char* name) const { return (dir_ / name).string(); }
   std::string Args(const std::string& extra = "") const {
     return "score --gt " + P("gt.npy") + " --pred " + P("pred.npy") + " --json " + P("out.json") +
            " " + extra;
   }
-  fs::path dir_;
+  const ft::test_support::TempDir tmp_{"score"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(ScoreCliTest, WritesTheMetricKeysInOrder) {

@@ -2,7 +2,6 @@
 // --size scaling, and bad inputs exiting with code 2 and naming the file (docs/tapvid.md).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "tests/support/subprocess.h"
+#include "tests/support/temp_tree.h"
 
 namespace {
 
@@ -23,11 +23,6 @@ class TrackScoreCliTest : public ::testing::Test {
  protected:
   // 2 videos, T = 4, a 2 x 3 grid; point 0 moves 3 px per frame, the others stay
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ft_track_score_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     tracks_.resize(2 * 4 * 6 * 2);
     for (int v = 0; v < 2; ++v) {
       for (int t = 0; t < 4; ++t) {
@@ -41,7 +36,6 @@ class TrackScoreCliTest : public ::testing::Test {
     visible_.assign(2 * 4 * 6, 1);
     Write("gt", tracks_, visible_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   void Write(const std::string& name, const std::vector<float>& xy,
              const std::vector<std::uint8_t>& vis) {
@@ -58,7 +52,8 @@ class TrackScoreCliTest : public ::testing::Test {
   }
   ft::Json Report() const { return ft::ReadJsonFile(dir_ / "out.json"); }
 
-  fs::path dir_;
+  const ft::test_support::TempDir tmp_{"track_score"};
+  const fs::path dir_ = tmp_.path();
   std::vector<float> tracks_;
   std::vector<std::uint8_t> visible_;
 };

@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 using ::ft::benchmarks::testing::FreshTempDir;
 using ::ft::benchmarks::testing::RunTool;
 using ::ft::benchmarks::testing::ToolResult;
+using ::ft::test_support::TempDir;
 using ::testing::HasSubstr;
 
 constexpr int kFutures = 3;
@@ -27,19 +28,17 @@ const char* const kScenes[] = {"00000", "00001"};
 class TrackingTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::temp_directory_path() / ("ft_tracking_" + std::to_string(::getpid())));
-    fs::remove_all(*root_);
+    root_ = new TempDir("tracking");
     const std::string common =
         " --engine bullet --seed 5 --resolution 128 --grid 16 "
         "--frames-per-future 16 --scenes 2 --threads 2 --futures " +
-        std::to_string(kFutures) + " --out " + (*root_ / "data").string();
+        std::to_string(kFutures) + " --out " + (root_->path() / "data").string();
     made_ = new ToolResult(RunTool("generate-dataset", "--split eval-id --frames all" + common));
     if (made_->code == 0) {
       *made_ = RunTool("generate-dataset", "--split eval-first --frames first" + common);
     }
   }
   static void TearDownTestSuite() {
-    fs::remove_all(*root_);
     delete root_;
     delete made_;
   }
@@ -50,8 +49,8 @@ class TrackingTest : public ::testing::Test {
   static void WriteTruth(const fs::path& dir, bool padded) {
     const ft::benchmarks::VideoMapping mapping(128, 128, 720, 480, {120, 0, 480, 480});
     for (const char* id : kScenes) {
-      const ft::NpyArray tracks = ft::ReadNpy(*root_ / "data/eval-id" / id / "tracks.npy");
-      const ft::NpyArray visible = ft::ReadNpy(*root_ / "data/eval-id" / id / "visible.npy");
+      const ft::NpyArray tracks = ft::ReadNpy(root_->path() / "data/eval-id" / id / "tracks.npy");
+      const ft::NpyArray visible = ft::ReadNpy(root_->path() / "data/eval-id" / id / "visible.npy");
       const std::int64_t entries = 16 * 16 * 16;
       for (int f = 0; f < kFutures; ++f) {
         const fs::path d = dir / "eval-id" / id / ("f00" + std::to_string(f));
@@ -72,16 +71,16 @@ class TrackingTest : public ::testing::Test {
 
   static ToolResult Run(const std::string& methods, const fs::path& out,
                         const std::string& extra = "", int samples = kFutures) {
-    return RunTool("run-benchmark", "--data " + (*root_ / "data").string() + " --methods " +
+    return RunTool("run-benchmark", "--data " + (root_->path() / "data").string() + " --methods " +
                                         methods + " --samples " + std::to_string(samples) +
                                         " --threads 2 --pictures 0 --out " + out.string() + " " +
                                         extra);
   }
 
-  static fs::path* root_;
+  static TempDir* root_;
   static ToolResult* made_;
 };
-fs::path* TrackingTest::root_ = nullptr;
+TempDir* TrackingTest::root_ = nullptr;
 ToolResult* TrackingTest::made_ = nullptr;
 
 const ft::Json& Tracker(const ft::Json& split, const std::string& name) {

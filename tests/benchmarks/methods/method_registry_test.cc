@@ -14,6 +14,7 @@
 #include "benchmarks/methods/static_method.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::benchmarks {
 namespace {
@@ -131,7 +132,8 @@ TEST(MethodRegistry, OnlyTheTrackerRoleNamesATrackerToo) {
     EXPECT_EQ(static_cast<bool>(e.factory.tracker), e.factory.role == MethodRole::kTracker)
         << e.name;
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const test_support::TempDir tmp("method_registry_trackers");
+  const std::filesystem::path& dir = tmp.path();
   const std::vector<ResolvedTracker> trackers = TrackersOfMethods(
       {"static", "external:mine=" + dir.string(), "external-tracker:cot=" + dir.string()});
   ASSERT_EQ(trackers.size(), 1u);

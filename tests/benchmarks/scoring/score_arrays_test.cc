@@ -2,7 +2,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <limits>
@@ -14,6 +13,7 @@
 #include "core/json_io.h"
 #include "core/npy.h"
 #include "tests/metrics/test_tracks.h"
+#include "tests/support/temp_tree.h"
 
 namespace ft::benchmarks {
 namespace {
@@ -94,11 +94,6 @@ TEST(ValidateTrackArrayTest, AcceptsTheSmallestValidSplit) {
 class ScoreArraysTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ft_score_arrays_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     gt_ = metrics::testing::RandomWalkTracks(2 * 3, 17, 8, 8, 1);
     pred_ = metrics::testing::RandomWalkTracks(2 * 5, 17, 8, 8, 2, 1.5);
     WriteNpy(dir_ / "gt.npy", {2, 3, 17, 8, 8, 2}, gt_.Data());
@@ -110,9 +105,9 @@ class ScoreArraysTest : public ::testing::Test {
     config_.pred = dir_ / "pred.npy";
     config_.json = dir_ / "out.json";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_;
+  const test_support::TempDir tmp_{"score_arrays"};
+  const fs::path dir_ = tmp_.path();
   metrics::testing::Tracks gt_{1, 1, 1, 1}, pred_{1, 1, 1, 1};
   ScoreConfig config_;
 };
