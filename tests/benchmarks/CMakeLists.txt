@@ -1,7 +1,16 @@
 # Tests of ft::benchmarks: the array scorer behind `run-benchmark score`.
 ft_add_test(benchmarks_score_arrays_test SOURCES scoring/score_arrays_test.cc LIBS ft::benchmarks THREADED)
-# the forecaster registry, the methods that need no rendering and the hooks of each method
+# the method registry: names, specs, roles, ranks and the hooks of each resolved method
 ft_add_test(benchmarks_method_registry_test SOURCES methods/method_registry_test.cc LIBS ft::benchmarks THREADED)
+# the forecasting-method interface's contract, and the built-in methods that need no rendering
+ft_add_test(benchmarks_forecast_method_test SOURCES methods/forecast_method_test.cc
+            LIBS ft::benchmarks)
+ft_add_test(benchmarks_static_method_test SOURCES methods/static_method_test.cc
+            LIBS ft::benchmarks)
+ft_add_test(benchmarks_nearest_neighbour_test SOURCES methods/nearest_neighbour_test.cc
+            LIBS ft::benchmarks THREADED)
+ft_add_test(benchmarks_oracle_resim_test SOURCES methods/oracle_resim_test.cc
+            LIBS ft::benchmarks)
 # the prediction cache: key bytes, hits, files
 ft_add_test(benchmarks_prediction_cache_test SOURCES runner/prediction_cache_test.cc LIBS ft::benchmarks THREADED)
 # the embedded default: eval-id + eval-ood + train data, both eval splits on the leaderboard

@@ -1,6 +1,5 @@
-// The method registry and the methods that need no rendering: names, specs, errors, the
-// hooks each method supplies (inputs, cache-key fields, checks), the static and
-// nearest-neighbour methods.
+// The method registry: names, specs, errors, roles and ranks, and the hooks each entry's
+// resolved method supplies (inputs, cache-key fields, checks).
 #include "benchmarks/methods/method_registry.h"
 
 #include <gmock/gmock.h>
@@ -9,40 +8,20 @@
 #include <cmath>
 #include <filesystem>
 
-#include "benchmarks/methods/nearest_neighbour.h"
 #include "benchmarks/methods/oracle_resim.h"
-#include "benchmarks/methods/static_method.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "tests/benchmarks/methods/method_inputs.h"
 #include "tests/support/temp_tree.h"
 
 namespace ft::benchmarks {
 namespace {
 
 using ::testing::ElementsAre;
+using testing::Flat;
 using ::testing::HasSubstr;
+using testing::SmallInput;
 using ::testing::ThrowsMessage;
-
-ForecastInput SmallInput(const Image8& frame0) {
-  ForecastInput in;
-  in.split = "eval-id";
-  in.scene_id = "00000";
-  in.frame0 = &frame0;
-  in.camera.width = in.camera.height = 32;
-  in.frames = 3;
-  in.grid_y = in.grid_x = 4;
-  in.query = QueryGrid{32, 32, 4, 4}.Points();
-  in.samples = 2;
-  return in;
-}
-
-Image8 Flat(std::uint8_t value) {
-  Image8 im;
-  im.width = im.height = 32;
-  im.channels = 3;
-  im.pixels.assign(32 * 32 * 3, value);
-  return im;
-}
 
 TEST(MethodRegistry, IsSortedAndHoldsTheBuiltInMethods) {
   std::vector<std::string> names;
@@ -99,15 +78,6 @@ TEST(MethodRegistry, ResolvesExternalAndStatic) {
   EXPECT_NO_THROW(st.check_input(in));
 }
 
-TEST(MethodRegistry, TheOracleIsPrivilegedAndTheFloorOnItsOwnEngine) {
-  const ResolvedMethod m = ResolveMethod("oracle-resim:bullet", {});
-  EXPECT_EQ(m.slug, "oracle-resim_bullet");
-  EXPECT_TRUE(m.privileged());
-  EXPECT_TRUE(m.inputs.scene);
-  EXPECT_TRUE(m.is_floor("bullet"));
-  EXPECT_FALSE(m.is_floor("ode"));
-}
-
 // The embedded default's rows: the baselines, the learned methods, then the privileged ones,
 // by each entry's rank; only the privileged role reads the true scene.
 TEST(MethodRegistry, DefaultOrderComesFromTheEntriesRanksAndRoles) {
@@ -154,24 +124,6 @@ TEST(MethodSlug, KeepsFileNameSafeCharacters) {
   EXPECT_EQ(MethodSlug("a/b c.d_e"), "a_b_c.d_e");
 }
 
-TEST(QueryGrid, IsThePatchCentreGrid) {
-  const std::vector<float> q = QueryGrid{256, 256, 32, 32}.Points();
-  ASSERT_EQ(q.size(), 32u * 32 * 2);
-  EXPECT_EQ(q[0], 4.0f);
-  EXPECT_EQ(q[1], 4.0f);
-  EXPECT_EQ(q[2], 12.0f);
-  EXPECT_EQ(q[q.size() - 2], 252.0f);
-}
-
-TEST(StaticMethod, RepeatsTheQueryGrid) {
-  const Image8 im = Flat(100);
-  const ForecastInput in = SmallInput(im);
-  StaticMethod f;
-  const std::vector<float> out = f.Predict(in);
-  ASSERT_EQ(static_cast<std::int64_t>(out.size()), in.OutputFloats());
-  for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], in.query[i % in.query.size()]);
-}
-
 // The runner gives the true scene to the methods whose inputs say so: the privileged role's
 // alone; an oracle run without it breaks the runner's contract.
 TEST(ForecastMethod, TheTrueSceneGoesOnlyToThePrivilegedRole) {
@@ -184,49 +136,6 @@ TEST(ForecastMethod, TheTrueSceneGoesOnlyToThePrivilegedRole) {
   OracleResimMethod oracle("bullet");
   EXPECT_THROW(oracle.Predict(in), InternalError);
 #endif
-}
-
-TEST(NearestNeighbour, RetrievesBySimilarityAndTransfersDisplacements) {
-  // two training scenes: a dark one moving right by t px, a bright one moving down by 2t px
-  auto index = std::make_shared<TrainIndex>();
-  index->split = "train";
-  index->frames = 3;
-  index->grid_y = index->grid_x = 4;
-  index->ids = {"00000", "00001"};
-  index->thumbs = {Thumbnail(Flat(10)), Thumbnail(Flat(240))};
-  for (int s = 0; s < 2; ++s) {
-    std::vector<float> d(3 * 16 * 2, 0.0f);
-    for (int t = 0; t < 3; ++t) {
-      for (int i = 0; i < 16; ++i) d[(t * 16 + i) * 2 + s] = static_cast<float>((s + 1) * t);
-    }
-    index->displacements.push_back(d);
-  }
-  EXPECT_THAT(index->Nearest(Thumbnail(Flat(230)), 3), ElementsAre(1, 0, 1));
-
-  const Image8 bright = Flat(230);
-  const ForecastInput in = SmallInput(bright);
-  NearestNeighbourMethod f(index);
-  const std::vector<float> out = f.Predict(in);
-  // sample 0 is the bright scene's motion: y + 2t, x unchanged
-  const std::size_t frame = in.query.size();
-  EXPECT_EQ(out[2 * frame + 0], in.query[0]);
-  EXPECT_EQ(out[2 * frame + 1], in.query[1] + 4.0f);
-  // sample 1 the dark one's: x + t
-  EXPECT_EQ(out[3 * frame + 2 * frame + 0], in.query[0] + 2.0f);
-}
-
-TEST(NearestNeighbour, RejectsAnotherGrid) {
-  auto index = std::make_shared<TrainIndex>();
-  index->split = "train";
-  index->frames = 3;
-  index->grid_y = index->grid_x = 8;
-  index->ids = {"00000"};
-  index->thumbs = {Thumbnail(Flat(10))};
-  index->displacements = {std::vector<float>(3 * 64 * 2, 0.0f)};
-  const Image8 im = Flat(10);
-  NearestNeighbourMethod f(index);
-  EXPECT_THAT([&] { f.Predict(SmallInput(im)); },
-              ThrowsMessage<InputError>(HasSubstr("8 x 8 grid")));
 }
 
 }  // namespace
