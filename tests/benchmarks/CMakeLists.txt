@@ -35,3 +35,20 @@ ft_add_test(benchmarks_external_predictions_test SOURCES external/external_predi
             LIBS ft::benchmarks)
 ft_add_test(benchmarks_external_tracker_test SOURCES external/external_tracker_test.cc
             LIBS ft::benchmarks)
+# the static tracker: the query grid at every frame, all visible, without frames
+ft_add_test(benchmarks_static_tracker_test SOURCES tracking/static_tracker_test.cc
+            LIBS ft::benchmarks)
+# the built-in trackers by name, --trackers refusals, the external trackers of the methods
+ft_add_test(benchmarks_tracker_registry_test SOURCES tracking/tracker_registry_test.cc
+            LIBS ft::benchmarks)
+# PointTracker::Track's checks of a tracker's input and output
+ft_add_test(benchmarks_point_tracker_test SOURCES tracking/point_tracker_test.cc
+            LIBS ft::benchmarks)
+# the TAP-Vid scoring of tracks: hand-worked cases, --size scaling, the report and its refusals
+ft_add_test(benchmarks_track_score_test SOURCES tracking/track_score_test.cc LIBS ft::benchmarks)
+# the point-tracking table on a hand-written split: the rows over all and moving points
+ft_add_test(benchmarks_point_tracking_test SOURCES tracking/point_tracking_test.cc
+            LIBS ft::benchmarks THREADED)
+# the dis-flow tracker on synthetic videos: a translated texture, a point leaving the image,
+# a background point covered by a moving square
+ft_add_test(benchmarks_flow_tracker_test SOURCES tracking/flow_tracker_test.cc LIBS ft::benchmarks)
