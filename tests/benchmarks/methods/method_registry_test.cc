@@ -17,7 +17,6 @@
 namespace ft::benchmarks {
 namespace {
 
-using ::testing::ElementsAre;
 using testing::Flat;
 using ::testing::HasSubstr;
 using testing::SmallInput;
