@@ -87,7 +87,7 @@ TEST(ReadersTest, ReadersOfAGrowingDatasetSeeOneStateAtATime) {
         ++verified;
       } else {
         // before the first manifest
-        EXPECT_THAT(r.output, HasSubstr("dataset.json': No such file or directory")) << r.output;
+        EXPECT_THAT(r.output, HasSubstr("dataset.json' not found (not a dataset root")) << r.output;
       }
     }
   });
