@@ -47,7 +47,7 @@ struct ModelConfig {
   // scratch maps it to image_tokens x image_tokens tokens
   int image_size = 128;
   int image_tokens = 8;
-  int cnn_width = 32;  // channels of the first CNN stage (doubled once)
+  int cnn_width = 32;  // channels of the first CNN stage (doubled per stride-2 stage, up to 4x)
   // optional user TorchScript encoder (file in the checkpoint folder; empty: the CNN). It maps
   // float [B, 3, image_size, image_size] in [-1, 1] to [B, C, h, w]; it is frozen and a
   // linear layer projects C to the model width.
