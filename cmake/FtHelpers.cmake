@@ -34,10 +34,12 @@ function(ft_add_module name)
   install(TARGETS ${name} LIBRARY DESTINATION ${FT_MODULE_DIR})
 endfunction()
 
-# ft_add_test(name SOURCES ... LIBS ... [LABELS ...] [THREADED])
-# One line per test file: builds a gtest binary and registers its cases with CTest.
+# ft_add_test(name SOURCES ... LIBS ... [LABELS ...] [THREADED] [ONE_PROCESS])
+# One line per test program: builds a gtest binary and registers its cases with CTest, each
+# case a process of its own; with ONE_PROCESS the whole program is one CTest test (for
+# programs of many millisecond cases whose start dominates, such as loading LibTorch).
 function(ft_add_test name)
-  cmake_parse_arguments(ARG "THREADED" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "THREADED;ONE_PROCESS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_SOURCES)
     set(ARG_SOURCES ${name}.cc)
   endif()
@@ -54,7 +56,12 @@ function(ft_add_test name)
     # by `scripts/test.sh --sanitize thread`
     set_property(GLOBAL APPEND PROPERTY FT_THREADED_TESTS ${name})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # ft_add_subdirectories(a b c): adds each listed folder that has a CMakeLists.txt, so test and
