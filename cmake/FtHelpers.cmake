@@ -48,6 +48,14 @@ function(ft_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              FT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  # A test file's compile time is mostly headers (GoogleTest's, the libraries') and the
+  # optimiser: a program's files are compiled as one unit, and at -O1 (the test code drives
+  # the libraries, built -O3, and checks their results; it runs as fast)
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+  list(LENGTH ARG_SOURCES _n)
+  if(_n GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   if(NOT ARG_LABELS)
     set(ARG_LABELS fast)
   endif()

@@ -14,7 +14,7 @@
 namespace ft::benchmarks {
 namespace {
 
-constexpr int kSize = 96;
+constexpr int kFrameSize = 96;
 
 // A grey value noise (lattice of 8 px, bilinear) plus a finer one of 3 px, defined on every
 // integer pixel position (negative ones too), so that shifted frames hold the same content.
@@ -38,13 +38,13 @@ double Noise(int x, int y, int cell, std::uint32_t salt) {
 
 // Frame t: the texture moved by t * (dx, dy) px.
 Image8 Frame(int t, int dx, int dy) {
-  Image8 im{kSize, kSize, 3, std::vector<std::uint8_t>(kSize * kSize * 3)};
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  Image8 im{kFrameSize, kFrameSize, 3, std::vector<std::uint8_t>(kFrameSize * kFrameSize * 3)};
+  for (int y = 0; y < kFrameSize; ++y) {
+    for (int x = 0; x < kFrameSize; ++x) {
       const int u = x - t * dx, v = y - t * dy;
       const double g = 170 * Noise(u, v, 8, 1) + 80 * Noise(u, v, 3, 2);
       const auto value = static_cast<std::uint8_t>(std::lround(std::min(255.0, g)));
-      for (int c = 0; c < 3; ++c) im.pixels[(y * kSize + x) * 3 + c] = value;
+      for (int c = 0; c < 3; ++c) im.pixels[(y * kFrameSize + x) * 3 + c] = value;
     }
   }
   return im;
@@ -55,11 +55,11 @@ TrackInput Video(const std::vector<Image8>& frames, int grid_x, int grid_y) {
   in.split = "eval-id";
   in.scene_id = "00000";
   in.video = &frames;
-  in.width = in.height = kSize;
+  in.width = in.height = kFrameSize;
   in.frames = static_cast<int>(frames.size());
   in.grid_x = grid_x;
   in.grid_y = grid_y;
-  in.query = QueryGrid{kSize, kSize, grid_x, grid_y}.Points();
+  in.query = QueryGrid{kFrameSize, kFrameSize, grid_x, grid_y}.Points();
   return in;
 }
 
@@ -99,11 +99,11 @@ TEST(FlowTracker, APointLeavingTheImageIsOccludedAndStaysWhereItLeft) {
   // moving 4 px right per frame; point 1 starts 1.5 px from the right edge
   const std::vector<Image8> frames = {Frame(0, 4, 0), Frame(1, 4, 0)};
   TrackInput in = Video(frames, 2, 1);
-  in.query = {40.0f, 48.0f, kSize - 1.5f, 48.0f};
+  in.query = {40.0f, 48.0f, kFrameSize - 1.5f, 48.0f};
   const TrackOutput out = FlowTracker().Track(in);
   EXPECT_NEAR(out.tracks[4], 44.0f, 0.25);
   EXPECT_EQ(out.visible[2], 1);
-  EXPECT_EQ(out.tracks[6], kSize - 1.5f);
+  EXPECT_EQ(out.tracks[6], kFrameSize - 1.5f);
   EXPECT_EQ(out.tracks[7], 48.0f);
   EXPECT_EQ(out.visible[3], 0);
 }
@@ -118,7 +118,7 @@ TEST(FlowTracker, ABackgroundPointCoveredByAMovingSquareIsOccluded) {
         const int u = x - 6 * t;
         const double g = 170 * Noise(u, y, 8, 7) + 80 * Noise(u, y, 3, 9);
         const auto value = static_cast<std::uint8_t>(std::lround(std::min(255.0, g)));
-        for (int c = 0; c < 3; ++c) im.pixels[(y * kSize + x) * 3 + c] = value;
+        for (int c = 0; c < 3; ++c) im.pixels[(y * kFrameSize + x) * 3 + c] = value;
       }
     }
     return im;

@@ -38,7 +38,7 @@ class FixedTracker final : public PointTracker {
 };
 
 // Future 2 of eval-id/00007: T = 2 frames of a 1 x 2 grid, 16 x 8 px.
-TrackInput Video() {
+TrackInput TwoFrameVideo() {
   TrackInput in;
   in.split = "eval-id";
   in.scene_id = "00007";
@@ -52,7 +52,7 @@ TrackInput Video() {
   return in;
 }
 
-// A valid output for Video(): [2, 1, 2, 2] and [2, 1, 2].
+// A valid output for TwoFrameVideo(): [2, 1, 2, 2] and [2, 1, 2].
 TrackOutput Valid() { return {{4, 4, 12, 4, 4.5f, 4.25f, 15.75f, 0}, {1, 1, 0, 1}}; }
 
 std::vector<Image8> Frames(int count) {
@@ -62,7 +62,7 @@ std::vector<Image8> Frames(int count) {
 
 TEST(PointTracker, PassesAValidOutputThroughUnchanged) {
   FixedTracker tracker(Valid(), false);
-  const TrackOutput out = tracker.Track(Video());
+  const TrackOutput out = tracker.Track(TwoFrameVideo());
   EXPECT_EQ(out.tracks, Valid().tracks);
   EXPECT_EQ(out.visible, Valid().visible);
   EXPECT_EQ(tracker.calls, 1);
@@ -71,7 +71,7 @@ TEST(PointTracker, PassesAValidOutputThroughUnchanged) {
   FixedTracker reader(Valid(), true);
   EXPECT_TRUE(reader.needs_frames());
   const std::vector<Image8> frames = Frames(2);
-  TrackInput in = Video();
+  TrackInput in = TwoFrameVideo();
   in.video = &frames;
   EXPECT_EQ(reader.Track(in).tracks, Valid().tracks);
 }
@@ -79,7 +79,7 @@ TEST(PointTracker, PassesAValidOutputThroughUnchanged) {
 TEST(PointTracker, RefusesOutputsOfTheWrongSizeNamingTheVideo) {
   const auto refused = [](TrackOutput out) {
     FixedTracker tracker(std::move(out), false);
-    EXPECT_THAT([&] { tracker.Track(Video()); },
+    EXPECT_THAT([&] { tracker.Track(TwoFrameVideo()); },
                 ThrowsMessage<InternalError>(
                     AllOf(HasSubstr("benchmarks::PointTracker::Track()"),
                           HasSubstr("video eval-id/00007 future 2: output of the wrong size"))));
@@ -105,7 +105,7 @@ TEST(PointTracker, RefusesNonFinitePositionsNamingTheIndex) {
     TrackOutput bad = Valid();
     bad.tracks[5] = v;
     FixedTracker tracker(bad, false);
-    EXPECT_THAT([&] { tracker.Track(Video()); },
+    EXPECT_THAT([&] { tracker.Track(TwoFrameVideo()); },
                 ThrowsMessage<InternalError>(HasSubstr("non-finite position at flat index 5")))
         << v;
   }
@@ -115,18 +115,18 @@ TEST(PointTracker, RefusesVisibilitiesOtherThanZeroOrOne) {
   TrackOutput bad = Valid();
   bad.visible[3] = 2;
   FixedTracker tracker(bad, false);
-  EXPECT_THROW(tracker.Track(Video()), InternalError);
+  EXPECT_THROW(tracker.Track(TwoFrameVideo()), InternalError);
   bad.visible[3] = 255;
   FixedTracker other(bad, false);
-  EXPECT_THROW(other.Track(Video()), InternalError);
+  EXPECT_THROW(other.Track(TwoFrameVideo()), InternalError);
 }
 
 TEST(PointTracker, ATrackerThatNeedsFramesRefusesAVideoWithoutThemBeforeTracking) {
   FixedTracker tracker(Valid(), true);
-  EXPECT_THAT([&] { tracker.Track(Video()); },
+  EXPECT_THAT([&] { tracker.Track(TwoFrameVideo()); },
               ThrowsMessage<InternalError>(HasSubstr("the tracker needs the video's T frames")));
   const std::vector<Image8> one = Frames(1);
-  TrackInput in = Video();
+  TrackInput in = TwoFrameVideo();
   in.video = &one;
   EXPECT_THAT([&] { tracker.Track(in); },
               ThrowsMessage<InternalError>(HasSubstr("the tracker needs the video's T frames")));
@@ -134,18 +134,18 @@ TEST(PointTracker, ATrackerThatNeedsFramesRefusesAVideoWithoutThemBeforeTracking
 
   // a tracker that reads no frame runs without them
   FixedTracker blind(Valid(), false);
-  EXPECT_NO_THROW(blind.Track(Video()));
+  EXPECT_NO_THROW(blind.Track(TwoFrameVideo()));
 }
 
 TEST(PointTracker, RefusesInputsBreakingTheContractBeforeTracking) {
   FixedTracker tracker(Valid(), false);
-  TrackInput in = Video();
+  TrackInput in = TwoFrameVideo();
   in.frames = 1;  // T >= 2
   EXPECT_THROW(tracker.Track(in), InternalError);
-  in = Video();
+  in = TwoFrameVideo();
   in.grid_x = 0;
   EXPECT_THROW(tracker.Track(in), InternalError);
-  in = Video();
+  in = TwoFrameVideo();
   in.query.pop_back();  // [Gy, Gx, 2]
   EXPECT_THROW(tracker.Track(in), InternalError);
   EXPECT_EQ(tracker.calls, 0);
@@ -160,7 +160,7 @@ class RefusingTracker final : public PointTracker {
 
 TEST(PointTracker, LetsTheTrackersInputErrorsThrough) {
   RefusingTracker tracker;
-  EXPECT_THAT([&] { tracker.Track(Video()); },
+  EXPECT_THAT([&] { tracker.Track(TwoFrameVideo()); },
               ThrowsMessage<InputError>(HasSubstr("'x/tracks.npy': missing")));
 }
 

@@ -26,7 +26,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-constexpr double kEps = 1e-12;
+constexpr double kTolerance = 1e-12;
 constexpr int kSize = 32, kGrid = 2, kFrames = 3, kFutures = 2;
 
 NpyArray FloatArray(const std::vector<std::int64_t>& shape, const std::vector<float>& values) {
@@ -140,7 +140,7 @@ ResolvedTracker NeedsFramesEntry() {
 }
 
 void ExpectAll(const std::array<double, 5>& values, double want) {
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(values[i], want, kEps) << "threshold " << i;
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(values[i], want, kTolerance) << "threshold " << i;
 }
 
 TEST(SplitVideos, OneInputPerSceneAndFutureWithTheQueryGridAndNoFrames) {
@@ -212,14 +212,14 @@ TEST_F(ScoreTrackersTest, RowsOverAllAndMovingPointsWorkedOutByHand) {
   EXPECT_EQ(s.description, StaticTrackerEntry().description);
   EXPECT_FALSE(s.external);
   EXPECT_EQ(s.videos, 2);
-  EXPECT_NEAR(s.all.occlusion_accuracy, (1 + 7.0 / 8) / 2, kEps);
+  EXPECT_NEAR(s.all.occlusion_accuracy, (1 + 7.0 / 8) / 2, kTolerance);
   ExpectAll(s.all.pts_within, (1 + 5.0 / 7) / 2);
   ExpectAll(s.all.jaccard, (1 + 0.5) / 2);
-  EXPECT_NEAR(s.all.average_jaccard, 0.75, kEps);
+  EXPECT_NEAR(s.all.average_jaccard, 0.75, kTolerance);
   // moving: point 3 of future 1 only, visible, never within 16
   EXPECT_EQ(s.videos_moving, 1);
-  EXPECT_NEAR(s.moving_share, 1.0 / (2 * 4), kEps);
-  EXPECT_NEAR(s.moving.occlusion_accuracy, 1.0, kEps);
+  EXPECT_NEAR(s.moving_share, 1.0 / (2 * 4), kTolerance);
+  EXPECT_NEAR(s.moving.occlusion_accuracy, 1.0, kTolerance);
   ExpectAll(s.moving.pts_within, 0.0);
   ExpectAll(s.moving.jaccard, 0.0);
   EXPECT_GE(s.seconds, 0.0);
@@ -228,7 +228,7 @@ TEST_F(ScoreTrackersTest, RowsOverAllAndMovingPointsWorkedOutByHand) {
   const TrackerScore& t = out.trackers[1];
   EXPECT_EQ(t.name, "external-tracker:truth");
   EXPECT_TRUE(t.external);
-  EXPECT_NEAR(t.all.occlusion_accuracy, 1.0, kEps);
+  EXPECT_NEAR(t.all.occlusion_accuracy, 1.0, kTolerance);
   ExpectAll(t.all.pts_within, 1.0);
   ExpectAll(t.all.jaccard, 1.0);
   ExpectAll(t.moving.jaccard, 1.0);
@@ -268,7 +268,7 @@ TEST_F(ScoreTrackersTest, WithoutMovingPointsTheMovingRowIsNotAvailable) {
   EXPECT_TRUE(std::isnan(s.moving.pts_within[2]));
   EXPECT_TRUE(std::isnan(s.moving.jaccard[4]));
   // over all points only the occluded entry of future 1 is wrong (1 of 8)
-  EXPECT_NEAR(s.all.occlusion_accuracy, (1 + 7.0 / 8) / 2, kEps);
+  EXPECT_NEAR(s.all.occlusion_accuracy, (1 + 7.0 / 8) / 2, kTolerance);
   ExpectAll(s.all.pts_within, 1.0);
 }
 
