@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "core/parallel_for.h"
 
@@ -26,6 +27,9 @@ using ::testing::HasSubstr;
   try {
     ft::ParallelFor(1000, threads, [&](std::int64_t i) {
       if (i == 10) ::raise(signal);
+      // the later indices wait for the flag: on a loaded machine the worker given index 10
+      // could otherwise be descheduled while the others run every index that is left
+      while (i > 10 && ft::StopSignal() == 0) std::this_thread::yield();
       ran.fetch_add(1);
     });
   } catch (const ft::Interrupted& e) {
