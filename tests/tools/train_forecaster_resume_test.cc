@@ -7,7 +7,6 @@
 #include <signal.h>
 
 #include <chrono>
-#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -96,25 +95,29 @@ TEST(TrainForecasterResumeTest, KilledOrStoppedRunsResumeToTheSameWeights) {
   }
   EXPECT_GE(killed, 3) << "most moments should find the run still going";
 
-  // SIGTERM half way: the state is saved, exit 143, and the rerun ends at the same weights
-  // (on a loaded machine the signal can come while a stage loads its data, before its first
-  // step: then that stage has nothing to save, and the run does not say "state saved")
+  // SIGTERM inside the second stage's loop (its first logged step seen in the run's output,
+  // so that a slow start on a loaded machine cannot move the signal into the data loading):
+  // the state is saved, exit 143, and the rerun ends at the same weights
   const fs::path stopped = dir.path() / "stopped";
   const fs::path log = dir.path() / "stopped.log";
   const pid_t pid =
       ft::testing::SpawnBuiltTool("train-forecaster", Args(data, recipe, stopped), log.string());
   ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(run_length / 2);
-  ::kill(pid, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + 10 * run_length;
+  bool in_loop = false;
+  while (!in_loop && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    in_loop = fs::exists(log) && ft::ReadFile(log).find("[forecaster] step ") != std::string::npos;
+  }
+  ::kill(pid, in_loop ? SIGTERM : SIGKILL);
   const int code = ft::testing::WaitForTool(pid);
-  std::printf("SIGTERM after %lld ms: exit %d\n", static_cast<long long>(run_length.count() / 2),
-              code);
+  const std::string said = ft::ReadFile(log);
+  ASSERT_TRUE(in_loop) << "the second stage never logged a step:\n" << said;
   if (code == 143) {
-    if (ft::ReadFile(log).find("state saved") != std::string::npos) {
-      EXPECT_TRUE(fs::exists(stopped / "state")) << "a stopped run saves its state";
-    }
+    EXPECT_THAT(said, HasSubstr("by a signal, state saved"));
+    EXPECT_TRUE(fs::exists(stopped / "state")) << "a stopped run saves its state";
   } else {
-    EXPECT_EQ(code, 0) << "ended before the signal arrived, or failed";
+    EXPECT_EQ(code, 0) << "ended before the signal arrived, or failed:\n" << said;
   }
   const ft::testing::ToolResult resumed = ft::testing::RunBuiltTool(
       "train-forecaster", ft::testing::JoinArgs(Args(data, recipe, stopped)));
