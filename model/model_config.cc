@@ -143,6 +143,8 @@ void Validate(const ModelConfig& c, const std::string& where) {
     Bad(where, "motion_gate_threshold", "must be a probability in (0, 1)");
   if (c.sampler != "euler" && c.sampler != "heun")
     Bad(where, "sampler", "must be \"euler\" or \"heun\"");
+  if (!(c.noise_scale > 0.0 && c.noise_scale <= 10.0))
+    Bad(where, "noise_scale", "must be in (0, 10]");
   if (c.sampling_steps < 1 || c.sampling_steps > 1000)
     Bad(where, "sampling_steps", "must be in [1, 1000]");
   if (c.sample_chunk < 1) Bad(where, "sample_chunk", "must be >= 1");
@@ -164,6 +166,7 @@ OrderedJson ToJson(const ModelConfig& c) {
   j["grid_stride"] = GridStride(c);
   FieldsToJson(c, kModelFields, &j);
   if (c.sampler != ModelConfig().sampler) j["sampler"] = c.sampler;
+  if (c.noise_scale != ModelConfig().noise_scale) j["noise_scale"] = c.noise_scale;
   for (int i = 0; i < 3; ++i)
     j[kTransformers[i]] = FieldsToJson(TransformerOf(c, i), kTransformerFields);
   j["latent_mean"] = c.latent_mean;
@@ -181,6 +184,7 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   ReadFields(r, &c, kDataFields);
   ReadFields(r, &c, kModelFields);
   r.Read("sampler", &c.sampler);
+  r.Read("noise_scale", &c.noise_scale);
   // the query grid's offset and stride, optional, must be the ones the data fields give
   std::optional<double> offset, stride;
   if (r.Has("grid_offset")) r.Read("grid_offset", &offset.emplace());

@@ -80,6 +80,10 @@ struct ModelConfig {
   // second velocity at the step's end, averaged with the first, on every step but the last,
   // so 2 steps - 1 network evaluations); written to config.json only when not "euler"
   std::string sampler = "euler";
+  // the standard deviation of the noise the integration starts from (a temperature: above 1
+  // the samples spread further than the learnt distribution, below 1 less); written to
+  // config.json only when not 1
+  double noise_scale = 1.0;
   int sample_chunk = 64;  // samples per forward pass (bounds memory)
   // motion mask: a point moves in the samples when its predicted probability of moving
   // exceeds this (0.5: the most likely label; lower keeps more of the objects' edge points

@@ -97,7 +97,8 @@ torch::Tensor TrackNetImpl::Sample(const torch::Tensor& images, const torch::Ten
     const auto velocity = [&](const torch::Tensor& at, double t) {
       return denoiser->forward(at, torch::full({k}, t, opts), kv);
     };
-    x = IntegrateVelocity(velocity, noise, config_.sampling_steps, config_.sampler == "heun");
+    x = IntegrateVelocity(velocity, noise * config_.noise_scale, config_.sampling_steps,
+                          config_.sampler == "heun");
   }
   const torch::Tensor gate = MotionGate(images);
   if (config_.variant != Variant::kLatentFlow) return TokensToTracks(x, nullptr, gate);

@@ -69,6 +69,20 @@ TEST(ModelConfigTest, SamplerIsEulerOrHeunAndWrittenOnlyWhenNotEuler) {
       ThrowsMessage<InputError>(HasSubstr("cfg.json: sampler: must be \"euler\" or \"heun\"")));
 }
 
+TEST(ModelConfigTest, NoiseScaleIsPositiveAndWrittenOnlyWhenNotOne) {
+  ModelConfig c;
+  EXPECT_FALSE(Json::parse(ToJson(c).dump()).contains("noise_scale"));
+  c.noise_scale = 1.25;
+  Json j = Json::parse(ToJson(c).dump());
+  EXPECT_EQ(j["noise_scale"], 1.25);
+  EXPECT_EQ(ModelConfigFromJson(j, "test").noise_scale, 1.25);
+  for (double bad : {0.0, -1.0, 11.0}) {
+    j["noise_scale"] = bad;
+    EXPECT_THAT([&] { ModelConfigFromJson(j, "cfg.json"); },
+                ThrowsMessage<InputError>(HasSubstr("cfg.json: noise_scale: must be in (0, 10]")));
+  }
+}
+
 TEST(ModelConfigTest, UnknownKeyIsAnError) {
   Json j = Json::parse(ToJson(ModelConfig{}).dump());
   j["widht"] = 3;

@@ -183,6 +183,35 @@ TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
   EXPECT_LT(sv[3].item<double>(), 1e-6 * sv[0].item<double>());
 }
 
+TEST(NoiseScaleTest, TheIntegrationStartsFromTheNoiseTimesTheScale) {
+  // the same weights with noise_scale 2 sample from noise n what noise_scale 1 samples from
+  // 2 n; the regression variant ignores the noise (no motion mask, so that every point moves)
+  for (Variant v : {Variant::kLatentFlow, Variant::kRawFlow, Variant::kRegression}) {
+    ModelConfig c = testing::TinyConfig(v);
+    c.motion_mask_width = 0;
+    torch::manual_seed(6);
+    TrackNet one(c, fs::path());
+    c.noise_scale = 2.0;
+    TrackNet two(c, fs::path());
+    torch::NoGradGuard no_grad;
+    for (auto& p : one->parameters()) p.add_(torch::randn_like(p) * 0.05);
+    auto to = two->named_parameters();
+    for (const auto& p : one->named_parameters()) to[p.key()].copy_(p.value());
+    auto to_buffers = two->named_buffers();
+    for (const auto& b : one->named_buffers()) to_buffers[b.key()].copy_(b.value());
+    one->eval();
+    two->eval();
+    const torch::Tensor images = torch::rand({1, 1, 3, 16, 16}) * 2 - 1;
+    const torch::Tensor noise = torch::randn(
+        {3, c.frames, c.LatentGrid() * c.LatentGrid(), c.TokenChannels()}, torch::kFloat32);
+    const torch::Tensor scaled = two->Sample(images, noise);
+    EXPECT_TRUE(torch::allclose(scaled, one->Sample(images, noise * 2.0), 1e-5, 1e-6))
+        << VariantName(v);
+    EXPECT_EQ(v == Variant::kRegression, torch::equal(scaled, one->Sample(images, noise)))
+        << VariantName(v);
+  }
+}
+
 TEST_P(TrackModelTest, SaveLoadRoundTripGivesIdenticalSamples) {
   const TrackModel a = TrackModel::Load(dir_ / "ckpt");
   a.Save(dir_ / "copy");
