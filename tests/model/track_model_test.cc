@@ -186,6 +186,7 @@ TEST(PointDecoderTest, OneObjectsPointsMoveByOneAffineMap) {
 TEST(NoiseScaleTest, TheIntegrationStartsFromTheNoiseTimesTheScale) {
   // the same weights with noise_scale 2 sample from noise n what noise_scale 1 samples from
   // 2 n; the regression variant ignores the noise (no motion mask, so that every point moves)
+  const test_support::TempDir tmp("track_model_noise_scale");
   for (Variant v : {Variant::kLatentFlow, Variant::kRawFlow, Variant::kRegression}) {
     ModelConfig c = testing::TinyConfig(v);
     c.motion_mask_width = 0;
@@ -195,10 +196,9 @@ TEST(NoiseScaleTest, TheIntegrationStartsFromTheNoiseTimesTheScale) {
     TrackNet two(c, fs::path());
     torch::NoGradGuard no_grad;
     for (auto& p : one->parameters()) p.add_(torch::randn_like(p) * 0.05);
-    auto to = two->named_parameters();
-    for (const auto& p : one->named_parameters()) to[p.key()].copy_(p.value());
-    auto to_buffers = two->named_buffers();
-    for (const auto& b : one->named_buffers()) to_buffers[b.key()].copy_(b.value());
+    const fs::path weights = tmp.path() / (std::string(VariantName(v)) + ".pt");
+    SaveModule(*one, weights);
+    LoadModule(*two, weights);
     one->eval();
     two->eval();
     const torch::Tensor images = torch::rand({1, 1, 3, 16, 16}) * 2 - 1;
