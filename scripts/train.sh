@@ -35,8 +35,11 @@ mkdir -p "$OUT"
 common=(--data "$DATA" --out "$OUT" --config model/recipe.json --seed 0)
 # the forecaster's sampling cut (the motion mask's p > 0.3) was chosen on a validation split
 # (seed 3000, PROVENANCE.md); sampling only, the weights do not depend on it
-"$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 2 --stages vae,forecaster \
-  --motion-gate-threshold 0.3 > "$OUT/train-a.log" 2>&1 &
+# (the VAE and the denoiser run as two invocations, each well inside 2 h on 2 cores; the
+# second starts from the first's saved state)
+{ "$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 2 --stages vae &&
+  "$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 2 --stages forecaster \
+    --motion-gate-threshold 0.3; } > "$OUT/train-a.log" 2>&1 &
 a=$!
 "$BUILD_DIR/bin/train-forecaster" "${common[@]}" --threads 1 --stages regression,raw-flow \
   > "$OUT/train-b.log" 2>&1 &
