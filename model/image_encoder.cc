@@ -9,11 +9,12 @@ namespace nn = torch::nn;
 ImageEncoderImpl::ImageEncoderImpl(const ModelConfig& c, int width, int frames,
                                    const std::filesystem::path& script_dir) {
   int tokens = c.image_tokens;
+  difference_ = frames == 2 && c.frame_input == "difference";
   if (c.torchscript_encoder.empty()) {
     // stem: 4x4 patches, then one stride-2 stage per halving down to image_tokens per side
     const int w0 = c.cnn_width;
     nn::Sequential s;
-    s->push_back(nn::Conv2d(nn::Conv2dOptions(3, w0, 4).stride(4)));
+    s->push_back(nn::Conv2d(nn::Conv2dOptions(difference_ ? 6 : 3, w0, 4).stride(4)));
     s->push_back(nn::SiLU());
     s->push_back(nn::Conv2d(nn::Conv2dOptions(w0, w0, 3).padding(1)));
     s->push_back(nn::SiLU());
@@ -42,7 +43,8 @@ ImageEncoderImpl::ImageEncoderImpl(const ModelConfig& c, int width, int frames,
     tokens = c.torchscript_tokens;
   }
   pos_ = register_parameter("pos", torch::randn({1, 1, tokens * tokens, width}) * 0.02);
-  frame_emb_ = register_parameter("frame_emb", torch::randn({1, frames, 1, width}) * 0.02);
+  const int token_sets = difference_ ? 1 : frames;
+  frame_emb_ = register_parameter("frame_emb", torch::randn({1, token_sets, 1, width}) * 0.02);
 }
 
 void ImageEncoderImpl::MoveScript(torch::Device device) {
@@ -50,9 +52,18 @@ void ImageEncoderImpl::MoveScript(torch::Device device) {
 }
 
 torch::Tensor ImageEncoderImpl::forward(const torch::Tensor& images) {
-  const int64_t b = images.size(0), f = images.size(1);
-  FT_CHECK_MSG(f <= frame_emb_.size(1), "frames " << f << " > " << frame_emb_.size(1));
-  torch::Tensor x = images.reshape({b * f, images.size(2), images.size(3), images.size(4)});
+  const int64_t b = images.size(0);
+  int64_t f = images.size(1);
+  torch::Tensor x;
+  if (difference_) {
+    FT_CHECK_MSG(f == 2, "frames " << f << " != 2 (frame_input \"difference\")");
+    const torch::Tensor f0 = images.select(1, 0);
+    x = torch::cat({f0, images.select(1, 1) - f0}, 1);  // [B, 6, S, S]
+    f = 1;
+  } else {
+    FT_CHECK_MSG(f <= frame_emb_.size(1), "frames " << f << " > " << frame_emb_.size(1));
+    x = images.reshape({b * f, images.size(2), images.size(3), images.size(4)});
+  }
   torch::Tensor feat;
   if (script_) {
     torch::NoGradGuard no_grad;

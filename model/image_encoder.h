@@ -14,12 +14,14 @@ namespace ft::model {
 class ImageEncoderImpl : public torch::nn::Module {
  public:
   // `frames`: conditioning frames it accepts (learnable frame-index embeddings are added to
-  // their tokens). `script_dir`: folder holding config.torchscript_encoder, if one is used.
+  // their tokens); with 2 frames and config.frame_input "difference" the CNN takes frame 0
+  // and frame 1 minus frame 0 as one 6-channel image instead. `script_dir`: folder holding
+  // config.torchscript_encoder, if one is used.
   ImageEncoderImpl(const ModelConfig& config, int width, int frames,
                    const std::filesystem::path& script_dir);
 
   // images float [B, F, 3, S, S] in [-1, 1] (S = image_size, F <= frames) -> tokens
-  // [B, F * M, W], M = tokens per frame.
+  // [B, F * M, W], M = tokens per frame; "difference": F = 2 -> [B, M, W].
   torch::Tensor forward(const torch::Tensor& images);
 
   // The TorchScript module is not a registered submodule: move it along with the encoder.
@@ -32,6 +34,7 @@ class ImageEncoderImpl : public torch::nn::Module {
   torch::nn::Linear project_{nullptr};  // TorchScript channels -> width
   std::shared_ptr<torch::jit::Module> script_;
   torch::Tensor pos_, frame_emb_;
+  bool difference_ = false;  // frames 0 and 1 enter as [frame 0, frame 1 - frame 0]
 };
 TORCH_MODULE(ImageEncoder);
 

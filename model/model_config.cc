@@ -127,6 +127,11 @@ void Validate(const ModelConfig& c, const std::string& where) {
   }
   if (c.cnn_width < 4 || c.cnn_width > 1024) Bad(where, "cnn_width", "must be in [4, 1024]");
   if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
+  if (c.frame_input != "tokens" && c.frame_input != "difference")
+    Bad(where, "frame_input", "must be \"tokens\" or \"difference\"");
+  if (c.frame_input == "difference" && (c.cond_frames != 2 || !c.torchscript_encoder.empty()))
+    Bad(where, "frame_input",
+        "\"difference\" needs cond_frames 2 and the CNN (no TorchScript encoder)");
   if (c.motion_mask_width != 0 && (c.motion_mask_width < 2 || c.motion_mask_width > 512))
     Bad(where, "motion_mask_width", "must be 0 (no motion mask) or in [2, 512]");
   if (c.point_decoder_width != 0 && (c.point_decoder_width < 2 || c.point_decoder_width > 512))
@@ -165,6 +170,7 @@ OrderedJson ToJson(const ModelConfig& c) {
   j["grid_offset"] = GridOffset(c);
   j["grid_stride"] = GridStride(c);
   FieldsToJson(c, kModelFields, &j);
+  if (c.frame_input != ModelConfig().frame_input) j["frame_input"] = c.frame_input;
   if (c.sampler != ModelConfig().sampler) j["sampler"] = c.sampler;
   if (c.noise_scale != ModelConfig().noise_scale) j["noise_scale"] = c.noise_scale;
   for (int i = 0; i < 3; ++i)
@@ -183,6 +189,7 @@ ModelConfig ModelConfigFromJson(const Json& json, const std::string& where) {
   c.variant = VariantFromName(variant);
   ReadFields(r, &c, kDataFields);
   ReadFields(r, &c, kModelFields);
+  r.Read("frame_input", &c.frame_input);
   r.Read("sampler", &c.sampler);
   r.Read("noise_scale", &c.noise_scale);
   // the query grid's offset and stride, optional, must be the ones the data fields give

@@ -57,6 +57,12 @@ struct ModelConfig {
   // conditioning frames: 1 (frame 0) or 2 (frames 0 and 1); frame-index embeddings are added
   // to the image tokens of the denoiser (the VAE sees frame 0 only, as in the paper)
   int cond_frames = 1;
+  // how the denoiser's image encoder takes two frames: "tokens" (each frame through the CNN
+  // on its own, one set of tokens per frame, told apart by the frame-index embeddings), or
+  // "difference" (one 6-channel image, frame 0 and frame 1 minus frame 0, through the CNN:
+  // one set of tokens whose every cell sees the motion inside it); written to config.json
+  // only when not "tokens"; "difference" needs cond_frames 2 and the CNN
+  std::string frame_input = "tokens";
   // motion mask (model/motion_mask.h): channels of its pixel-aligned CNN; 0 = none (every
   // point's displacement is generated as is; the default of a config that omits the field)
   int motion_mask_width = 0;

@@ -50,6 +50,7 @@ struct TrainFlags {
   int batch_size = ft::model::TrainConfig().vae.batch_size;
   bool no_resume = false;
   std::optional<int> cond_frames;
+  std::optional<std::string> frame_input;
   std::optional<double> gate_threshold;
 };
 
@@ -87,6 +88,11 @@ void AddTrainFlags(CLI::App& app, TrainFlags& f) {
   app.add_option("--cond-frames", f.cond_frames,
                  "frames the denoiser conditions on: 1 (frame 0) or 2 (frames 0 and 1; the split "
                  "must be generated with --frames all); overrides the config's model.cond_frames");
+  app.add_option("--frame-input", f.frame_input,
+                 "how a 2-frame denoiser sees its frames: tokens (one set per frame) or "
+                 "difference (frame 0 and frame 1 minus frame 0 as one image); overrides the "
+                 "config's model.frame_input")
+      ->check(CLI::IsMember({"tokens", "difference"}));
   app.add_option("--motion-gate-threshold", f.gate_threshold,
                  "the motion mask's cut at sampling (p > cut moves), written into the "
                  "checkpoints; overrides the config's model.motion_gate_threshold");
@@ -107,6 +113,7 @@ void RunTrain(TrainFlags& f, int argc, char** argv) {
   if (!f.config_file.empty())
     model::ReadTrainConfigJson(ft::ReadJsonFile(f.config_file), f.config_file, &cfg);
   if (f.cond_frames) cfg.model.cond_frames = *f.cond_frames;
+  if (f.frame_input) cfg.model.frame_input = *f.frame_input;
   if (f.gate_threshold) cfg.model.motion_gate_threshold = *f.gate_threshold;
   cfg.resume = !f.no_resume;
   cfg.stages = SplitList(f.stages);

@@ -32,9 +32,11 @@ inline std::string MakeTinySplit(const std::filesystem::path& root, const std::s
 // Trains the tiny forecaster conditioned on `cond_frames` frames (1, or 2 on a split kept with
 // --frames all) on split `split` of `data`, a few steps per stage, into `out`; the checkpoint is
 // <out>/forecaster. Its motion gate lets every point move at sampling, so that samples depend
-// on the frames. Returns "" on success, else the tool's output.
+// on the frames. `extra_flags` go to train-forecaster as they are. Returns "" on success, else
+// the tool's output.
 inline std::string TrainTinyForecaster(const std::filesystem::path& data, const std::string& split,
-                                       int cond_frames, const std::filesystem::path& out) {
+                                       int cond_frames, const std::filesystem::path& out,
+                                       const std::string& extra_flags = "") {
   model::ModelConfig c = model::testing::TinyConfig();
   c.frames = kTinyFrames;
   OrderedJson m = model::ToJson(c);
@@ -48,11 +50,12 @@ inline std::string TrainTinyForecaster(const std::filesystem::path& data, const 
   std::filesystem::create_directories(out);
   const std::filesystem::path path = out / "recipe.json";
   WriteFileAtomic(path, recipe.dump(2) + "\n");
-  const ToolResult r = RunTool("train-forecaster",
-                               "--data '" + data.string() + "' --split " + split + " --out '" +
-                                   out.string() + "' --config '" + path.string() +
-                                   "' --stages vae,forecaster --threads 1 --seed 3 --cond-frames " +
-                                   std::to_string(cond_frames) + " --motion-gate-threshold 0.001");
+  const ToolResult r =
+      RunTool("train-forecaster",
+              "--data '" + data.string() + "' --split " + split + " --out '" + out.string() +
+                  "' --config '" + path.string() +
+                  "' --stages vae,forecaster --threads 1 --seed 3 --cond-frames " +
+                  std::to_string(cond_frames) + " --motion-gate-threshold 0.001 " + extra_flags);
   return r.code == 0 ? "" : r.output;
 }
 

@@ -96,19 +96,24 @@ TEST_F(DenoiserTest, SamplesSeeTheirOwnScenesImage) {
 }
 
 TEST_F(DenoiserTest, TwoConditioningFramesAreBothSeenAndNoMoreAreAccepted) {
-  ModelConfig c = testing::TinyConfig();
-  c.cond_frames = 2;
-  Denoiser d = Perturbed(c);
-  torch::NoGradGuard no_grad;
-  const torch::Tensor images = Images(1, 2, c);
-  const torch::Tensor x = Tokens(1, c);
-  const torch::Tensor t = torch::tensor({0.5f});
-  const torch::Tensor y = d->forward(x, t, d->ImageContext(images));
-  torch::Tensor other = images.clone();
-  other.select(1, 1).uniform_(-1, 1);  // another frame 1
-  EXPECT_GT((d->forward(x, t, d->ImageContext(other)) - y).abs().max().item<double>(), 1e-5);
-  EXPECT_THAT([&] { d->ImageContext(Images(1, 3, c)); },
-              ThrowsMessage<InternalError>(HasSubstr("frames 3 > 2")));
+  for (const std::string input : {"tokens", "difference"}) {
+    SCOPED_TRACE(input);
+    ModelConfig c = testing::TinyConfig();
+    c.cond_frames = 2;
+    c.frame_input = input;
+    Denoiser d = Perturbed(c);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor images = Images(1, 2, c);
+    const torch::Tensor x = Tokens(1, c);
+    const torch::Tensor t = torch::tensor({0.5f});
+    const torch::Tensor y = d->forward(x, t, d->ImageContext(images));
+    torch::Tensor other = images.clone();
+    other.select(1, 1).uniform_(-1, 1);  // another frame 1
+    EXPECT_GT((d->forward(x, t, d->ImageContext(other)) - y).abs().max().item<double>(), 1e-5);
+    EXPECT_THAT([&] { d->ImageContext(Images(1, 3, c)); },
+                ThrowsMessage<InternalError>(
+                    HasSubstr(input == "tokens" ? "frames 3 > 2" : "frames 3 != 2")));
+  }
 }
 
 TEST_F(DenoiserTest, MotionLogitsPerQueryPointOnlyWithAMask) {

@@ -114,6 +114,41 @@ TEST_F(ImageEncoderTest, FramesDifferByTheirFrameEmbeddingAndRowsAreIndependent)
       ThrowsMessage<InternalError>(HasSubstr("frames 3 > 2")));
 }
 
+TEST_F(ImageEncoderTest, TheDifferenceInputIsFrameZeroAndFrameOneMinusFrameZeroAsOneImage) {
+  ModelConfig c = Cnn(32, 4, 4);
+  c.cond_frames = 2;
+  c.frame_input = "difference";
+  ImageEncoder e(c, 8, /*frames=*/2, fs::path());
+  const auto params = e->named_parameters();
+  EXPECT_EQ(params["cnn.0.weight"].size(1), 6);  // the stem's input channels
+  EXPECT_EQ(params["frame_emb"].size(1), 1);     // one set of tokens
+  torch::NoGradGuard no_grad;
+  const torch::Tensor frames = torch::rand({2, 2, 3, 32, 32}) * 2 - 1;
+  const torch::Tensor tokens = e->forward(frames);
+  ASSERT_EQ(tokens.sizes().vec(), (std::vector<int64_t>{2, 16, 8}));
+  // the same tokens by hand: the CNN on [frame 0, frame 1 - frame 0], cells row-major, plus
+  // the position and frame embeddings
+  const torch::Tensor f0 = frames.select(1, 0);
+  const torch::Tensor x = torch::cat({f0, frames.select(1, 1) - f0}, 1);
+  auto cnn = e->named_children()["cnn"]->as<torch::nn::Sequential>();
+  const torch::Tensor feat = cnn->forward(x).flatten(2).transpose(1, 2);  // [2, 16, 8]
+  const torch::Tensor want = feat + params["pos"][0] + params["frame_emb"][0][0];
+  EXPECT_TRUE(torch::allclose(tokens, want, 1e-5, 1e-6));
+  // frame 1 moves the tokens only through its difference from frame 0
+  torch::Tensor still = frames.clone();
+  still.select(1, 1).copy_(still.select(1, 0));
+  const torch::Tensor zero_motion = torch::cat({f0, torch::zeros_like(f0)}, 1);
+  const torch::Tensor want_still = cnn->forward(zero_motion).flatten(2).transpose(1, 2) +
+                                   params["pos"][0] + params["frame_emb"][0][0];
+  EXPECT_TRUE(torch::allclose(e->forward(still), want_still, 1e-5, 1e-6));
+  EXPECT_GT((e->forward(still) - tokens).abs().max().item<double>(), 1e-4);
+  EXPECT_THAT([&] { e->forward(frames.narrow(1, 0, 1)); },
+              ThrowsMessage<InternalError>(HasSubstr("frames 1 != 2")));
+  // the VAE's encoder (1 frame) of the same config keeps the 3-channel stem
+  ImageEncoder vae_side(c, 8, /*frames=*/1, fs::path());
+  EXPECT_EQ(vae_side->named_parameters()["cnn.0.weight"].size(1), 3);
+}
+
 TEST_F(ImageEncoderTest, AMissingTorchScriptEncoderIsAnInputErrorNamingIt) {
   ModelConfig c = testing::TinyConfig();
   c.torchscript_encoder = "no-such-encoder.pt";

@@ -83,6 +83,25 @@ TEST(ModelConfigTest, NoiseScaleIsPositiveAndWrittenOnlyWhenNotOne) {
   }
 }
 
+TEST(ModelConfigTest, FrameInputDifferenceNeedsTwoFramesAndIsWrittenOnlyWhenSet) {
+  ModelConfig c;
+  EXPECT_FALSE(Json::parse(ToJson(c).dump()).contains("frame_input"));
+  c.cond_frames = 2;
+  c.frame_input = "difference";
+  Json j = Json::parse(ToJson(c).dump());
+  EXPECT_EQ(j["frame_input"], "difference");
+  EXPECT_EQ(ModelConfigFromJson(j, "test").frame_input, "difference");
+  j["cond_frames"] = 1;
+  EXPECT_THAT([&] { ModelConfigFromJson(j, "cfg.json"); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "cfg.json: frame_input: \"difference\" needs cond_frames 2 and the CNN")));
+  j["cond_frames"] = 2;
+  j["frame_input"] = "diff";
+  EXPECT_THAT([&] { ModelConfigFromJson(j, "cfg.json"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("cfg.json: frame_input: must be \"tokens\" or \"difference\"")));
+}
+
 TEST(ModelConfigTest, UnknownKeyIsAnError) {
   Json j = Json::parse(ToJson(ModelConfig{}).dump());
   j["widht"] = 3;

@@ -31,7 +31,8 @@ TEST(ModelMethods, EveryShippedCheckpointIsAMethod) {
 }
 
 // Two --checkpoints folders: "right" holds forecaster (1 frame) and forecaster-2f (2 frames),
-// "swapped" the same checkpoints under each other's name.
+// "swapped" the same checkpoints under each other's name; "difference" holds a forecaster-2f
+// trained with --frame-input difference.
 class TrackModelMethod : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -43,7 +44,13 @@ class TrackModelMethod : public ::testing::Test {
                                                *root_ / ("train" + std::to_string(frames)));
       }
     }
+    if (error_->empty()) {
+      *error_ = testing::TrainTinyForecaster(*root_ / "data", "train", 2, *root_ / "train2d",
+                                             "--frame-input difference");
+    }
     if (!error_->empty()) return;
+    fs::create_directories(*root_ / "difference");
+    fs::copy(*root_ / "train2d/forecaster", *root_ / "difference/forecaster-2f");
     for (const auto& [folder, one, two] :
          {std::tuple<const char*, const char*, const char*>{"right", "forecaster", "forecaster-2f"},
           {"swapped", "forecaster-2f", "forecaster"}}) {
@@ -58,6 +65,26 @@ class TrackModelMethod : public ::testing::Test {
     delete error_;
   }
   void SetUp() override { ASSERT_EQ(*error_, "") << "making the checkpoints failed"; }
+
+  // K = 2 samples of scene 00000 of the training split, from the given frames 0 and 1
+  static std::vector<float> Predict(const ResolvedMethod& m, const Image8& frame0,
+                                    const Image8& frame1) {
+    ForecastInput in;
+    in.split = "train";
+    in.scene_id = "00000";
+    in.frame0 = &frame0;
+    in.frame1 = &frame1;
+    in.camera.width = in.camera.height = 32;
+    in.frames = testing::kTinyFrames;
+    in.grid_y = in.grid_x = 8;
+    in.query = QueryGrid{32, 32, 8, 8}.Points();
+    in.samples = 2;
+    in.seed = 7;
+    std::vector<float> tracks = m.make()->Predict(in);
+    EXPECT_EQ(static_cast<std::int64_t>(tracks.size()), in.OutputFloats());
+    for (float v : tracks) EXPECT_TRUE(std::isfinite(v));
+    return tracks;
+  }
 
   static MethodContext Context(const char* folder) {
     MethodContext c;
@@ -86,26 +113,29 @@ TEST_F(TrackModelMethod, TwoFramesResolvesFromTheCheckpointsFolderAndReadsFrameO
   const fs::path scene = *root_ / "data/train/00000";
   const Image8 frame0 = ReadPng(scene / "image.png");
   const Image8 frame1 = ReadPng(scene / "frames/f000/rgb_00001.png");
-  ForecastInput in;
-  in.split = "train";
-  in.scene_id = "00000";
-  in.frame0 = &frame0;
-  in.frame1 = &frame1;
-  in.camera.width = in.camera.height = 32;
-  in.frames = testing::kTinyFrames;
-  in.grid_y = in.grid_x = 8;
-  in.query = QueryGrid{32, 32, 8, 8}.Points();
-  in.samples = 2;
-  in.seed = 7;
-  const std::vector<float> tracks = m.make()->Predict(in);
-  ASSERT_EQ(static_cast<std::int64_t>(tracks.size()), in.OutputFloats());
-  for (float v : tracks) ASSERT_TRUE(std::isfinite(v));
-  EXPECT_THAT(m.cache_key_fields(in).dump(), HasSubstr((*root_ / "right/forecaster-2f").string()));
+  Predict(m, frame0, frame1);
+  EXPECT_THAT(m.cache_key_fields(ForecastInput()).dump(),
+              HasSubstr((*root_ / "right/forecaster-2f").string()));
 
   // its 1-frame neighbour reads frame 0 only
   const ResolvedMethod one = ResolveMethod("forecaster", Context("right"));
   EXPECT_EQ(one.name, "forecaster");
   EXPECT_FALSE(one.inputs.frame1);
+}
+
+TEST_F(TrackModelMethod, ADifferenceInputCheckpointRecordsItAndItsSamplesFollowFrameOne) {
+  const Json config = ReadJsonFile(*root_ / "difference/forecaster-2f/config.json");
+  EXPECT_EQ(config["model"]["frame_input"], "difference");
+  EXPECT_EQ(config["model"]["cond_frames"], 2);
+  const ResolvedMethod m = ResolveMethod("forecaster-2f", Context("difference"));
+  EXPECT_TRUE(m.inputs.frame1);
+  const fs::path scene = *root_ / "data/train/00000";
+  const Image8 frame0 = ReadPng(scene / "image.png");
+  const Image8 frame1 = ReadPng(scene / "frames/f000/rgb_00001.png");
+  ASSERT_NE(frame0.pixels, frame1.pixels);  // the scene moves between frames 0 and 1
+  const std::vector<float> moving = Predict(m, frame0, frame1);
+  EXPECT_EQ(Predict(m, frame0, frame1), moving);  // the same seed, the same samples
+  EXPECT_NE(Predict(m, frame0, frame0), moving);  // no motion in the input, other samples
 }
 
 TEST_F(TrackModelMethod, AnotherModelThanTheNamesIsRefusedNamingItsFolder) {
