@@ -126,21 +126,19 @@ TEST_F(ImageEncoderTest, TheDifferenceInputIsFrameZeroAndFrameOneMinusFrameZeroA
   const torch::Tensor frames = torch::rand({2, 2, 3, 32, 32}) * 2 - 1;
   const torch::Tensor tokens = e->forward(frames);
   ASSERT_EQ(tokens.sizes().vec(), (std::vector<int64_t>{2, 16, 8}));
-  // the same tokens by hand: the CNN on [frame 0, frame 1 - frame 0], cells row-major, plus
-  // the position and frame embeddings
-  const torch::Tensor f0 = frames.select(1, 0);
-  const torch::Tensor x = torch::cat({f0, frames.select(1, 1) - f0}, 1);
+  // the same tokens by hand: the CNN on [frame 0, motion], cells row-major, plus the position
+  // and frame embeddings
   auto cnn = e->named_children()["cnn"]->as<torch::nn::Sequential>();
-  const torch::Tensor feat = cnn->forward(x).flatten(2).transpose(1, 2);  // [2, 16, 8]
-  const torch::Tensor want = feat + params["pos"][0] + params["frame_emb"][0][0];
-  EXPECT_TRUE(torch::allclose(tokens, want, 1e-5, 1e-6));
+  const auto by_hand = [&](const torch::Tensor& f0, const torch::Tensor& motion) {
+    const torch::Tensor feat = cnn->forward(torch::cat({f0, motion}, 1)).flatten(2).transpose(1, 2);
+    return feat + params["pos"][0] + params["frame_emb"][0][0];  // [2, 16, 8]
+  };
+  const torch::Tensor f0 = frames.select(1, 0);
+  EXPECT_TRUE(torch::allclose(tokens, by_hand(f0, frames.select(1, 1) - f0), 1e-5, 1e-6));
   // frame 1 moves the tokens only through its difference from frame 0
   torch::Tensor still = frames.clone();
   still.select(1, 1).copy_(still.select(1, 0));
-  const torch::Tensor zero_motion = torch::cat({f0, torch::zeros_like(f0)}, 1);
-  const torch::Tensor want_still = cnn->forward(zero_motion).flatten(2).transpose(1, 2) +
-                                   params["pos"][0] + params["frame_emb"][0][0];
-  EXPECT_TRUE(torch::allclose(e->forward(still), want_still, 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(e->forward(still), by_hand(f0, torch::zeros_like(f0)), 1e-5, 1e-6));
   EXPECT_GT((e->forward(still) - tokens).abs().max().item<double>(), 1e-4);
   EXPECT_THAT([&] { e->forward(frames.narrow(1, 0, 1)); },
               ThrowsMessage<InternalError>(HasSubstr("frames 1 != 2")));
