@@ -4,10 +4,13 @@
 # Bullet, ODE, GoogleTest) stay uninstrumented; the sanitizer runtimes intercept their
 # allocations and threads, and tests/sanitizers/*.supp hides what is theirs.
 #
-# Such a build is -O1 -g with frame pointers, and undefined behaviour aborts (so a test that
-# hits it fails). CTest runs every test, and the test discovery, with ASAN_OPTIONS,
-# UBSAN_OPTIONS, LSAN_OPTIONS and TSAN_OPTIONS naming those suppression files
-# (ft_sanitizer_env.cmake in the build folder; scripts/test.sh --sanitize drives it all).
+# Such a build is -O1 with frame pointers and line tables (-gline-tables-only: each frame of a
+# report has its function, file and line, inlined frames included; full debug information
+# would make the test programs four times larger on disk; FT_SANITIZE_DEBUG=-g for a
+# debugger's variables), and undefined behaviour aborts (so a test that hits it fails). CTest
+# runs every test, and the test discovery, with ASAN_OPTIONS, UBSAN_OPTIONS, LSAN_OPTIONS and
+# TSAN_OPTIONS naming those suppression files (ft_sanitizer_env.cmake in the build folder;
+# scripts/test.sh --sanitize drives it all).
 set(FT_SANITIZE "" CACHE STRING "Sanitizers for the project's code: address,undefined or thread (empty: none)")
 
 if(FT_SANITIZE)
@@ -23,7 +26,9 @@ if(FT_SANITIZE)
                         "with address or leak; build them in two folders")
   endif()
   string(REPLACE ";" "," _ft_san_csv "${_ft_san_list}")
-  set(_ft_san_flags -fsanitize=${_ft_san_csv} -fno-omit-frame-pointer -O1 -g)
+  set(FT_SANITIZE_DEBUG "-gline-tables-only" CACHE STRING
+      "Debug information of a sanitizer build: -gline-tables-only (file:line in reports) or -g")
+  set(_ft_san_flags -fsanitize=${_ft_san_csv} -fno-omit-frame-pointer -O1 ${FT_SANITIZE_DEBUG})
   if("undefined" IN_LIST _ft_san_list)
     list(APPEND _ft_san_flags -fno-sanitize-recover=undefined)
   endif()

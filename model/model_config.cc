@@ -1,5 +1,6 @@
 #include "model/model_config.h"
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -88,6 +89,11 @@ constexpr std::pair<Variant, const char*> kVariantNames[] = {
 
 }  // namespace
 
+const std::vector<std::string>& FrameInputs() {
+  static const std::vector<std::string> values = {"tokens", "difference"};
+  return values;
+}
+
 const char* VariantName(Variant v) {
   for (const auto& [variant, name] : kVariantNames)
     if (variant == v) return name;
@@ -127,8 +133,12 @@ void Validate(const ModelConfig& c, const std::string& where) {
   }
   if (c.cnn_width < 4 || c.cnn_width > 1024) Bad(where, "cnn_width", "must be in [4, 1024]");
   if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
-  if (c.frame_input != "tokens" && c.frame_input != "difference")
-    Bad(where, "frame_input", "must be \"tokens\" or \"difference\"");
+  if (std::find(FrameInputs().begin(), FrameInputs().end(), c.frame_input) == FrameInputs().end()) {
+    std::string expected;
+    for (const std::string& v : FrameInputs())
+      expected += (expected.empty() ? "\"" : " or \"") + v + "\"";
+    Bad(where, "frame_input", "must be " + expected);
+  }
   if (c.frame_input == "difference" && (c.cond_frames != 2 || !c.torchscript_encoder.empty()))
     Bad(where, "frame_input",
         "\"difference\" needs cond_frames 2 and the CNN (no TorchScript encoder)");

@@ -33,6 +33,9 @@ struct TransformerConfig {
   int mlp_ratio = 4;
 };
 
+// The values ModelConfig::frame_input takes, the default first.
+const std::vector<std::string>& FrameInputs();
+
 struct ModelConfig {
   Variant variant = Variant::kLatentFlow;
 
@@ -62,7 +65,7 @@ struct ModelConfig {
   // "difference" (one 6-channel image, frame 0 and frame 1 minus frame 0, through the CNN:
   // one set of tokens whose every cell sees the motion inside it); written to config.json
   // only when not "tokens"; "difference" needs cond_frames 2 and the CNN
-  std::string frame_input = "tokens";
+  std::string frame_input = "tokens";  // one of FrameInputs()
   // motion mask (model/motion_mask.h): channels of its pixel-aligned CNN; 0 = none (every
   // point's displacement is generated as is; the default of a config that omits the field)
   int motion_mask_width = 0;

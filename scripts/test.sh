@@ -5,9 +5,9 @@
 #   FT_CMAKE_ARGS    extra configure arguments (scripts/setup.sh), e.g. -DFT_WITH_TORCH=OFF
 #
 # scripts/test.sh --sanitize address,undefined
-#   builds build-asan (clang, cmake/FtSanitize.cmake: our code instrumented, -O1 -g, no perf/
-#   programs, no Python module) and runs the fast tests under AddressSanitizer, LeakSanitizer
-#   and UndefinedBehaviorSanitizer; any finding fails its test.
+#   builds build-asan (clang, cmake/FtSanitize.cmake: our code instrumented, -O1 with line
+#   tables, no perf/ programs, no Python module) and runs the fast tests under
+#   AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer; any finding fails its test.
 # scripts/test.sh --sanitize thread
 #   builds build-tsan and runs the threaded parts under ThreadSanitizer: the fast test cases of
 #   the programs declared THREADED in tests/ (the parallel loop, the generator, the benchmark

@@ -92,7 +92,7 @@ void AddTrainFlags(CLI::App& app, TrainFlags& f) {
                  "how a 2-frame denoiser sees its frames: tokens (one set per frame) or "
                  "difference (frame 0 and frame 1 minus frame 0 as one image); overrides the "
                  "config's model.frame_input")
-      ->check(CLI::IsMember({"tokens", "difference"}));
+      ->check(CLI::IsMember(model::FrameInputs()));
   app.add_option("--motion-gate-threshold", f.gate_threshold,
                  "the motion mask's cut at sampling (p > cut moves), written into the "
                  "checkpoints; overrides the config's model.motion_gate_threshold");
