@@ -5,12 +5,12 @@
 # allocations and threads, and tests/sanitizers/*.supp hides what is theirs.
 #
 # Such a build is -O1 with frame pointers and line tables (-gline-tables-only: each frame of a
-# report has its function, file and line, inlined frames included; full debug information
-# would make the test programs four times larger on disk; FT_SANITIZE_DEBUG=-g for a
-# debugger's variables), and undefined behaviour aborts (so a test that hits it fails). CTest
-# runs every test, and the test discovery, with ASAN_OPTIONS, UBSAN_OPTIONS, LSAN_OPTIONS and
-# TSAN_OPTIONS naming those suppression files (ft_sanitizer_env.cmake in the build folder;
-# scripts/test.sh --sanitize drives it all).
+# report has its function, file and line, inlined frames included; with full debug
+# information the build-asan folder of scripts/test.sh takes 2.3 GB instead of 0.85 GB;
+# FT_SANITIZE_DEBUG=-g for a debugger's variables), and undefined behaviour aborts (so a test
+# that hits it fails). CTest runs every test, and the test discovery, with ASAN_OPTIONS,
+# UBSAN_OPTIONS, LSAN_OPTIONS and TSAN_OPTIONS naming those suppression files
+# (ft_sanitizer_env.cmake in the build folder; scripts/test.sh --sanitize drives it all).
 set(FT_SANITIZE "" CACHE STRING "Sanitizers for the project's code: address,undefined or thread (empty: none)")
 
 if(FT_SANITIZE)
