@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <vector>
 
 #include "core/error.h"
@@ -36,6 +37,15 @@ class DenoiserTest : public ::testing::Test {
   }
   static torch::Tensor Tokens(int n, const ModelConfig& c) {
     return torch::randn({n, c.frames, c.LatentGrid() * c.LatentGrid(), c.TokenChannels()});
+  }
+  // |output on images edited by `edit` - output on `images`|, elementwise
+  static torch::Tensor OutputChange(Denoiser& d, const torch::Tensor& x, const torch::Tensor& t,
+                                    const torch::Tensor& images,
+                                    const std::function<void(torch::Tensor&)>& edit) {
+    const torch::Tensor y = d->forward(x, t, d->ImageContext(images));
+    torch::Tensor other = images.clone();
+    edit(other);
+    return (d->forward(x, t, d->ImageContext(other)) - y).abs();
   }
 };
 
@@ -84,11 +94,10 @@ TEST_F(DenoiserTest, SamplesSeeTheirOwnScenesImage) {
   const torch::Tensor images = Images(2, 1, c);
   const torch::Tensor x = Tokens(4, c);
   const torch::Tensor t = torch::rand({4});
-  const torch::Tensor y = d->forward(x, t, d->ImageContext(images));
-  torch::Tensor other = images.clone();
-  other[1].uniform_(-1, 1);
-  const torch::Tensor y2 = d->forward(x, t, d->ImageContext(other));
-  const torch::Tensor diff = (y2 - y).abs().flatten(1).amax(1);
+  const torch::Tensor diff =
+      OutputChange(d, x, t, images, [](torch::Tensor& im) { im[1].uniform_(-1, 1); })
+          .flatten(1)
+          .amax(1);
   EXPECT_LT(diff[0].item<double>(), 1e-6);
   EXPECT_LT(diff[1].item<double>(), 1e-6);
   EXPECT_GT(diff[2].item<double>(), 1e-5);
@@ -106,10 +115,8 @@ TEST_F(DenoiserTest, TwoConditioningFramesAreBothSeenAndNoMoreAreAccepted) {
     const torch::Tensor images = Images(1, 2, c);
     const torch::Tensor x = Tokens(1, c);
     const torch::Tensor t = torch::tensor({0.5f});
-    const torch::Tensor y = d->forward(x, t, d->ImageContext(images));
-    torch::Tensor other = images.clone();
-    other.select(1, 1).uniform_(-1, 1);  // another frame 1
-    EXPECT_GT((d->forward(x, t, d->ImageContext(other)) - y).abs().max().item<double>(), 1e-5);
+    const auto another_frame_1 = [](torch::Tensor& im) { im.select(1, 1).uniform_(-1, 1); };
+    EXPECT_GT(OutputChange(d, x, t, images, another_frame_1).max().item<double>(), 1e-5);
     EXPECT_THAT([&] { d->ImageContext(Images(1, 3, c)); },
                 ThrowsMessage<InternalError>(
                     HasSubstr(input == "tokens" ? "frames 3 > 2" : "frames 3 != 2")));
