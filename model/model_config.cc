@@ -18,6 +18,15 @@ double GridStride(const ModelConfig& c) { return static_cast<double>(c.Grid().Ce
   throw InputError(where + ": " + field + ": " + what);
 }
 
+// Refuses `value` unless it is one of `allowed`, naming them all (must be "a" or "b").
+void RequireOneOf(const std::string& where, const char* field, const std::string& value,
+                  const std::vector<std::string>& allowed) {
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+  std::string expected;
+  for (const std::string& v : allowed) expected += (expected.empty() ? "\"" : " or \"") + v + "\"";
+  Bad(where, field, "must be " + expected);
+}
+
 void ValidateTransformer(const TransformerConfig& t, const std::string& where, const char* name) {
   if (t.width < 8 || t.width > 4096) Bad(where, name, "width must be in [8, 4096]");
   if (t.heads < 1 || t.width % t.heads != 0) Bad(where, name, "heads must divide width");
@@ -133,12 +142,7 @@ void Validate(const ModelConfig& c, const std::string& where) {
   }
   if (c.cnn_width < 4 || c.cnn_width > 1024) Bad(where, "cnn_width", "must be in [4, 1024]");
   if (c.cond_frames != 1 && c.cond_frames != 2) Bad(where, "cond_frames", "must be 1 or 2");
-  if (std::find(FrameInputs().begin(), FrameInputs().end(), c.frame_input) == FrameInputs().end()) {
-    std::string expected;
-    for (const std::string& v : FrameInputs())
-      expected += (expected.empty() ? "\"" : " or \"") + v + "\"";
-    Bad(where, "frame_input", "must be " + expected);
-  }
+  RequireOneOf(where, "frame_input", c.frame_input, FrameInputs());
   if (c.frame_input == "difference" && (c.cond_frames != 2 || !c.torchscript_encoder.empty()))
     Bad(where, "frame_input",
         "\"difference\" needs cond_frames 2 and the CNN (no TorchScript encoder)");
@@ -156,8 +160,7 @@ void Validate(const ModelConfig& c, const std::string& where) {
   ValidateTransformer(c.denoiser, where, "denoiser");
   if (!(c.motion_gate_threshold > 0.0 && c.motion_gate_threshold < 1.0))
     Bad(where, "motion_gate_threshold", "must be a probability in (0, 1)");
-  if (c.sampler != "euler" && c.sampler != "heun")
-    Bad(where, "sampler", "must be \"euler\" or \"heun\"");
+  RequireOneOf(where, "sampler", c.sampler, {"euler", "heun"});
   if (!(c.noise_scale > 0.0 && c.noise_scale <= 10.0))
     Bad(where, "noise_scale", "must be in (0, 10]");
   if (c.sampling_steps < 1 || c.sampling_steps > 1000)

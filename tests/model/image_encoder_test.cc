@@ -138,8 +138,9 @@ TEST_F(ImageEncoderTest, TheDifferenceInputIsFrameZeroAndFrameOneMinusFrameZeroA
   // frame 1 moves the tokens only through its difference from frame 0
   torch::Tensor still = frames.clone();
   still.select(1, 1).copy_(still.select(1, 0));
-  EXPECT_TRUE(torch::allclose(e->forward(still), by_hand(f0, torch::zeros_like(f0)), 1e-5, 1e-6));
-  EXPECT_GT((e->forward(still) - tokens).abs().max().item<double>(), 1e-4);
+  const torch::Tensor still_tokens = e->forward(still);
+  EXPECT_TRUE(torch::allclose(still_tokens, by_hand(f0, torch::zeros_like(f0)), 1e-5, 1e-6));
+  EXPECT_GT((still_tokens - tokens).abs().max().item<double>(), 1e-4);
   EXPECT_THAT([&] { e->forward(frames.narrow(1, 0, 1)); },
               ThrowsMessage<InternalError>(HasSubstr("frames 1 != 2")));
   // the VAE's encoder (1 frame) of the same config keeps the 3-channel stem
